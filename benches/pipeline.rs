@@ -2,18 +2,24 @@
 //! accumulations and a navigation error series of 2000 samples. Target: at most 10 ms a run.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use nalgebra::Vector3;
 use rins_explorer::engine::attitude::ImuMounting;
 use rins_explorer::engine::earth::EarthModel;
 use rins_explorer::engine::mounting::MountingAngles;
 use rins_explorer::engine::scheme::{GimbalAxis, Scheme, Step};
+use rins_explorer::engine::sensor_errors::{AccelErrors, GyroErrors};
 use rins_explorer::engine::simulation::{
     simulate, simulate_with, PropagationOptions, SimulationInput,
 };
 
 fn input(scheme: Scheme) -> SimulationInput {
     SimulationInput {
-        gyro: MountingAngles::from_arcsec(10.0, -20.0, 15.0, 30.0, -12.0, 18.0),
-        accel: MountingAngles::from_arcsec(5.0, 3.0, -4.0, 6.0, 2.0, -1.0),
+        gyro: GyroErrors::mounting_only(MountingAngles::from_arcsec(
+            10.0, -20.0, 15.0, 30.0, -12.0, 18.0,
+        )),
+        accel: AccelErrors::mounting_only(MountingAngles::from_arcsec(
+            5.0, 3.0, -4.0, 6.0, 2.0, -1.0,
+        )),
         imu: ImuMounting {
             heading_rad: 0.3,
             tilt_rad: 2f64.to_radians(),
@@ -63,6 +69,26 @@ fn pipeline(c: &mut Criterion) {
         group.bench_function("continuous_6deg_s_general_path", |b| {
             b.iter(|| simulate_with(black_box(&input), 2000, general))
         });
+    }
+    // Every sensor error on (bias, scale factor, asymmetry with its kinks, mounting).
+    for (name, scheme) in [
+        (
+            "all_sources_dual_axis_16",
+            Scheme::dual_axis_16(9f64.to_radians(), 60.0),
+        ),
+        (
+            "all_sources_continuous_6deg_s",
+            Scheme::continuous(6f64.to_radians()),
+        ),
+    ] {
+        let Ok(scheme) = scheme else { continue };
+        let mut input = input(scheme);
+        input.gyro.bias_rad_s = Vector3::new(3e-8, -2e-8, 5e-8);
+        input.gyro.scale_factor = Vector3::new(2e-5, -1e-5, 3e-5);
+        input.gyro.scale_asymmetry = Vector3::new(1e-5, 2e-5, -1.5e-5);
+        input.accel.bias_mps2 = Vector3::new(5e-4, -3e-4, 2e-4);
+        input.accel.scale_factor = Vector3::new(1e-4, -2e-4, 5e-5);
+        group.bench_function(name, |b| b.iter(|| simulate(black_box(&input), 2000)));
     }
     group.finish();
 }

@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use rins_explorer::engine::simulation::simulate;
-use rins_explorer::report::{write_csv, write_json};
+use rins_explorer::report::{write_csv, write_json, write_summary};
 use rins_explorer::scenario::Scenario;
 use std::io::Write;
 use std::path::PathBuf;
@@ -20,9 +20,9 @@ struct Cli {
 enum Command {
     /// Run a scenario file headless and report the accumulations and navigation errors.
     Simulate {
-        /// The scenario (TOML, see contract.md).
+        /// The scenario (TOML, see docs/scenario-format.md).
         file: PathBuf,
-        /// Print the contract's JSON object on standard output.
+        /// Print the JSON object of docs/scenario-format.md on standard output.
         #[arg(long)]
         json: bool,
         /// Write the time series (t, eps^n, accumulated angle, phi, dv, position error) as CSV.
@@ -114,54 +114,4 @@ fn run_simulate(
             ExitCode::FAILURE
         }
     }
-}
-
-fn write_summary(
-    w: &mut impl Write,
-    name: &str,
-    output: &rins_explorer::engine::simulation::SimulationOutput,
-) -> std::io::Result<()> {
-    const ARCSEC: f64 = 180.0 * 3600.0 / std::f64::consts::PI;
-    let f = &output.final_sample;
-    writeln!(w, "scenario: {name}")?;
-    writeln!(
-        w,
-        "period: {:.3} s, whole periods: {}",
-        output.period_s,
-        output.periods.len()
-    )?;
-    if let Some(p) = output.periods.get(0) {
-        let p = p * ARCSEC;
-        writeln!(
-            w,
-            "int eps^n dt over period 1 (E, N, U): {:.6e} {:.6e} {:.6e} arcsec",
-            p.x, p.y, p.z
-        )?;
-    }
-    if let Some(c) = output.closed_form_period_rad {
-        let c = c * ARCSEC;
-        writeln!(
-            w,
-            "eq. (17) closed form (E, N, U):       {:.6e} {:.6e} {:.6e} arcsec",
-            c.x, c.y, c.z
-        )?;
-    }
-    let phi = f.state.phi_n * ARCSEC;
-    writeln!(w, "at t = {} s ({:.3} h):", f.t_s, f.t_s / 3600.0)?;
-    writeln!(
-        w,
-        "  phi (E, N, U): {:.4} {:.4} {:.4} arcsec",
-        phi.x, phi.y, phi.z
-    )?;
-    writeln!(
-        w,
-        "  dv (E, N): {:.6} {:.6} m/s",
-        f.state.dv_n.x, f.state.dv_n.y
-    )?;
-    writeln!(
-        w,
-        "  position error: {:.2} m ({:.4} nmi)",
-        f.position_error_m,
-        f.position_error_m / 1852.0
-    )
 }

@@ -1,10 +1,12 @@
-//! What the command line prints: the contract's JSON object and a CSV of the time series.
+//! What the command line prints: the JSON object of `docs/scenario-format.md`, a CSV of the
+//! time series and a plain-text summary.
 
 use crate::engine::simulation::{SimulationInput, SimulationOutput};
+use crate::engine::units::{rad_to_arcsec, M_PER_NMI, S_PER_H};
 use serde::ser::{Serialize, SerializeMap, Serializer};
 use std::io::{self, Write};
 
-/// The contract's JSON object for one run (`contract.md`), SI units, angles in rad.
+/// The JSON object of one run (`docs/scenario-format.md`), SI units, angles in rad.
 pub struct JsonReport<'a> {
     /// Scenario name.
     pub name: &'a str,
@@ -50,7 +52,8 @@ impl Serialize for JsonReport<'_> {
         let o = self.output;
         let mut m = s.serialize_map(Some(5))?;
         m.serialize_entry("name", self.name)?;
-        m.serialize_entry("period_s", &o.period_s)?;
+        // A static IMU has no rotation period: `null`, and `periods` is empty.
+        m.serialize_entry("period_s", &o.rotation_period_s)?;
         m.serialize_entry("periods", &Periods(o))?;
         m.serialize_entry(
             "closed_form_period_rad",
@@ -104,4 +107,55 @@ pub fn write_csv(
         )?;
     }
     Ok(())
+}
+
+/// Writes a short human-readable summary of a run (what `simulate FILE` prints without
+/// `--json`): the first period against the closed form, and the final state in arcsec, m and
+/// nautical miles.
+pub fn write_summary(w: &mut impl Write, name: &str, output: &SimulationOutput) -> io::Result<()> {
+    let f = &output.final_sample;
+    writeln!(w, "scenario: {name}")?;
+    match output.rotation_period_s {
+        Some(period_s) => writeln!(
+            w,
+            "period: {:.3} s, whole periods: {}",
+            period_s,
+            output.periods.len()
+        )?,
+        None => writeln!(w, "static IMU: no rotation period")?,
+    }
+    if let Some(p) = output.periods.get(0) {
+        let p = p.map(rad_to_arcsec);
+        writeln!(
+            w,
+            "int eps^n dt over period 1 (E, N, U): {:.6e} {:.6e} {:.6e} arcsec",
+            p.x, p.y, p.z
+        )?;
+    }
+    if let Some(c) = output.closed_form_period_rad {
+        let c = c.map(rad_to_arcsec);
+        writeln!(
+            w,
+            "closed form, eq. (17) (E, N, U):      {:.6e} {:.6e} {:.6e} arcsec",
+            c.x, c.y, c.z
+        )?;
+    }
+    let phi = f.state.phi_n.map(rad_to_arcsec);
+    writeln!(w, "at t = {} s ({:.3} h):", f.t_s, f.t_s / S_PER_H)?;
+    writeln!(
+        w,
+        "  phi (E, N, U): {:.4} {:.4} {:.4} arcsec",
+        phi.x, phi.y, phi.z
+    )?;
+    writeln!(
+        w,
+        "  dv (E, N): {:.6} {:.6} m/s",
+        f.state.dv_n.x, f.state.dv_n.y
+    )?;
+    writeln!(
+        w,
+        "  position error: {:.2} m ({:.4} nmi)",
+        f.position_error_m,
+        f.position_error_m / M_PER_NMI
+    )
 }

@@ -1,14 +1,17 @@
 //! Scenario files: one what-if in TOML, the same for the desktop app, the web app and the
-//! command line (`contract.md`).
+//! command line (`docs/scenario-format.md` lists every table and key).
 //!
 //! Every key is optional. An unknown key, a wrong type, a value that is not finite or one out of
 //! range is refused with the key's dotted path and its line in the file.
 
 use crate::engine::attitude::ImuMounting;
 use crate::engine::earth::EarthModel;
-use crate::engine::mounting::MountingAngles;
+use crate::engine::mounting::{MountingAngle, MountingAngles};
 use crate::engine::scheme::{GimbalAxis, Scheme, SchemeError, Step};
+use crate::engine::sensor_errors::{AccelErrors, GyroErrors};
 use crate::engine::simulation::SimulationInput;
+use crate::engine::units::{deg_h_to_rad_s, ppm_to_ratio, ug_to_mps2, S_PER_H};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -22,8 +25,14 @@ pub const MAX_RATE_DEG_S: f64 = 1000.0;
 pub const MAX_DURATION_H: f64 = 720.0;
 /// Longest dwell accepted, s (one day: a longer stop is not a rotation scheme).
 pub const MAX_DWELL_S: f64 = 86_400.0;
+/// Largest gyro bias accepted, deg/h.
+pub const MAX_GYRO_BIAS_DEG_H: f64 = 100.0;
+/// Largest accelerometer bias accepted, micro-g.
+pub const MAX_ACCEL_BIAS_UG: f64 = 10_000.0;
+/// Largest scale-factor error (and asymmetry) accepted, ppm.
+pub const MAX_SCALE_FACTOR_PPM: f64 = 10_000.0;
 
-/// A scenario, as in `contract.md`. Angles in the file's units (deg, arcsec).
+/// A scenario, as in `docs/scenario-format.md`. Angles in the file's units (deg, arcsec).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Scenario {
@@ -37,6 +46,42 @@ pub struct Scenario {
     pub gyro_mounting_arcsec: MountingArcsec,
     /// Accelerometer mounting angles, arcsec.
     pub accel_mounting_arcsec: MountingArcsec,
+    /// `b_g`, constant gyro bias per body axis, deg/h.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_bias_deg_h: AxesSpec,
+    /// `dK_g`, gyro scale-factor error per axis, ppm.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_scale_factor_ppm: AxesSpec,
+    /// `dKa_g`, gyro scale-factor asymmetry per axis, ppm (error `dKa_i |w_i|`).
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_scale_asymmetry_ppm: AxesSpec,
+    /// `b_a`, accelerometer bias per axis, micro-g.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub accel_bias_ug: AxesSpec,
+    /// `dK_a`, accelerometer scale-factor error per axis, ppm.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub accel_scale_factor_ppm: AxesSpec,
+    /// 1-sigma of each gyro mounting angle, arcsec (the error budget; `simulate` ignores it).
+    #[serde(skip_serializing_if = "MountingArcsec::is_zero")]
+    pub gyro_mounting_arcsec_sigma: MountingArcsec,
+    /// 1-sigma of each accelerometer mounting angle, arcsec.
+    #[serde(skip_serializing_if = "MountingArcsec::is_zero")]
+    pub accel_mounting_arcsec_sigma: MountingArcsec,
+    /// 1-sigma of the gyro bias, deg/h.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_bias_deg_h_sigma: AxesSpec,
+    /// 1-sigma of the gyro scale-factor error, ppm.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_scale_factor_ppm_sigma: AxesSpec,
+    /// 1-sigma of the gyro asymmetry, ppm.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_scale_asymmetry_ppm_sigma: AxesSpec,
+    /// 1-sigma of the accelerometer bias, micro-g.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub accel_bias_ug_sigma: AxesSpec,
+    /// 1-sigma of the accelerometer scale-factor error, ppm.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub accel_scale_factor_ppm_sigma: AxesSpec,
     /// The IMU's attitude on the inner gimbal.
     pub imu: ImuSpec,
     /// The rotation scheme.
@@ -53,6 +98,18 @@ impl Default for Scenario {
             earth: EarthModel::Wgs84,
             gyro_mounting_arcsec: MountingArcsec::default(),
             accel_mounting_arcsec: MountingArcsec::default(),
+            gyro_bias_deg_h: AxesSpec::default(),
+            gyro_scale_factor_ppm: AxesSpec::default(),
+            gyro_scale_asymmetry_ppm: AxesSpec::default(),
+            accel_bias_ug: AxesSpec::default(),
+            accel_scale_factor_ppm: AxesSpec::default(),
+            gyro_mounting_arcsec_sigma: MountingArcsec::default(),
+            accel_mounting_arcsec_sigma: MountingArcsec::default(),
+            gyro_bias_deg_h_sigma: AxesSpec::default(),
+            gyro_scale_factor_ppm_sigma: AxesSpec::default(),
+            gyro_scale_asymmetry_ppm_sigma: AxesSpec::default(),
+            accel_bias_ug_sigma: AxesSpec::default(),
+            accel_scale_factor_ppm_sigma: AxesSpec::default(),
             imu: ImuSpec::default(),
             scheme: SchemeSpec::default(),
             run: RunSpec::default(),
@@ -74,21 +131,190 @@ pub struct MountingArcsec {
 }
 
 impl MountingArcsec {
-    /// The keys in file order, with a reference to each value.
-    pub fn fields(&self) -> [(&'static str, f64); 6] {
-        [
-            ("xy", self.xy),
-            ("xz", self.xz),
-            ("yx", self.yx),
-            ("yz", self.yz),
-            ("zx", self.zx),
-            ("zy", self.zy),
-        ]
-    }
-
     /// The angles in radians.
     pub fn to_angles(&self) -> MountingAngles {
         MountingAngles::from_arcsec(self.xy, self.xz, self.yx, self.yz, self.zx, self.zy)
+    }
+
+    /// One angle, arcsec.
+    pub fn get(&self, angle: MountingAngle) -> f64 {
+        match angle {
+            MountingAngle::Xy => self.xy,
+            MountingAngle::Xz => self.xz,
+            MountingAngle::Yx => self.yx,
+            MountingAngle::Yz => self.yz,
+            MountingAngle::Zx => self.zx,
+            MountingAngle::Zy => self.zy,
+        }
+    }
+
+    /// One angle to change, arcsec.
+    pub fn get_mut(&mut self, angle: MountingAngle) -> &mut f64 {
+        match angle {
+            MountingAngle::Xy => &mut self.xy,
+            MountingAngle::Xz => &mut self.xz,
+            MountingAngle::Yx => &mut self.yx,
+            MountingAngle::Yz => &mut self.yz,
+            MountingAngle::Zx => &mut self.zx,
+            MountingAngle::Zy => &mut self.zy,
+        }
+    }
+
+    /// Whether every angle is zero (such a table is left out of a written file).
+    pub fn is_zero(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
+/// A per-axis table (`x`, `y`, `z` on the body axes) in the file's unit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct AxesSpec {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+impl AxesSpec {
+    /// The keys in file order.
+    pub const KEYS: [&'static str; 3] = ["x", "y", "z"];
+
+    /// Whether every value is zero (such a table is left out of a written file).
+    pub fn is_zero(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// The values as a vector, in the file's unit.
+    pub fn to_vector(&self) -> Vector3<f64> {
+        Vector3::new(self.x, self.y, self.z)
+    }
+
+    /// One value to change (0 = x, 1 = y, 2 = z).
+    pub fn get_mut(&mut self, axis: usize) -> &mut f64 {
+        match axis {
+            0 => &mut self.x,
+            1 => &mut self.y,
+            _ => &mut self.z,
+        }
+    }
+}
+
+/// One table of sensor errors: what it is called in files, its keys, unit and range. The one
+/// list of the error sources, for validation, the error budget, the docs and the controls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ErrorTable {
+    /// `[gyro_mounting_arcsec]`, `dC` of eq. (8).
+    GyroMounting,
+    /// `[accel_mounting_arcsec]`, `dA`.
+    AccelMounting,
+    /// `[gyro_bias_deg_h]`, `b_g`.
+    GyroBias,
+    /// `[gyro_scale_factor_ppm]`, `dK_g`.
+    GyroScaleFactor,
+    /// `[gyro_scale_asymmetry_ppm]`, `dKa_g`.
+    GyroScaleAsymmetry,
+    /// `[accel_bias_ug]`, `b_a`.
+    AccelBias,
+    /// `[accel_scale_factor_ppm]`, `dK_a`.
+    AccelScaleFactor,
+}
+
+impl ErrorTable {
+    /// Every table, in file order.
+    pub const ALL: [ErrorTable; 7] = [
+        ErrorTable::GyroMounting,
+        ErrorTable::AccelMounting,
+        ErrorTable::GyroBias,
+        ErrorTable::GyroScaleFactor,
+        ErrorTable::GyroScaleAsymmetry,
+        ErrorTable::AccelBias,
+        ErrorTable::AccelScaleFactor,
+    ];
+
+    /// The table's name in files.
+    pub fn key(self) -> &'static str {
+        match self {
+            ErrorTable::GyroMounting => "gyro_mounting_arcsec",
+            ErrorTable::AccelMounting => "accel_mounting_arcsec",
+            ErrorTable::GyroBias => "gyro_bias_deg_h",
+            ErrorTable::GyroScaleFactor => "gyro_scale_factor_ppm",
+            ErrorTable::GyroScaleAsymmetry => "gyro_scale_asymmetry_ppm",
+            ErrorTable::AccelBias => "accel_bias_ug",
+            ErrorTable::AccelScaleFactor => "accel_scale_factor_ppm",
+        }
+    }
+
+    /// The keys inside the table, in file order.
+    pub fn components(self) -> &'static [&'static str] {
+        const SIX: [&str; 6] = ["xy", "xz", "yx", "yz", "zx", "zy"];
+        match self {
+            ErrorTable::GyroMounting | ErrorTable::AccelMounting => &SIX,
+            _ => &AxesSpec::KEYS,
+        }
+    }
+
+    /// The unit of the table's values.
+    pub fn unit(self) -> &'static str {
+        match self {
+            ErrorTable::GyroMounting | ErrorTable::AccelMounting => "arcsec",
+            ErrorTable::GyroBias => "deg/h",
+            ErrorTable::GyroScaleFactor
+            | ErrorTable::GyroScaleAsymmetry
+            | ErrorTable::AccelScaleFactor => "ppm",
+            ErrorTable::AccelBias => "ug",
+        }
+    }
+
+    /// The largest magnitude accepted.
+    pub fn max_abs(self) -> f64 {
+        match self {
+            ErrorTable::GyroMounting | ErrorTable::AccelMounting => MAX_MOUNTING_ARCSEC,
+            ErrorTable::GyroBias => MAX_GYRO_BIAS_DEG_H,
+            ErrorTable::AccelBias => MAX_ACCEL_BIAS_UG,
+            ErrorTable::GyroScaleFactor
+            | ErrorTable::GyroScaleAsymmetry
+            | ErrorTable::AccelScaleFactor => MAX_SCALE_FACTOR_PPM,
+        }
+    }
+}
+
+/// One error term: a table and one key in it (e.g. `gyro_bias_deg_h.z`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ErrorTerm {
+    /// The table.
+    pub table: ErrorTable,
+    /// Index of the key in [`ErrorTable::components`].
+    pub component: usize,
+}
+
+impl ErrorTerm {
+    /// Every term, table by table in file order.
+    pub fn all() -> Vec<ErrorTerm> {
+        ErrorTable::ALL
+            .iter()
+            .flat_map(|&table| {
+                (0..table.components().len()).map(move |component| ErrorTerm { table, component })
+            })
+            .collect()
+    }
+
+    /// The dotted name of the term's 1-sigma, `<table>_sigma.<key>`.
+    pub fn sigma_name(self) -> String {
+        format!(
+            "{}_sigma.{}",
+            self.table.key(),
+            self.table.components()[self.component]
+        )
+    }
+
+    /// The term's dotted name, `<table>.<key>`.
+    pub fn name(self) -> String {
+        format!(
+            "{}.{}",
+            self.table.key(),
+            self.table.components()[self.component]
+        )
     }
 }
 
@@ -121,13 +347,16 @@ pub enum SchemePreset {
     /// The dual-axis sixteen-position sequence ([`Scheme::dual_axis_16`]).
     #[serde(rename = "dual-axis-16")]
     DualAxis16,
+    /// No rotation at all: the baseline of every comparison.
+    Static,
     /// The steps of `scheme.steps`.
     Custom,
 }
 
 impl SchemePreset {
     /// Every preset, in menu order.
-    pub const ALL: [SchemePreset; 6] = [
+    pub const ALL: [SchemePreset; 7] = [
+        SchemePreset::Static,
         SchemePreset::Continuous,
         SchemePreset::Reversing,
         SchemePreset::FourPosition,
@@ -144,6 +373,7 @@ impl SchemePreset {
             SchemePreset::FourPosition => "four-position",
             SchemePreset::DualAxis8 => "dual-axis-8",
             SchemePreset::DualAxis16 => "dual-axis-16",
+            SchemePreset::Static => "static",
             SchemePreset::Custom => "custom",
         }
     }
@@ -154,6 +384,11 @@ impl SchemePreset {
             self,
             SchemePreset::FourPosition | SchemePreset::DualAxis8 | SchemePreset::DualAxis16
         )
+    }
+
+    /// Whether `rate_deg_s` applies to the preset (every one but `static` and `custom`).
+    pub fn has_rate(self) -> bool {
+        !matches!(self, SchemePreset::Static | SchemePreset::Custom)
     }
 }
 
@@ -370,7 +605,7 @@ impl Scenario {
         toml::to_string_pretty(self).unwrap_or_else(|e| format!("# cannot write scenario: {e}\n"))
     }
 
-    /// Checks every value against the contract's ranges; the first broken rule is returned.
+    /// Checks every value against the ranges of `docs/scenario-format.md`; the first broken rule is returned.
     pub fn validate(&self) -> Result<(), FieldError> {
         let fail = |key: String, message: String| Err(FieldError { key, message });
         check_range(
@@ -379,18 +614,21 @@ impl Scenario {
             -MAX_LATITUDE_DEG,
             MAX_LATITUDE_DEG,
         )?;
-        for (table, m) in [
-            ("gyro_mounting_arcsec", &self.gyro_mounting_arcsec),
-            ("accel_mounting_arcsec", &self.accel_mounting_arcsec),
-        ] {
-            for (k, v) in m.fields() {
-                check_range(
-                    &format!("{table}.{k}"),
-                    v,
-                    -MAX_MOUNTING_ARCSEC,
-                    MAX_MOUNTING_ARCSEC,
-                )?;
+        for term in ErrorTerm::all() {
+            let max = term.table.max_abs();
+            check_range(&term.name(), self.value(term), -max, max)?;
+        }
+        for term in ErrorTerm::all() {
+            let key = term.sigma_name();
+            let sigma = self.sigma(term);
+            check_finite(&key, sigma)?;
+            if sigma < 0.0 {
+                return fail(
+                    key,
+                    format!("{sigma} is negative: a 1-sigma is zero or more"),
+                );
             }
+            check_range(&key, sigma, 0.0, term.table.max_abs())?;
         }
         check_finite("imu.heading_deg", self.imu.heading_deg)?;
         check_range("imu.tilt_deg", self.imu.tilt_deg, 0.0, 90.0)?;
@@ -438,7 +676,17 @@ impl Scenario {
                 }
             }
         } else {
-            check_rate("scheme.rate_deg_s", s.rate_deg_s)?;
+            if s.preset.has_rate() {
+                check_rate("scheme.rate_deg_s", s.rate_deg_s)?;
+            } else {
+                // `static` does not turn: its rate is not read, but a file still holds numbers.
+                check_range(
+                    "scheme.rate_deg_s",
+                    s.rate_deg_s,
+                    -MAX_RATE_DEG_S,
+                    MAX_RATE_DEG_S,
+                )?;
+            }
             check_range("scheme.dwell_s", s.dwell_s, 0.0, MAX_DWELL_S)?;
             if !s.steps.is_empty() {
                 return fail(
@@ -460,6 +708,96 @@ impl Scenario {
         Ok(())
     }
 
+    /// The value of one error term, in its table's unit.
+    pub fn value(&self, term: ErrorTerm) -> f64 {
+        let c = term.component;
+        match term.table {
+            ErrorTable::GyroMounting => self.gyro_mounting_arcsec.get(MountingAngle::ALL[c]),
+            ErrorTable::AccelMounting => self.accel_mounting_arcsec.get(MountingAngle::ALL[c]),
+            ErrorTable::GyroBias => self.gyro_bias_deg_h.to_vector()[c],
+            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm.to_vector()[c],
+            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm.to_vector()[c],
+            ErrorTable::AccelBias => self.accel_bias_ug.to_vector()[c],
+            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm.to_vector()[c],
+        }
+    }
+
+    /// One error term's value to change, in its table's unit.
+    pub fn value_mut(&mut self, term: ErrorTerm) -> &mut f64 {
+        let c = term.component;
+        match term.table {
+            ErrorTable::GyroMounting => self.gyro_mounting_arcsec.get_mut(MountingAngle::ALL[c]),
+            ErrorTable::AccelMounting => self.accel_mounting_arcsec.get_mut(MountingAngle::ALL[c]),
+            ErrorTable::GyroBias => self.gyro_bias_deg_h.get_mut(c),
+            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm.get_mut(c),
+            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm.get_mut(c),
+            ErrorTable::AccelBias => self.accel_bias_ug.get_mut(c),
+            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm.get_mut(c),
+        }
+    }
+
+    /// The 1-sigma of one error term, in its table's unit.
+    pub fn sigma(&self, term: ErrorTerm) -> f64 {
+        let c = term.component;
+        match term.table {
+            ErrorTable::GyroMounting => self.gyro_mounting_arcsec_sigma.get(MountingAngle::ALL[c]),
+            ErrorTable::AccelMounting => {
+                self.accel_mounting_arcsec_sigma.get(MountingAngle::ALL[c])
+            }
+            ErrorTable::GyroBias => self.gyro_bias_deg_h_sigma.to_vector()[c],
+            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm_sigma.to_vector()[c],
+            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm_sigma.to_vector()[c],
+            ErrorTable::AccelBias => self.accel_bias_ug_sigma.to_vector()[c],
+            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm_sigma.to_vector()[c],
+        }
+    }
+
+    /// One error term's 1-sigma to change, in its table's unit.
+    pub fn sigma_mut(&mut self, term: ErrorTerm) -> &mut f64 {
+        let c = term.component;
+        match term.table {
+            ErrorTable::GyroMounting => self
+                .gyro_mounting_arcsec_sigma
+                .get_mut(MountingAngle::ALL[c]),
+            ErrorTable::AccelMounting => self
+                .accel_mounting_arcsec_sigma
+                .get_mut(MountingAngle::ALL[c]),
+            ErrorTable::GyroBias => self.gyro_bias_deg_h_sigma.get_mut(c),
+            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm_sigma.get_mut(c),
+            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm_sigma.get_mut(c),
+            ErrorTable::AccelBias => self.accel_bias_ug_sigma.get_mut(c),
+            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm_sigma.get_mut(c),
+        }
+    }
+
+    /// Every error term set to zero (the sigmas kept): the IMU without its errors.
+    pub fn without_errors(&self) -> Scenario {
+        let mut s = self.clone();
+        for term in ErrorTerm::all() {
+            *s.value_mut(term) = 0.0;
+        }
+        s
+    }
+
+    /// The gyro errors in SI.
+    pub fn gyro_errors(&self) -> GyroErrors {
+        GyroErrors {
+            bias_rad_s: self.gyro_bias_deg_h.to_vector().map(deg_h_to_rad_s),
+            scale_factor: self.gyro_scale_factor_ppm.to_vector().map(ppm_to_ratio),
+            scale_asymmetry: self.gyro_scale_asymmetry_ppm.to_vector().map(ppm_to_ratio),
+            mounting: self.gyro_mounting_arcsec.to_angles(),
+        }
+    }
+
+    /// The accelerometer errors in SI.
+    pub fn accel_errors(&self) -> AccelErrors {
+        AccelErrors {
+            bias_mps2: self.accel_bias_ug.to_vector().map(ug_to_mps2),
+            scale_factor: self.accel_scale_factor_ppm.to_vector().map(ppm_to_ratio),
+            mounting: self.accel_mounting_arcsec.to_angles(),
+        }
+    }
+
     /// The scheme the scenario describes.
     pub fn build_scheme(&self) -> Result<Scheme, SchemeError> {
         let s = &self.scheme;
@@ -470,6 +808,7 @@ impl Scenario {
             SchemePreset::FourPosition => Scheme::four_position(rate, s.dwell_s),
             SchemePreset::DualAxis8 => Scheme::dual_axis_8(rate, s.dwell_s),
             SchemePreset::DualAxis16 => Scheme::dual_axis_16(rate, s.dwell_s),
+            SchemePreset::Static => Ok(Scheme::stationary()),
             SchemePreset::Custom => Scheme::new(
                 s.steps
                     .iter()
@@ -500,8 +839,8 @@ impl Scenario {
             message: e.to_string(),
         })?;
         Ok(SimulationInput {
-            gyro: self.gyro_mounting_arcsec.to_angles(),
-            accel: self.accel_mounting_arcsec.to_angles(),
+            gyro: self.gyro_errors(),
+            accel: self.accel_errors(),
             imu: ImuMounting {
                 heading_rad: self.imu.heading_deg.to_radians(),
                 tilt_rad: self.imu.tilt_deg.to_radians(),
@@ -510,7 +849,7 @@ impl Scenario {
             latitude_rad: self.latitude_deg.to_radians(),
             earth_model: self.earth,
             scheme,
-            duration_s: self.run.duration_h * 3600.0,
+            duration_s: self.run.duration_h * S_PER_H,
             initial_state: Default::default(),
         })
     }

@@ -35,9 +35,14 @@ fn simulate_prints_the_contract_json_for_every_shipped_scenario() {
             String::from_utf8_lossy(&out.stderr)
         );
         let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let periods = v["periods"].as_array().unwrap();
+        if v["period_s"].is_null() {
+            // A static IMU: no period, no per-period accumulations.
+            assert!(periods.is_empty(), "{file:?}");
+            continue;
+        }
         let period = v["period_s"].as_f64().unwrap();
         assert!(period > 0.0);
-        let periods = v["periods"].as_array().unwrap();
         let t_end = v["final"]["t_s"].as_f64().unwrap();
         assert_eq!(
             periods.len(),
@@ -177,6 +182,15 @@ fn every_kind_of_bad_input_exits_2_naming_what_was_wrong() {
         ("syntax.toml", b"name = \"x\"\n[scheme\nrate_deg_s = 6\n", &[":2:"]),
         ("junk.toml", &[0x00, 0xff, 0xfe, 0x89, 0x50, 0x4e, 0x47, 0x0d], &["not a text file"]),
         ("steps_not_custom.toml", b"[scheme]\nsteps = [{ dwell_s = 5.0 }]\n", &["scheme.steps", "custom"]),
+        ("big_bias.toml", b"name = \"b\"\n[gyro_bias_deg_h]\nz = 100.5\n", &["gyro_bias_deg_h.z", "range", ":3:"]),
+        ("nan_bias.toml", b"[accel_bias_ug]\ny = nan\n", &["accel_bias_ug.y", "finite", ":2:"]),
+        ("big_accel_bias.toml", b"[accel_bias_ug]\nx = -10001\n", &["accel_bias_ug.x", ":2:"]),
+        ("big_sf.toml", b"[gyro_scale_factor_ppm]\ny = 10000.1\n", &["gyro_scale_factor_ppm.y", ":2:"]),
+        ("inf_asym.toml", b"\n[gyro_scale_asymmetry_ppm]\nx = -inf\n", &["gyro_scale_asymmetry_ppm.x", "finite", ":3:"]),
+        ("big_accel_sf.toml", b"[accel_scale_factor_ppm]\nz = 20000\n", &["accel_scale_factor_ppm.z", ":2:"]),
+        ("bad_axis_key.toml", b"[gyro_bias_deg_h]\nw = 1.0\n", &["w", ":2:"]),
+        ("negative_sigma.toml", b"[gyro_bias_deg_h_sigma]\nx = -0.01\n", &["gyro_bias_deg_h_sigma.x", "negative", ":2:"]),
+        ("nan_sigma.toml", b"[gyro_mounting_arcsec_sigma]\nzy = nan\n", &["gyro_mounting_arcsec_sigma.zy", ":2:"]),
     ];
     for (name, contents, mentions) in cases {
         let out = simulate_bytes(name, contents);
@@ -186,6 +200,67 @@ fn every_kind_of_bad_input_exits_2_naming_what_was_wrong() {
     }
     let missing = run(&["simulate", "/nonexistent/dir/none.toml", "--json"]);
     assert_refused(&missing, &["/nonexistent/dir/none.toml", "cannot read"]);
+}
+
+#[test]
+fn a_static_imu_has_a_null_period_and_no_periods() {
+    let out = simulate_bytes(
+        "static.toml",
+        b"[gyro_bias_deg_h]\ny = 0.01\n[scheme]\npreset = \"static\"\n[run]\nduration_h = 2\n",
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["period_s"].is_null());
+    assert_eq!(v["periods"], serde_json::json!([]));
+    assert!(v["closed_form_period_rad"].is_null());
+    assert!(v["final"]["position_error_m"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn every_new_table_drives_the_run_and_the_closed_form_follows_the_model() {
+    // Scale factor and bias: a closed form; asymmetry: none.
+    let with = |table: &str, value: f64| {
+        let text = format!("[{table}]\nz = {value}\n[imu]\ntilt_deg = 10\n[run]\nduration_h = 1\n");
+        let out = simulate_bytes(&format!("{table}.toml"), text.as_bytes());
+        assert!(
+            out.status.success(),
+            "{table}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<Value>(&out.stdout).unwrap()
+    };
+    for table in [
+        "gyro_bias_deg_h",
+        "gyro_scale_factor_ppm",
+        "gyro_scale_asymmetry_ppm",
+        "accel_bias_ug",
+        "accel_scale_factor_ppm",
+    ] {
+        let v = with(table, 10.0);
+        let err = v["final"]["position_error_m"].as_f64().unwrap();
+        assert!(err > 0.0 && err.is_finite(), "{table}: {err}");
+        let closed = &v["closed_form_period_rad"];
+        if table == "gyro_scale_asymmetry_ppm" {
+            assert!(closed.is_null());
+        } else {
+            let first = &v["periods"][0];
+            let c: Vec<f64> = (0..3).map(|i| closed[i].as_f64().unwrap()).collect();
+            let p: Vec<f64> = (0..3).map(|i| first[i].as_f64().unwrap()).collect();
+            let size = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+            // Accelerometer errors do not drive eps^n: their closed form is zero.
+            assert_eq!(size > 0.0, table.starts_with("gyro"), "{table}: {c:?}");
+            for i in 0..3 {
+                assert!(
+                    (c[i] - p[i]).abs() <= 1e-9 * size,
+                    "{table}[{i}]: {c:?} vs {p:?}"
+                );
+            }
+        }
+    }
 }
 
 #[test]

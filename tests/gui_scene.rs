@@ -31,7 +31,7 @@ fn gyro_sensing_axes_are_body_axes_plus_k_times_the_rows_of_dc() {
         .scheme
         .state_at(t)
         .c_b_n(&input.imu.initial_attitude_m());
-    let dc = input.gyro.matrix();
+    let dc = input.gyro.mounting.matrix();
     for (i, name) in ["gyro x", "gyro y", "gyro z"].iter().enumerate() {
         let e = nalgebra::Vector3::ith(i, 1.0);
         let want = (c_b_n * (e + dc.row(i).transpose() * k).normalize()).normalize();

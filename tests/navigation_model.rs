@@ -1,12 +1,12 @@
 //! The stationary navigation error model: textbook behaviour, and the fast periodic propagation
-//! against an independent fine-step integration of the equations of `physics.md`.
+//! against an independent fine-step integration of the equations of `docs/model.md`.
 
 mod common;
 
 use approx::assert_relative_eq;
 use common::gyro_input;
-use nalgebra::{Vector2, Vector3};
-use rins_explorer::engine::attitude::ImuMounting;
+use nalgebra::{Matrix3, Vector2, Vector3};
+use rins_explorer::engine::attitude::{GimbalState, ImuMounting};
 use rins_explorer::engine::earth::{EarthModel, EARTH_RATE_RAD_S};
 use rins_explorer::engine::mounting::MountingAngles;
 use rins_explorer::engine::navigation::NavErrorState;
@@ -62,7 +62,7 @@ fn a_constant_accelerometer_bias_settles_at_minus_nabla_over_g() {
         still_scheme(),
         4.0 * 5_067.0,
     );
-    input.accel = accel;
+    input.accel.mounting = accel;
     let g = input.earth().g_mps2;
     let nabla = Vector2::new(accel.xy * g, -accel.yx * g);
     let out = simulate(&input, 8_000);
@@ -80,7 +80,7 @@ fn a_constant_accelerometer_bias_settles_at_minus_nabla_over_g() {
     assert_relative_eq!(mean.y, nabla.x / g, max_relative = 0.02);
 }
 
-/// Right-hand side of the error model, written out from `physics.md` independently of the
+/// Right-hand side of the error model, written out from `docs/model.md` independently of the
 /// engine's matrix form. State: phi(3), dv(2), dL, dlambda.
 fn rhs(
     x: &[f64; 7],
@@ -118,16 +118,62 @@ fn rhs(
     ]
 }
 
+/// `eps^n` and `nabla^n` written out from `docs/model.md` ("Sensor errors") with this test's
+/// own rotations and mounting matrix, not the engine's.
+fn independent_eps_nabla(
+    input: &SimulationInput,
+    state: &GimbalState,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let rz = |a: f64| Matrix3::new(a.cos(), -a.sin(), 0.0, a.sin(), a.cos(), 0.0, 0.0, 0.0, 1.0);
+    let rx = |a: f64| Matrix3::new(1.0, 0.0, 0.0, 0.0, a.cos(), -a.sin(), 0.0, a.sin(), a.cos());
+    let imu = &input.imu;
+    let axis = Vector3::new(imu.tilt_azimuth_rad.cos(), imu.tilt_azimuth_rad.sin(), 0.0);
+    let k = axis.cross_matrix();
+    let tilt = Matrix3::identity() + k * imu.tilt_rad.sin() + k * k * (1.0 - imu.tilt_rad.cos());
+    let m = rz(imu.heading_rad) * tilt;
+    let c_b_n = rz(state.angles.outer_rad) * rx(state.angles.inner_rad) * m;
+    let lat = input.latitude_rad;
+    let w_ie_n = Vector3::new(
+        0.0,
+        EARTH_RATE_RAD_S * lat.cos(),
+        EARTH_RATE_RAD_S * lat.sin(),
+    );
+    let alpha = state.angles.outer_rad;
+    let w_nb_n = Vector3::new(
+        state.inner_rate_rad_s * alpha.cos(),
+        state.inner_rate_rad_s * alpha.sin(),
+        state.outer_rate_rad_s,
+    );
+    let w_b = c_b_n.transpose() * (w_ie_n + w_nb_n);
+    let f_b = c_b_n.transpose() * Vector3::new(0.0, 0.0, input.earth().g_mps2);
+    let eq8 =
+        |e: &MountingAngles| Matrix3::new(0.0, -e.xz, e.xy, e.yz, 0.0, -e.yx, -e.zy, e.zx, 0.0);
+    let g = &input.gyro;
+    let a = &input.accel;
+    let mut dw_b = g.bias_rad_s + eq8(&g.mounting) * w_b;
+    let mut df_b = a.bias_mps2 + eq8(&a.mounting) * f_b;
+    for i in 0..3 {
+        dw_b[i] += g.scale_factor[i] * w_b[i] + g.scale_asymmetry[i] * w_b[i].abs();
+        df_b[i] += a.scale_factor[i] * f_b[i];
+    }
+    (c_b_n * dw_b, c_b_n * df_b)
+}
+
 /// Classical RK4 with steps of at most `h`, cut at every scheme step boundary (the forcing
 /// jumps there, which a step straddling it would smear); returns the final position error.
 fn rk4_position_error_m(input: &SimulationInput, h: f64) -> f64 {
+    rk4_final_state(input, h).1
+}
+
+/// The RK4 reference: the final `[phi, dv, dL, dlambda]` and position error, with the forcing of
+/// [`independent_eps_nabla`].
+fn rk4_final_state(input: &SimulationInput, h: f64) -> ([f64; 7], f64) {
     let earth = input.earth();
-    let sources = input.sources();
     let lat = input.latitude_rad;
     let scheme = &input.scheme;
     // Evaluate inside the step being integrated, even at its end point.
     let f = |k: f64, step: usize, dt: f64, x: &[f64; 7]| {
-        let (eps, nabla) = sources.eps_and_nabla_n(&scheme.state_in_step(k, step, dt));
+        let (eps, nabla) = independent_eps_nabla(input, &scheme.state_in_step(k, step, dt));
         rhs(x, &eps, &nabla, lat, earth.r_m_m, earth.r_n_m, earth.g_mps2)
     };
     let add = |x: &[f64; 7], k: &[f64; 7], s: f64| {
@@ -166,7 +212,34 @@ fn rk4_position_error_m(input: &SimulationInput, h: f64) -> f64 {
     }
     let north = earth.r_m_m * x[5];
     let east = earth.r_n_m * lat.cos() * x[6];
-    north.hypot(east)
+    (x, north.hypot(east))
+}
+
+#[test]
+fn every_sensor_error_at_once_matches_the_independent_rk4() {
+    let schemes = [
+        Scheme::four_position(10f64.to_radians(), 120.0).unwrap(),
+        Scheme::dual_axis_8(9f64.to_radians(), 30.0).unwrap(),
+        Scheme::stationary(),
+    ];
+    for scheme in schemes {
+        let mut input = benchmark_like_input(scheme, 3.0);
+        input.gyro.bias_rad_s = Vector3::new(3e-8, -2e-8, 5e-8);
+        input.gyro.scale_factor = Vector3::new(2e-5, -1e-5, 3e-5);
+        input.gyro.scale_asymmetry = Vector3::new(1e-5, 2e-5, -1.5e-5);
+        input.accel.bias_mps2 = Vector3::new(5e-4, -3e-4, 2e-4);
+        input.accel.scale_factor = Vector3::new(1e-4, -2e-4, 5e-5);
+        let fast = simulate(&input, 200).final_sample;
+        // Steps of 0.5 s: converged to 1e-6 (see the test above).
+        let (x, position_m) = rk4_final_state(&input, 0.5);
+        assert_relative_eq!(fast.position_error_m, position_m, max_relative = 1e-5);
+        let phi = Vector3::new(x[0], x[1], x[2]);
+        assert!(
+            (fast.state.phi_n - phi).norm() <= 1e-5 * phi.norm(),
+            "{} vs {phi}",
+            fast.state.phi_n
+        );
+    }
 }
 
 fn benchmark_like_input(scheme: Scheme, hours: f64) -> SimulationInput {
@@ -182,7 +255,7 @@ fn benchmark_like_input(scheme: Scheme, hours: f64) -> SimulationInput {
         hours * 3600.0,
     );
     input.earth_model = EarthModel::Wgs84;
-    input.accel = MountingAngles::from_arcsec(5.0, 3.0, -4.0, 6.0, 2.0, -1.0);
+    input.accel.mounting = MountingAngles::from_arcsec(5.0, 3.0, -4.0, 6.0, 2.0, -1.0);
     input
 }
 

@@ -121,3 +121,83 @@ proptest! {
         prop_assert_eq!(back, s);
     }
 }
+
+/// Every key a scenario file can hold is documented in `docs/scenario-format.md`: a key added to
+/// the code without its doc fails here.
+#[test]
+fn every_scenario_key_is_in_the_format_doc() {
+    use rins_explorer::scenario::ErrorTerm;
+    let doc = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/scenario-format.md"
+    ))
+    .unwrap();
+    // A scenario with every table present (nonzero values are written, zero tables left out).
+    let mut s = Scenario::default();
+    for term in ErrorTerm::all() {
+        *s.value_mut(term) = 1.0;
+        *s.sigma_mut(term) = 1.0;
+    }
+    s.scheme.preset = SchemePreset::Custom;
+    s.scheme.steps = vec![
+        StepSpec::Rotate {
+            axis: GimbalAxis::Outer,
+            angle_deg: 90.0,
+            rate_deg_s: 5.0,
+        },
+        StepSpec::Dwell { dwell_s: 10.0 },
+    ];
+    let table: toml::Table = toml::from_str(&s.to_toml_string()).unwrap();
+    let mut keys = Vec::new();
+    fn walk(prefix: &str, v: &toml::Value, keys: &mut Vec<(String, String)>) {
+        match v {
+            toml::Value::Table(t) => {
+                for (k, v) in t {
+                    keys.push((prefix.to_owned(), k.clone()));
+                    walk(k, v, keys);
+                }
+            }
+            toml::Value::Array(a) => {
+                for v in a {
+                    walk(prefix, v, keys);
+                }
+            }
+            _ => {}
+        }
+    }
+    walk("", &toml::Value::Table(table), &mut keys);
+    assert!(keys.len() > 60, "{keys:?}");
+    for (parent, key) in keys {
+        let as_table = format!("[{key}]");
+        let as_code = format!("`{key}`");
+        let as_line = format!("{key} =");
+        assert!(
+            doc.contains(&as_table) || doc.contains(&as_code) || doc.contains(&as_line),
+            "key `{key}` (in `{parent}`) is not in docs/scenario-format.md"
+        );
+    }
+    for preset in SchemePreset::ALL {
+        assert!(
+            doc.contains(&format!("`{}`", preset.name())),
+            "preset {} is not documented",
+            preset.name()
+        );
+    }
+}
+
+#[test]
+fn a_file_with_every_new_table_round_trips() {
+    use rins_explorer::scenario::ErrorTerm;
+    let mut s = Scenario::default();
+    for (i, term) in ErrorTerm::all().into_iter().enumerate() {
+        *s.value_mut(term) = (i as f64 - 20.0) * 0.37;
+        *s.sigma_mut(term) = i as f64 * 0.11;
+    }
+    s.scheme.preset = SchemePreset::Static;
+    let text = s.to_toml_string();
+    assert_eq!(Scenario::from_toml_str(&text, "round trip").unwrap(), s);
+    // A file without the new tables (an old file) is the same scenario with them at zero.
+    let old = Scenario::from_toml_str("[gyro_mounting_arcsec]\nxz = 2.0\n", "old").unwrap();
+    assert!(!old.to_toml_string().contains("gyro_bias_deg_h"));
+    assert_eq!(old.gyro_errors().bias_rad_s, nalgebra::Vector3::zeros());
+}

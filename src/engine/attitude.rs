@@ -1,5 +1,5 @@
 //! The IMU's attitude: the initial attitude `M` of eq. (9) and (19) and the gimbal chain
-//! `C_b^n(t) = L(t) R(t) M` of `physics.md`.
+//! `C_b^n(t) = L(t) R(t) M` of `docs/model.md`.
 //!
 //! Every rotation here is right-handed and active: `rot_z(a)` turns a vector by `a` about `z`.
 //! `C_b^n` takes body-frame components to navigation-frame (East-North-Up) components.

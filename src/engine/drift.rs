@@ -1,10 +1,11 @@
-//! What the mounting errors do to the mathematical platform: the drift `eps^n` and force error
-//! `nabla^n` (eq. 3, 4, 14, 15), and the closed forms of one period of continuous rotation
-//! (eq. 17, 18, 20, 24, 25).
+//! What the sensor errors do to the mathematical platform: the drift `eps^n` and force error
+//! `nabla^n` (eq. 3, 4, 14, 15 and the whole budget of [`super::sensor_errors`]), and the
+//! closed forms of one period of continuous rotation (eq. 17, 18, 20, 24, 25).
 
 use super::attitude::GimbalState;
 use super::earth::EarthAtLatitude;
 use super::mounting::MountingAngles;
+use super::sensor_errors::{AccelErrors, GyroErrors};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::TAU;
 
@@ -65,7 +66,7 @@ impl DeltaPrimeCombinations {
         }
     }
 
-    /// Eq. (18) as corrected in `physics.md` (first term of each line `eta_xz`, not `eta_zx`):
+    /// Eq. (18) as corrected in `docs/model.md` (first term of each line `eta_xz`, not `eta_zx`):
     /// the combinations straight from the six angles and the initial attitude `M`.
     pub fn from_angles_eq18(eta: &MountingAngles, m: &Matrix3<f64>) -> Self {
         let mm = |i: usize, j: usize| m[(i - 1, j - 1)];
@@ -129,13 +130,25 @@ pub fn tilted_axis_residual_drift_eq22(tilt_rad: f64, mounting_error_rad: f64) -
     super::earth::EARTH_RATE_RAD_S * tilt_rad.sin() * mounting_error_rad.sin()
 }
 
+/// The bias part of one turn of continuous rotation about U, rad: `int_0^T C_b^n b_g dt =
+/// [0, 0, (M b_g)_U T]`. The horizontal part of `M b_g` turns with the IMU and is modulated
+/// away; the part along the rotation axis is not.
+pub fn bias_period_integral(
+    m: &Matrix3<f64>,
+    bias_b_rad_s: &Vector3<f64>,
+    rate_rad_s: f64,
+) -> Vector3<f64> {
+    let period_s = TAU / rate_rad_s.abs();
+    Vector3::new(0.0, 0.0, (m * bias_b_rad_s).z * period_s)
+}
+
 /// Everything that turns a gimbal state into the error inputs of the navigation equations.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorSources {
-    /// Gyro mounting matrix `dC` (eq. 8).
-    pub dc_gyro: Matrix3<f64>,
-    /// Accelerometer mounting matrix `dA` (eq. 8's layout).
-    pub da_accel: Matrix3<f64>,
+    /// The gyro errors.
+    pub gyro: GyroErrors,
+    /// The accelerometer errors.
+    pub accel: AccelErrors,
     /// Initial IMU attitude `M` (eq. 9).
     pub m: Matrix3<f64>,
     /// `w_ie^n`, rad/s.
@@ -145,30 +158,39 @@ pub struct ErrorSources {
 }
 
 impl ErrorSources {
-    /// Gathers the sources for a mounting, an attitude and a place on Earth.
+    /// Gathers the sensor errors, the attitude and the place on Earth.
     pub fn new(
-        gyro: &MountingAngles,
-        accel: &MountingAngles,
+        gyro: &GyroErrors,
+        accel: &AccelErrors,
         m: Matrix3<f64>,
         earth: &EarthAtLatitude,
     ) -> Self {
         Self {
-            dc_gyro: gyro.matrix(),
-            da_accel: accel.matrix(),
+            gyro: *gyro,
+            accel: *accel,
             m,
             w_ie_n: earth.w_ie_n(),
             f_n: earth.f_n(),
         }
     }
 
-    /// `eps^n` (rad/s) and `nabla^n` (m/s^2) for a gimbal state; `w_ib^n = w_ie^n + w_nb^n`.
+    /// `eps^n = C_b^n dw^b` (rad/s) and `nabla^n = C_b^n df^b` (m/s^2) for a gimbal state, with
+    /// the true `w_ib^b = C_n^b (w_ie^n + w_nb^n)` and `f^b = C_n^b f^n`. With mounting errors
+    /// only, this is eq. (14).
     pub fn eps_and_nabla_n(&self, state: &GimbalState) -> (Vector3<f64>, Vector3<f64>) {
         let c_b_n = state.c_b_n(&self.m);
-        let w_ib_n = self.w_ie_n + state.w_nb_n();
+        let c_n_b = c_b_n.transpose();
+        let w_ib_b = c_n_b * (self.w_ie_n + state.w_nb_n());
+        let f_b = c_n_b * self.f_n;
         (
-            platform_drift_eps_n(&c_b_n, &self.dc_gyro, &w_ib_n),
-            force_error_nabla_n(&c_b_n, &self.da_accel, &self.f_n),
+            c_b_n * self.gyro.rate_error_b(&w_ib_b),
+            c_b_n * self.accel.force_error_b(&f_b),
         )
+    }
+
+    /// The true body rate `w_ib^b`, rad/s: what the asymmetry's `|w|` is taken of.
+    pub fn w_ib_b(&self, state: &GimbalState) -> Vector3<f64> {
+        state.c_b_n(&self.m).transpose() * (self.w_ie_n + state.w_nb_n())
     }
 }
 

@@ -1,9 +1,10 @@
-//! The physics of rins-explorer: how gyro and accelerometer mounting errors drive the
-//! navigation errors of a rotating inertial navigation system.
+//! The physics of rins-explorer: how the errors of the gyros and accelerometers (bias, scale
+//! factor, asymmetry and, the paper's subject, mounting) drive the navigation errors of a
+//! rotating inertial navigation system.
 //!
 //! It implements Yuan, Rao and Liao, "Mounting error analysis for rotating inertial navigation
 //! system with optical gyroscopes" (Systems Engineering and Electronics, 2010), with the
-//! conventions and the erratum of `physics.md`. Equation numbers in the docs are the paper's.
+//! conventions and the erratum written down in `docs/model.md`. Equation numbers in the docs are the paper's.
 //!
 //! Frames are in the names: `_n` is East-North-Up, `_b` the IMU body; `c_b_n` maps body to
 //! navigation components. Units are in the names too (`_rad`, `_rad_s`, `_m`, `_s`).
@@ -11,13 +12,16 @@
 //! The path of a run:
 //! 1. [`mounting`]: six angles to the mounting matrix `dC` (eq. 8), its orthogonal and skew
 //!    parts (eq. 26);
-//! 2. [`attitude`]: the initial attitude `M` (eq. 9, 19) and the gimbal chain
+//! 2. [`sensor_errors`]: the whole budget (bias, scale factor, asymmetry, mounting), the rate
+//!    error `dw^b` and force error `df^b` in the body frame;
+//! 3. [`attitude`]: the initial attitude `M` (eq. 9, 19) and the gimbal chain
 //!    `C_b^n = L(t) R(t) M`;
-//! 3. [`scheme`]: gimbal angles and rates at any time from a list of steps;
-//! 4. [`drift`]: `eps^n(t)` and `nabla^n(t)` (eq. 14), and the closed forms (eq. 17-25);
-//! 5. [`navigation`] and [`simulation`]: the stationary error model over the run.
+//! 4. [`scheme`]: gimbal angles and rates at any time from a list of steps;
+//! 5. [`drift`]: `eps^n(t)` and `nabla^n(t)` (eq. 14), and the closed forms (eq. 17-25);
+//! 6. [`navigation`] and [`simulation`]: the stationary error model over the run.
 //!
-//! The engine knows nothing of a GUI or a clock.
+//! [`earth`] holds the Earth's rate, radii and gravity, [`units`] every conversion factor.
+//! The engine knows nothing of a GUI, a file format or a clock.
 
 pub mod attitude;
 pub mod drift;
@@ -25,4 +29,6 @@ pub mod earth;
 pub mod mounting;
 pub mod navigation;
 pub mod scheme;
+pub mod sensor_errors;
 pub mod simulation;
+pub mod units;

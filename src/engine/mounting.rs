@@ -6,8 +6,59 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-/// One radian in arcseconds.
-pub const ARCSEC_PER_RAD: f64 = 180.0 * 3600.0 / std::f64::consts::PI;
+/// Re-exported from its home, [`super::units`], for the code that reads it with the angles.
+pub use super::units::ARCSEC_PER_RAD;
+
+/// One of the six mounting angles `eta_ij` of eq. (8): the sensor on body axis `i` tilted
+/// toward body axis `j`. The one list of the six, for every table, control and report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum MountingAngle {
+    /// `eta_xy`.
+    Xy,
+    /// `eta_xz`.
+    Xz,
+    /// `eta_yx`.
+    Yx,
+    /// `eta_yz`.
+    Yz,
+    /// `eta_zx`.
+    Zx,
+    /// `eta_zy`.
+    Zy,
+}
+
+impl MountingAngle {
+    /// The six, in the order of eq. (8)'s rows and of the scenario files.
+    pub const ALL: [MountingAngle; 6] = [
+        MountingAngle::Xy,
+        MountingAngle::Xz,
+        MountingAngle::Yx,
+        MountingAngle::Yz,
+        MountingAngle::Zx,
+        MountingAngle::Zy,
+    ];
+
+    /// The two-letter key of the scenario files (`"xy"`, ...).
+    pub fn key(self) -> &'static str {
+        match self {
+            MountingAngle::Xy => "xy",
+            MountingAngle::Xz => "xz",
+            MountingAngle::Yx => "yx",
+            MountingAngle::Yz => "yz",
+            MountingAngle::Zx => "zx",
+            MountingAngle::Zy => "zy",
+        }
+    }
+
+    /// What the angle means, in words, for tooltips (`sensor` is e.g. "gyro").
+    pub fn describe(self, sensor: &str) -> String {
+        let k = self.key().as_bytes();
+        format!(
+            "{sensor} on body {} tilted toward body {}",
+            k[0] as char, k[1] as char
+        )
+    }
+}
 
 /// The six mounting angles `eta_ij` of eq. (8), in radians.
 ///
@@ -31,7 +82,7 @@ pub struct MountingAngles {
 impl MountingAngles {
     /// Angles given in arcseconds, in the order `xy, xz, yx, yz, zx, zy`.
     pub fn from_arcsec(xy: f64, xz: f64, yx: f64, yz: f64, zx: f64, zy: f64) -> Self {
-        let r = 1.0 / ARCSEC_PER_RAD;
+        let r = super::units::arcsec_to_rad(1.0);
         Self {
             xy: xy * r,
             xz: xz * r,
@@ -55,12 +106,36 @@ impl MountingAngles {
         }
     }
 
+    /// One angle, rad.
+    pub fn get(&self, angle: MountingAngle) -> f64 {
+        match angle {
+            MountingAngle::Xy => self.xy,
+            MountingAngle::Xz => self.xz,
+            MountingAngle::Yx => self.yx,
+            MountingAngle::Yz => self.yz,
+            MountingAngle::Zx => self.zx,
+            MountingAngle::Zy => self.zy,
+        }
+    }
+
+    /// One angle to change, rad.
+    pub fn get_mut(&mut self, angle: MountingAngle) -> &mut f64 {
+        match angle {
+            MountingAngle::Xy => &mut self.xy,
+            MountingAngle::Xz => &mut self.xz,
+            MountingAngle::Yx => &mut self.yx,
+            MountingAngle::Yz => &mut self.yz,
+            MountingAngle::Zx => &mut self.zx,
+            MountingAngle::Zy => &mut self.zy,
+        }
+    }
+
     /// The angles as `[xy, xz, yx, yz, zx, zy]`, rad.
     pub fn to_array(self) -> [f64; 6] {
         [self.xy, self.xz, self.yx, self.yz, self.zx, self.zy]
     }
 
-    /// The mounting error matrix `dC` of eq. (8), with row 3 as corrected in `physics.md`
+    /// The mounting error matrix `dC` of eq. (8), with row 3 as corrected in `docs/model.md`
     /// (`-eta_zy`, not the print's `-eta_xy`). The sensed rate error is `dC w_ib^b` (eq. 13).
     pub fn matrix(&self) -> Matrix3<f64> {
         Matrix3::new(

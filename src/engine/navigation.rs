@@ -1,4 +1,4 @@
-//! The stationary navigation error model of `physics.md` (eq. 5, 6 for a vehicle at rest).
+//! The stationary navigation error model of `docs/model.md` (eq. 5, 6 for a vehicle at rest).
 //!
 //! The state is `phi` (platform misalignment, rad, E/N/U), `dv` (velocity error, m/s, E/N),
 //! `dL` and `dlambda` (latitude and longitude error, rad), augmented with the accumulated angle
@@ -6,7 +6,7 @@
 //! the model is linear and time-invariant, `x' = A x + b(t)`, so it is propagated exactly by
 //! matrix exponentials; only the forcing `b(t)` needs quadrature.
 
-use super::earth::{EarthAtLatitude, EARTH_RATE_RAD_S};
+use super::earth::EarthAtLatitude;
 use nalgebra::{SMatrix, SVector, Vector2, Vector3};
 
 /// Number of states: phi (3), dv (2), dL, dlambda, accumulated angle (3).
@@ -79,8 +79,8 @@ impl NavErrorState {
 /// ```
 pub fn error_dynamics_matrix(earth: &EarthAtLatitude) -> StateMatrix {
     let (sin_l, cos_l) = earth.latitude_rad.sin_cos();
-    let w_n = EARTH_RATE_RAD_S * cos_l;
-    let w_u = EARTH_RATE_RAD_S * sin_l;
+    let w_ie_n = earth.w_ie_n();
+    let (w_n, w_u) = (w_ie_n.y, w_ie_n.z);
     let (rm, rn, g) = (earth.r_m_m, earth.r_n_m, earth.g_mps2);
     let mut a = StateMatrix::zeros();
     // phi' = -w x phi: w = [0, w_n, w_u].
@@ -182,15 +182,6 @@ impl IntervalMap {
             g += map * b;
         }
         g
-    }
-
-    /// The plain quadrature `int_0^h f(s) ds` of a vector at the same nodes.
-    pub fn integrate(&self, at_nodes: &[Vector3<f64>; NODES_PER_INTERVAL]) -> Vector3<f64> {
-        let half = 0.5 * self.h_s;
-        at_nodes
-            .iter()
-            .zip(GL_WEIGHTS)
-            .fold(Vector3::zeros(), |acc, (v, w)| acc + v * (w * half))
     }
 }
 

@@ -172,6 +172,22 @@ impl Scheme {
         })
     }
 
+    /// The static IMU (preset `static`): no rotation at all, the baseline of every comparison.
+    /// The engine walks it by dwells of [`STATIC_STEP_S`]; [`Scheme::turns`] says it has no
+    /// rotation period.
+    pub fn stationary() -> Self {
+        // A positive finite dwell is always a valid scheme.
+        Self {
+            steps: vec![Step::Dwell {
+                duration_s: STATIC_STEP_S,
+            }],
+            starts_s: vec![0.0],
+            start_angles: vec![GimbalAngles::default()],
+            period_s: STATIC_STEP_S,
+            net: GimbalAngles::default(),
+        }
+    }
+
     /// Continuous rotation: one turn of +360 deg about the outer axis at `rate_rad_s`, whose
     /// sign is the direction.
     pub fn continuous(rate_rad_s: f64) -> Result<Self, SchemeError> {
@@ -248,13 +264,16 @@ impl Scheme {
     }
 
     /// Whether the IMU is back at its starting attitude after each period (both net angles a
-    /// whole number of turns), so that everything it drives repeats with the period.
+    /// whole number of turns, see [`is_whole_turns`]), so that everything it drives repeats with
+    /// the period.
     pub fn returns_to_start(&self) -> bool {
-        let whole_turns = |a: f64| {
-            let turns = a / TAU;
-            (turns - turns.round()).abs() < 1e-12
-        };
-        whole_turns(self.net.outer_rad) && whole_turns(self.net.inner_rad)
+        cycle_periods(self) == Some(1)
+    }
+
+    /// Whether any step turns a gimbal. A scheme of dwells only is a static IMU: it has no
+    /// rotation period, and its "period" is only the step the engine walks by.
+    pub fn turns(&self) -> bool {
+        self.steps.iter().any(|s| matches!(s, Step::Rotate { .. }))
     }
 
     /// If the scheme is one continuous uniform turn about the outer axis (eq. 10's rotation),
@@ -270,7 +289,8 @@ impl Scheme {
                 }
             ) && s.outer_rate_rad_s() == first_rate
         });
-        let one_turn = (self.net.outer_rad.abs() - TAU).abs() < 1e-9;
+        let one_turn = is_whole_turns(self.net.outer_rad)
+            && (0.5 * TAU..1.5 * TAU).contains(&self.net.outer_rad.abs());
         (uniform && one_turn).then_some(first_rate)
     }
 
@@ -312,6 +332,35 @@ impl Scheme {
             inner_rate_rad_s,
         }
     }
+}
+
+/// The dwell a static IMU is walked by, s (one quadrature piece; any length gives the same run).
+pub const STATIC_STEP_S: f64 = 120.0;
+
+/// Longest cycle (in periods) searched for a return to the starting attitude.
+pub const MAX_CYCLE_PERIODS: usize = 7200;
+
+/// Tolerance of "a whole number of turns", in turns. Net angles are sums of step angles
+/// converted from degrees, so a scheme that returns exactly on paper is off by rounding, about
+/// 1e-16 turns per step; 1e-9 turns (1.3 milliarcseconds of gimbal angle) separates that from
+/// a real mismatch, and a drift of that size over a cycle is far below anything plotted.
+pub const WHOLE_TURN_TOLERANCE: f64 = 1e-9;
+
+/// Whether an angle is a whole number of turns (within [`WHOLE_TURN_TOLERANCE`]): the one
+/// definition of "back at its start".
+pub fn is_whole_turns(angle_rad: f64) -> bool {
+    let turns = angle_rad / TAU;
+    (turns - turns.round()).abs() < WHOLE_TURN_TOLERANCE
+}
+
+/// How many periods the scheme takes to bring both gimbals back to their start (whole turns),
+/// up to [`MAX_CYCLE_PERIODS`]; `None` if it never does within that. Over such a cycle the
+/// forcing of the error model repeats exactly.
+pub fn cycle_periods(scheme: &Scheme) -> Option<usize> {
+    let net = scheme.net_angles();
+    (1..=MAX_CYCLE_PERIODS).find(|&m| {
+        is_whole_turns(net.outer_rad * m as f64) && is_whole_turns(net.inner_rad * m as f64)
+    })
 }
 
 const DUAL_AXIS_8: [(GimbalAxis, f64); 8] = [

@@ -1,41 +1,51 @@
 //! The whole pipeline the app runs on every change: per-period accumulations of `eps^n`, the
-//! closed form where it applies, and the navigation error over the run.
+//! closed form where it applies, and the navigation error over the run. It reads as three
+//! sentences:
 //!
-//! The run is cut into pieces short enough for 8-point Gauss-Legendre quadrature to be exact to
-//! rounding (at most 30 deg of gimbal travel or 120 s each), never straddling a step boundary.
-//! Over each piece the linear error model is propagated exactly ([`IntervalMap`]).
-//!
-//! When the IMU returns to its starting attitude after `m` periods (a "cycle"), the forcing
-//! repeats with the cycle, so the cycle's affine map `x -> Phi x + g` is computed once and the
-//! run jumps a cycle at a time; the pieces are walked only where the caller wants samples and
-//! for the final part cycle. A scheme that never returns takes the general path, piece by piece.
+//! 1. **Quadrature.** The run is cut into [`Piece`]s short enough for 8-point Gauss-Legendre
+//!    quadrature to be exact to rounding (at most 30 deg of gimbal travel or 120 s each), never
+//!    straddling a step boundary; over each piece the linear error model is propagated exactly
+//!    ([`IntervalMap`]). The asymmetry term `dKa_g |w|` has kinks where a body rate crosses
+//!    zero; a piece that holds such a crossing is split there (the crossings are found in
+//!    closed form, see [`Quadrature::rate_sign_changes`]), so every quadrature interval sees a
+//!    smooth forcing.
+//! 2. **Cycles.** When the IMU returns to its starting attitude after `m` periods (a
+//!    [`Cycle`]), the forcing repeats with the cycle, so the cycle's affine map `x -> Phi x + g`
+//!    is computed once and the run jumps a cycle at a time; a scheme that never returns takes
+//!    the general path, piece by piece.
+//! 3. **Sampling.** The pieces are walked only where the [`Sampler`] wants a sample and for the
+//!    final part cycle; samples fall on the grid `k * duration / (n - 1)` (to rounding).
 
 use super::attitude::ImuMounting;
-use super::drift::{closed_form_period_integral, delta_prime, ErrorSources};
+use super::drift::{bias_period_integral, closed_form_period_integral, delta_prime, ErrorSources};
 use super::earth::{EarthAtLatitude, EarthModel};
-use super::mounting::MountingAngles;
 use super::navigation::{
     error_dynamics_matrix, forcing_vector, IntervalMap, NavErrorState, StateMatrix, StateVector,
     NODES_PER_INTERVAL,
 };
 use super::scheme::{Scheme, Step};
+use super::sensor_errors::{AccelErrors, GyroErrors};
 use nalgebra::Vector3;
-use std::f64::consts::PI;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+pub use super::scheme::{cycle_periods, MAX_CYCLE_PERIODS};
 
 /// Longest gimbal travel in one quadrature piece, rad.
 const MAX_PIECE_ANGLE_RAD: f64 = PI / 6.0;
 /// Longest quadrature piece, s.
 const MAX_PIECE_S: f64 = 120.0;
-/// Longest cycle (in periods) searched for a return to the starting attitude.
-pub const MAX_CYCLE_PERIODS: usize = 7200;
+/// Times closer than this fraction of a period (or of the run, if shorter) are the same time:
+/// the walk adds piece lengths, so its clock is off the exact step times by rounding only
+/// (about 1e-16 relative per piece), far below this.
+const TIME_TOLERANCE: f64 = 1e-9;
 
 /// One what-if: the inputs of a run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SimulationInput {
-    /// Gyro mounting angles (eq. 8).
-    pub gyro: MountingAngles,
-    /// Accelerometer mounting angles.
-    pub accel: MountingAngles,
+    /// The gyro errors (bias, scale factor, asymmetry, mounting of eq. 8).
+    pub gyro: GyroErrors,
+    /// The accelerometer errors (bias, scale factor, mounting).
+    pub accel: AccelErrors,
     /// The IMU's attitude on the inner gimbal (eq. 9, 19).
     pub imu: ImuMounting,
     /// Latitude, rad.
@@ -67,16 +77,23 @@ impl SimulationInput {
         )
     }
 
-    /// Eq. (17) for this input, if the scheme is one continuous uniform turn about the outer
-    /// axis; `None` otherwise.
+    /// `int_0^T eps^n dt` over one period in closed form, if the scheme is one continuous
+    /// uniform turn about the outer axis: eq. (17) with `Delta' = M (dK_g + dC) M^T`, plus the
+    /// bias term `[0, 0, (M b_g)_U T]`. `None` otherwise, and `None` when the gyro asymmetry is
+    /// on (its `|w|` has no closed form in general).
     pub fn closed_form_period_integral(&self) -> Option<Vector3<f64>> {
+        if self.gyro.has_asymmetry() {
+            return None;
+        }
         let rate = self.scheme.uniform_outer_turn_rate_rad_s()?;
         let sources = self.sources();
-        Some(closed_form_period_integral(
-            &delta_prime(&sources.m, &sources.dc_gyro),
-            rate,
-            &sources.w_ie_n,
-        ))
+        Some(
+            closed_form_period_integral(
+                &delta_prime(&sources.m, &self.gyro.linear_matrix()),
+                rate,
+                &sources.w_ie_n,
+            ) + bias_period_integral(&sources.m, &self.gyro.bias_rad_s, rate),
+        )
     }
 
     /// `eps^n(t)` (rad/s) at `n` evenly spaced times over `[t0_s, t1_s]`, for plotting.
@@ -101,6 +118,17 @@ pub struct NavSample {
     pub state: NavErrorState,
     /// Horizontal position error, m.
     pub position_error_m: f64,
+}
+
+impl NavSample {
+    fn new(t_s: f64, x: &StateVector, earth: &EarthAtLatitude) -> Self {
+        let state = NavErrorState::from_vector(x);
+        Self {
+            t_s,
+            state,
+            position_error_m: state.position_error_m(earth),
+        }
+    }
 }
 
 /// `int eps^n dt` over each whole period of the run, stored as one cycle repeated when the
@@ -136,24 +164,19 @@ impl PeriodAccumulations {
 /// What a run produces.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SimulationOutput {
-    /// The scheme's period, s.
+    /// The scheme's repeat period, s (for a static IMU, the dwell the engine walks by).
     pub period_s: f64,
-    /// `int eps^n dt` over each whole period, rad.
+    /// The rotation period as a user means it, s: `None` when the scheme never turns a gimbal
+    /// (a static IMU has no period and no per-period accumulations).
+    pub rotation_period_s: Option<f64>,
+    /// `int eps^n dt` over each whole period, rad (none for a static IMU).
     pub periods: PeriodAccumulations,
-    /// Eq. (17) where it applies, rad.
+    /// The closed form where it applies, rad ([`SimulationInput::closed_form_period_integral`]).
     pub closed_form_period_rad: Option<Vector3<f64>>,
     /// The navigation error at about the resolution asked for, from `t = 0` to the end.
     pub samples: Vec<NavSample>,
     /// The navigation error at the end of the run.
     pub final_sample: NavSample,
-}
-
-impl SimulationOutput {
-    /// Each period's accumulation as the constant drift that would give it, deg/h.
-    pub fn period_equivalent_drift_deg_h(&self) -> impl Iterator<Item = Vector3<f64>> + '_ {
-        let scale = 180.0 / PI * 3600.0 / self.period_s;
-        self.periods.iter().map(move |v| v * scale)
-    }
 }
 
 /// How the run is propagated; the defaults are what the app and the command line use.
@@ -185,7 +208,107 @@ pub fn simulate(input: &SimulationInput, max_samples: usize) -> SimulationOutput
     simulate_with(input, max_samples, PropagationOptions::default())
 }
 
-/// One quadrature piece of a cycle.
+/// Runs the pipeline with explicit propagation options.
+pub fn simulate_with(
+    input: &SimulationInput,
+    max_samples: usize,
+    options: PropagationOptions,
+) -> SimulationOutput {
+    let earth = input.earth();
+    let quadrature = Quadrature {
+        scheme: &input.scheme,
+        sources: input.sources(),
+        a: error_dynamics_matrix(&earth),
+    };
+    let period_s = input.scheme.period_s();
+    let duration_s = input.duration_s.max(0.0);
+    let tolerance_s = TIME_TOLERANCE * period_s.min(duration_s.max(f64::MIN_POSITIVE));
+    let cycle = Cycle::new(&quadrature, &options);
+    let strobe = options.samples_at_cycle_ends && cycle.repeat.is_some();
+    let mut sampler = Sampler::new(duration_s, max_samples, tolerance_s);
+    let mut recorder = PeriodRecorder::default();
+    let mut x = input.initial_state.to_vector();
+    sampler.offer(0.0, &x, &earth);
+
+    'cycles: for c in 0usize.. {
+        let cycle_start_s = c as f64 * cycle.length_s;
+        if cycle_start_s >= duration_s - tolerance_s {
+            break;
+        }
+        let cycle_end_s = cycle_start_s + cycle.length_s;
+        if let Some(repeat) = &cycle.repeat {
+            let whole = cycle_end_s <= duration_s + tolerance_s;
+            if whole && (strobe || !sampler.wants_sample_before(cycle_end_s)) {
+                x = repeat.phi * x + repeat.offset;
+                if strobe {
+                    sampler.offer(cycle_end_s, &x, &earth);
+                }
+                continue;
+            }
+        }
+        for (j, piece) in cycle.pieces.iter().enumerate() {
+            let t0_s = cycle_start_s + piece.start_in_cycle_s;
+            let remaining_s = duration_s - t0_s;
+            if remaining_s <= tolerance_s {
+                break 'cycles;
+            }
+            let period_k = (c * cycle.periods + piece.period_in_cycle) as f64;
+            if remaining_s < piece.length_s - tolerance_s {
+                // The run ends inside this piece: a one-off map for the part that is left.
+                let map = IntervalMap::new(&quadrature.a, remaining_s);
+                let g = quadrature.forced(&map, period_k, piece);
+                x = map.transition * x + g;
+                break 'cycles;
+            }
+            let map = &cycle.maps[piece.map_index];
+            let g = match &cycle.repeat {
+                Some(repeat) => repeat.forced[j],
+                None => {
+                    let g = quadrature.forced(map, period_k, piece);
+                    recorder.add(eps_integral_part(&g), cycle.ends_period(j));
+                    g
+                }
+            };
+            x = map.transition * x + g;
+            if !strobe {
+                sampler.offer(t0_s + piece.length_s, &x, &earth);
+            }
+        }
+    }
+
+    let final_sample = NavSample::new(duration_s, &x, &earth);
+    let samples = sampler.finish(final_sample);
+    let rotates = input.scheme.turns();
+    let whole_periods = if rotates {
+        // A run of exactly n periods holds n, whatever the rounding of n * period.
+        ((duration_s / period_s) * (1.0 + 1e-12)).floor() as usize
+    } else {
+        0
+    };
+    let periods = match cycle.repeat {
+        Some(repeat) => PeriodAccumulations {
+            pattern: repeat.period_integrals,
+            count: whole_periods,
+        },
+        None => recorder.finish(whole_periods),
+    };
+    SimulationOutput {
+        period_s,
+        rotation_period_s: rotates.then_some(period_s),
+        periods,
+        closed_form_period_rad: input.closed_form_period_integral(),
+        samples,
+        final_sample,
+    }
+}
+
+/// The accumulated angle `int eps^n dt` in a forced response: the accumulated-angle rows have
+/// no dynamics, so their forced response is the plain integral of `eps^n` over the piece.
+fn eps_integral_part(x: &StateVector) -> Vector3<f64> {
+    NavErrorState::from_vector(x).eps_integral_n
+}
+
+/// One quadrature piece of a cycle: part of one step of one period.
 #[derive(Clone, Copy, Debug)]
 struct Piece {
     /// Period within the cycle.
@@ -195,291 +318,375 @@ struct Piece {
     offset_in_step_s: f64,
     /// Start relative to the cycle's start, s.
     start_in_cycle_s: f64,
-    h_s: f64,
+    /// Length, s.
+    length_s: f64,
+    /// Index of the piece's [`IntervalMap`] in [`Cycle::maps`] (pieces of one length share it).
     map_index: usize,
 }
 
-/// Interval maps shared by pieces of equal length.
-struct MapCache {
+/// The forcing of the error model over pieces: the scheme and the error sources.
+struct Quadrature<'a> {
+    scheme: &'a Scheme,
+    sources: ErrorSources,
+    /// The system matrix `A` of the error model.
     a: StateMatrix,
-    maps: Vec<IntervalMap>,
 }
 
-impl MapCache {
-    fn index_for(&mut self, h_s: f64) -> usize {
-        if let Some(i) = self.maps.iter().position(|m| m.h_s == h_s) {
+impl Quadrature<'_> {
+    /// The forced response `int_0^h e^{A (h - s)} b(s) ds` of `piece` in period `period_k`,
+    /// with the piece's map (of the piece's length, or of the part of it the run still has).
+    /// Where the asymmetry's `|w|` has a kink inside the piece, the piece is split there and
+    /// the parts chained: `g = T_2 g_1 + g_2`.
+    fn forced(&self, map: &IntervalMap, period_k: f64, piece: &Piece) -> StateVector {
+        let cuts = if self.sources.gyro.has_asymmetry() {
+            self.rate_sign_changes(period_k, piece.step_index, piece.offset_in_step_s, map.h_s)
+        } else {
+            Vec::new()
+        };
+        if cuts.is_empty() {
+            return self.smooth_forced(map, period_k, piece.step_index, piece.offset_in_step_s);
+        }
+        let mut g = StateVector::zeros();
+        let mut start_s = 0.0;
+        for end_s in cuts.into_iter().chain(std::iter::once(map.h_s)) {
+            let part = IntervalMap::new(&self.a, end_s - start_s);
+            let offset_s = piece.offset_in_step_s + start_s;
+            g = part.transition * g
+                + self.smooth_forced(&part, period_k, piece.step_index, offset_s);
+            start_s = end_s;
+        }
+        g
+    }
+
+    /// The forced response over an interval where the forcing is smooth.
+    fn smooth_forced(
+        &self,
+        map: &IntervalMap,
+        period_k: f64,
+        step_index: usize,
+        offset_in_step_s: f64,
+    ) -> StateVector {
+        let mut b = [StateVector::zeros(); NODES_PER_INTERVAL];
+        for (bk, s) in b.iter_mut().zip(map.node_offsets_s) {
+            let state = self
+                .scheme
+                .state_in_step(period_k, step_index, offset_in_step_s + s);
+            let (eps, nabla) = self.sources.eps_and_nabla_n(&state);
+            *bk = forcing_vector(&eps, &nabla);
+        }
+        map.forced_response(&b)
+    }
+
+    /// Where a component of the body rate `w_ib^b` changes sign within
+    /// `[offset_s, offset_s + length_s]` of a step, as offsets from the interval's start,
+    /// sorted, strictly inside.
+    ///
+    /// Within a rotation step each component is `c0 + c1 sin(x) + c2 cos(x)` in the turned angle
+    /// `x = w t` (`C_n^b` turns the constant `w_ie^n` and the constant gimbal rate through one
+    /// gimbal angle), so three samples a quarter turn apart give the coefficients exactly and
+    /// the zeros follow in closed form; in a dwell the body rate is constant.
+    fn rate_sign_changes(
+        &self,
+        period_k: f64,
+        step_index: usize,
+        offset_s: f64,
+        length_s: f64,
+    ) -> Vec<f64> {
+        let rate_rad_s = match self.scheme.steps()[step_index] {
+            Step::Rotate {
+                angle_rad,
+                speed_rad_s,
+                ..
+            } => speed_rad_s.copysign(angle_rad),
+            Step::Dwell { .. } => return Vec::new(),
+        };
+        let w_at = |dt_s: f64| {
+            self.sources.w_ib_b(
+                &self
+                    .scheme
+                    .state_in_step(period_k, step_index, offset_s + dt_s),
+            )
+        };
+        let f0 = w_at(0.0);
+        let f_quarter = w_at(FRAC_PI_2 / rate_rad_s);
+        let f_half = w_at(PI / rate_rad_s);
+        let x_end = rate_rad_s * length_s;
+        let (x_lo, x_hi) = (x_end.min(0.0), x_end.max(0.0));
+        let mut cuts = Vec::new();
+        for i in 0..3 {
+            let c0 = 0.5 * (f0[i] + f_half[i]);
+            let c2 = 0.5 * (f0[i] - f_half[i]);
+            let c1 = f_quarter[i] - c0;
+            for x in sinusoid_zeros(c0, c1, c2, x_lo, x_hi) {
+                cuts.push(x / rate_rad_s);
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        // Parts shorter than this add nothing a quadrature could see; drop the cut.
+        let min_part_s = 1e-9 * length_s;
+        let mut kept: Vec<f64> = Vec::with_capacity(cuts.len());
+        for t in cuts {
+            let after_last = kept.last().map_or(min_part_s, |&l| l + min_part_s);
+            if t > after_last && t < length_s - min_part_s {
+                kept.push(t);
+            }
+        }
+        kept
+    }
+}
+
+/// The zeros of `c0 + c1 sin(x) + c2 cos(x)` strictly inside `(x_lo, x_hi)` where the function
+/// changes sign (a tangency, `|c0| = hypot(c1, c2)`, is no kink of `|f|` worth a cut).
+fn sinusoid_zeros(c0: f64, c1: f64, c2: f64, x_lo: f64, x_hi: f64) -> Vec<f64> {
+    // c1 sin x + c2 cos x = r sin(x + phi), r = hypot(c1, c2), phi = atan2(c2, c1).
+    let r = c1.hypot(c2);
+    if r <= c0.abs() || r == 0.0 {
+        return Vec::new();
+    }
+    let phi = c2.atan2(c1);
+    let a = (-c0 / r).asin();
+    let mut zeros = Vec::new();
+    for base in [a - phi, PI - a - phi] {
+        let first = ((x_lo - base) / TAU).ceil() as i64;
+        let last = ((x_hi - base) / TAU).floor() as i64;
+        for n in first..=last {
+            let x = base + n as f64 * TAU;
+            if x > x_lo && x < x_hi {
+                zeros.push(x);
+            }
+        }
+    }
+    zeros
+}
+
+/// The map `x -> Phi x + offset` of one whole cycle, when the forcing repeats with it.
+struct RepeatingCycle {
+    /// Forced response of each piece of the cycle, in order.
+    forced: Vec<StateVector>,
+    /// `Phi`, the cycle's transition.
+    phi: StateMatrix,
+    /// The cycle's forced response.
+    offset: StateVector,
+    /// `int eps^n dt` over each period of the cycle, rad.
+    period_integrals: Vec<Vector3<f64>>,
+}
+
+/// The stretch of a run the walk repeats: `periods` scheme periods after which the IMU is back
+/// at its start, or one period of a scheme that never returns.
+struct Cycle {
+    /// Periods in the cycle.
+    periods: usize,
+    /// Length, s.
+    length_s: f64,
+    /// The pieces in order.
+    pieces: Vec<Piece>,
+    /// Interval maps, shared by pieces of equal length.
+    maps: Vec<IntervalMap>,
+    /// `Some` when the forcing repeats with the cycle (the scheme returns to its start).
+    repeat: Option<RepeatingCycle>,
+}
+
+impl Cycle {
+    fn new(quadrature: &Quadrature<'_>, options: &PropagationOptions) -> Self {
+        let scheme = quadrature.scheme;
+        let returns_after = if options.use_periodicity {
+            cycle_periods(scheme)
+        } else {
+            None
+        };
+        let periods = returns_after.unwrap_or(1);
+        let mut cycle = Self {
+            periods,
+            length_s: scheme.period_s() * periods as f64,
+            pieces: Vec::new(),
+            maps: Vec::new(),
+            repeat: None,
+        };
+        cycle.build_pieces(quadrature, options.refinement.max(1) as f64);
+        if returns_after.is_some() {
+            cycle.repeat = Some(cycle.repeating(quadrature));
+        }
+        cycle
+    }
+
+    fn build_pieces(&mut self, quadrature: &Quadrature<'_>, refinement: f64) {
+        let scheme = quadrature.scheme;
+        for period_in_cycle in 0..self.periods {
+            for (step_index, step) in scheme.steps().iter().enumerate() {
+                let duration_s = step.duration_s();
+                let by_angle = match *step {
+                    Step::Rotate { angle_rad, .. } => {
+                        (angle_rad.abs() / MAX_PIECE_ANGLE_RAD).ceil()
+                    }
+                    Step::Dwell { .. } => 1.0,
+                };
+                let count = (by_angle.max((duration_s / MAX_PIECE_S).ceil()) * refinement).max(1.0);
+                let length_s = duration_s / count;
+                let map_index = self.map_index_for(&quadrature.a, length_s);
+                let step_start_s =
+                    period_in_cycle as f64 * scheme.period_s() + scheme.step_starts_s()[step_index];
+                for i in 0..count as usize {
+                    self.pieces.push(Piece {
+                        period_in_cycle,
+                        step_index,
+                        offset_in_step_s: i as f64 * length_s,
+                        start_in_cycle_s: step_start_s + i as f64 * length_s,
+                        length_s,
+                        map_index,
+                    });
+                }
+            }
+        }
+    }
+
+    fn map_index_for(&mut self, a: &StateMatrix, length_s: f64) -> usize {
+        if let Some(i) = self.maps.iter().position(|m| m.h_s == length_s) {
             return i;
         }
-        self.maps.push(IntervalMap::new(&self.a, h_s));
+        self.maps.push(IntervalMap::new(a, length_s));
         self.maps.len() - 1
     }
-}
 
-/// How many periods the scheme takes to bring both gimbals back to their start (whole turns),
-/// up to [`MAX_CYCLE_PERIODS`]; `None` if it never does within that. Over such a cycle the
-/// forcing of the error model repeats exactly.
-pub fn cycle_periods(scheme: &Scheme) -> Option<usize> {
-    let net = scheme.net_angles();
-    (1..=MAX_CYCLE_PERIODS).find(|&m| {
-        let whole = |a: f64| {
-            let turns = a * m as f64 / std::f64::consts::TAU;
-            (turns - turns.round()).abs() < 1e-9
-        };
-        whole(net.outer_rad) && whole(net.inner_rad)
-    })
-}
-
-fn build_pieces(
-    scheme: &Scheme,
-    periods_in_cycle: usize,
-    refinement: usize,
-    cache: &mut MapCache,
-) -> Vec<Piece> {
-    let mut pieces = Vec::new();
-    let period = scheme.period_s();
-    let refinement = refinement.max(1) as f64;
-    for period_in_cycle in 0..periods_in_cycle {
-        for (step_index, step) in scheme.steps().iter().enumerate() {
-            let duration = step.duration_s();
-            let by_angle = match *step {
-                Step::Rotate { angle_rad, .. } => (angle_rad.abs() / MAX_PIECE_ANGLE_RAD).ceil(),
-                Step::Dwell { .. } => 1.0,
-            };
-            let count = (by_angle.max((duration / MAX_PIECE_S).ceil()) * refinement).max(1.0);
-            let h = duration / count;
-            let map_index = cache.index_for(h);
-            let step_start = period_in_cycle as f64 * period + scheme.step_starts_s()[step_index];
-            for i in 0..count as usize {
-                pieces.push(Piece {
-                    period_in_cycle,
-                    step_index,
-                    offset_in_step_s: i as f64 * h,
-                    start_in_cycle_s: step_start + i as f64 * h,
-                    h_s: h,
-                    map_index,
-                });
-            }
-        }
+    /// Whether piece `j` is the last of its period.
+    fn ends_period(&self, j: usize) -> bool {
+        self.pieces
+            .get(j + 1)
+            .is_none_or(|q| q.period_in_cycle != self.pieces[j].period_in_cycle)
     }
-    pieces
-}
 
-/// The forcing at the quadrature nodes of a piece of period `k`, and the plain integral of
-/// `eps^n` over it.
-fn piece_forcing(
-    scheme: &Scheme,
-    sources: &ErrorSources,
-    map: &IntervalMap,
-    period_k: f64,
-    step_index: usize,
-    offset_in_step_s: f64,
-) -> StateVector {
-    let mut b = [StateVector::zeros(); NODES_PER_INTERVAL];
-    for (bk, s) in b.iter_mut().zip(map.node_offsets_s) {
-        let state = scheme.state_in_step(period_k, step_index, offset_in_step_s + s);
-        let (eps, nabla) = sources.eps_and_nabla_n(&state);
-        *bk = forcing_vector(&eps, &nabla);
-    }
-    map.forced_response(&b)
-}
-
-fn acc_part(x: &StateVector) -> Vector3<f64> {
-    NavErrorState::from_vector(x).eps_integral_n
-}
-
-/// Runs the pipeline with explicit propagation options.
-pub fn simulate_with(
-    input: &SimulationInput,
-    max_samples: usize,
-    options: PropagationOptions,
-) -> SimulationOutput {
-    let scheme = &input.scheme;
-    let earth = input.earth();
-    let sources = input.sources();
-    let period = scheme.period_s();
-    let duration = input.duration_s.max(0.0);
-    let mut cache = MapCache {
-        a: error_dynamics_matrix(&earth),
-        maps: Vec::new(),
-    };
-    let cycle = if options.use_periodicity {
-        cycle_periods(scheme)
-    } else {
-        None
-    };
-    let periods_in_cycle = cycle.unwrap_or(1);
-    let cycle_s = period * periods_in_cycle as f64;
-    let pieces = build_pieces(scheme, periods_in_cycle, options.refinement, &mut cache);
-
-    // Forced responses of one cycle, reused for every cycle when the forcing repeats.
-    let cycle_forcing: Option<Vec<StateVector>> = cycle.map(|_| {
-        pieces
+    fn repeating(&self, quadrature: &Quadrature<'_>) -> RepeatingCycle {
+        let forced: Vec<StateVector> = self
+            .pieces
             .iter()
-            .map(|p| {
-                piece_forcing(
-                    scheme,
-                    &sources,
-                    &cache.maps[p.map_index],
-                    p.period_in_cycle as f64,
-                    p.step_index,
-                    p.offset_in_step_s,
-                )
-            })
-            .collect()
-    });
-    let cycle_map = cycle_forcing.as_ref().map(|g| {
+            .map(|p| quadrature.forced(&self.maps[p.map_index], p.period_in_cycle as f64, p))
+            .collect();
         let mut phi = StateMatrix::identity();
         let mut offset = StateVector::zeros();
-        for (p, gp) in pieces.iter().zip(g) {
-            let t = &cache.maps[p.map_index].transition;
-            phi = t * phi;
-            offset = t * offset + gp;
+        let mut period_integrals = vec![Vector3::zeros(); self.periods];
+        for (p, g) in self.pieces.iter().zip(&forced) {
+            let transition = &self.maps[p.map_index].transition;
+            phi = transition * phi;
+            offset = transition * offset + g;
+            period_integrals[p.period_in_cycle] += eps_integral_part(g);
         }
-        (phi, offset)
-    });
-    let cycle_period_integrals: Option<Vec<Vector3<f64>>> = cycle_forcing.as_ref().map(|g| {
-        let mut sums = vec![Vector3::zeros(); periods_in_cycle];
-        for (p, gp) in pieces.iter().zip(g) {
-            sums[p.period_in_cycle] += acc_part(gp);
+        RepeatingCycle {
+            forced,
+            phi,
+            offset,
+            period_integrals,
         }
-        sums
-    });
-
-    let whole_periods = ((duration / period) * (1.0 + 1e-12)).floor() as usize;
-    let end_tolerance = 1e-9 * period.min(duration.max(f64::MIN_POSITIVE));
-    let max_samples = max_samples.max(2);
-    let sample_spacing = duration / (max_samples - 1) as f64;
-    let mut next_target = 1usize;
-    let mut samples = vec![sample(0.0, &input.initial_state.to_vector(), &earth)];
-    let mut all_periods: Vec<Vector3<f64>> = Vec::new();
-    let mut period_sum = Vector3::zeros();
-    let mut x = input.initial_state.to_vector();
-
-    let strobe = options.samples_at_cycle_ends && cycle_map.is_some();
-    let mut c = 0usize;
-    'cycles: loop {
-        let cycle_start = c as f64 * cycle_s;
-        if cycle_start >= duration - end_tolerance {
-            break;
-        }
-        let cycle_end = cycle_start + cycle_s;
-        let whole_cycle = cycle_end <= duration + end_tolerance;
-        let wants_sample = (next_target as f64) * sample_spacing < cycle_end - end_tolerance
-            && next_target < max_samples - 1;
-        if let (Some((phi, offset)), true) = (&cycle_map, whole_cycle) {
-            if !wants_sample || strobe {
-                x = phi * x + offset;
-                c += 1;
-                if wants_sample {
-                    samples.push(sample(cycle_end, &x, &earth));
-                    while next_target < max_samples - 1
-                        && (next_target as f64) * sample_spacing <= cycle_end + end_tolerance
-                    {
-                        next_target += 1;
-                    }
-                }
-                continue;
-            }
-        }
-        for (j, p) in pieces.iter().enumerate() {
-            let t0 = cycle_start + p.start_in_cycle_s;
-            let period_k = (c * periods_in_cycle + p.period_in_cycle) as f64;
-            let remaining = duration - t0;
-            if remaining <= end_tolerance {
-                break 'cycles;
-            }
-            let (g, h) = if remaining < p.h_s - end_tolerance {
-                // The run ends inside this piece: a one-off map for the part that is left.
-                let map = IntervalMap::new(&cache.a, remaining);
-                let g = piece_forcing(
-                    scheme,
-                    &sources,
-                    &map,
-                    period_k,
-                    p.step_index,
-                    p.offset_in_step_s,
-                );
-                x = map.transition * x + g;
-                break 'cycles;
-            } else {
-                let map = &cache.maps[p.map_index];
-                let g = match &cycle_forcing {
-                    Some(gs) => gs[j],
-                    None => piece_forcing(
-                        scheme,
-                        &sources,
-                        map,
-                        period_k,
-                        p.step_index,
-                        p.offset_in_step_s,
-                    ),
-                };
-                (g, map)
-            };
-            x = h.transition * x + g;
-            let t1 = t0 + h.h_s;
-            if cycle_period_integrals.is_none() {
-                period_sum += acc_part(&g);
-                let ends_period = pieces
-                    .get(j + 1)
-                    .is_none_or(|q| q.period_in_cycle != p.period_in_cycle);
-                if ends_period {
-                    all_periods.push(period_sum);
-                    period_sum = Vector3::zeros();
-                }
-            }
-            // At cycle ends only, the last part cycle adds nothing but the final sample.
-            if !strobe
-                && next_target < max_samples - 1
-                && t1 >= next_target as f64 * sample_spacing - end_tolerance
-            {
-                samples.push(sample(t1, &x, &earth));
-                while next_target < max_samples - 1
-                    && (next_target as f64) * sample_spacing <= t1 + end_tolerance
-                {
-                    next_target += 1;
-                }
-            }
-        }
-        c += 1;
-    }
-    // The walk ends within `end_tolerance` of the end; report the run's own end time.
-    let final_sample = sample(duration, &x, &earth);
-    if samples
-        .last()
-        .is_none_or(|s| s.t_s < final_sample.t_s - end_tolerance)
-    {
-        samples.push(final_sample);
-    } else if let Some(last) = samples.last_mut() {
-        *last = final_sample;
-    }
-    let periods = match cycle_period_integrals {
-        Some(pattern) => PeriodAccumulations {
-            pattern,
-            count: whole_periods,
-        },
-        None => {
-            all_periods.truncate(whole_periods);
-            PeriodAccumulations {
-                count: all_periods.len(),
-                pattern: all_periods,
-            }
-        }
-    };
-    SimulationOutput {
-        period_s: period,
-        periods,
-        closed_form_period_rad: input.closed_form_period_integral(),
-        samples,
-        final_sample,
     }
 }
 
-fn sample(t_s: f64, x: &StateVector, earth: &EarthAtLatitude) -> NavSample {
-    let state = NavErrorState::from_vector(x);
-    NavSample {
-        t_s,
-        state,
-        position_error_m: state.position_error_m(earth),
+/// The per-period accumulations of a scheme that never returns, gathered piece by piece.
+#[derive(Default)]
+struct PeriodRecorder {
+    done: Vec<Vector3<f64>>,
+    open: Vector3<f64>,
+}
+
+impl PeriodRecorder {
+    fn add(&mut self, eps_integral: Vector3<f64>, ends_period: bool) {
+        self.open += eps_integral;
+        if ends_period {
+            self.done.push(self.open);
+            self.open = Vector3::zeros();
+        }
+    }
+
+    fn finish(mut self, whole_periods: usize) -> PeriodAccumulations {
+        self.done.truncate(whole_periods);
+        PeriodAccumulations {
+            count: self.done.len(),
+            pattern: self.done,
+        }
+    }
+}
+
+/// Takes about `max_samples` navigation samples, one at (or just after, where the walk's steps
+/// fall) each time of the grid `k * duration / (max_samples - 1)`.
+struct Sampler {
+    spacing_s: f64,
+    /// Index of the next grid time wanted; the last one is the run's end, taken by `finish`.
+    next: usize,
+    last: usize,
+    tolerance_s: f64,
+    samples: Vec<NavSample>,
+}
+
+impl Sampler {
+    fn new(duration_s: f64, max_samples: usize, tolerance_s: f64) -> Self {
+        let last = max_samples.max(2) - 1;
+        Self {
+            spacing_s: duration_s / last as f64,
+            next: 0,
+            last,
+            tolerance_s,
+            samples: Vec::with_capacity(last + 1),
+        }
+    }
+
+    fn grid_s(&self, k: usize) -> f64 {
+        k as f64 * self.spacing_s
+    }
+
+    /// Whether a grid time before `t_s` is still to be sampled.
+    fn wants_sample_before(&self, t_s: f64) -> bool {
+        self.next < self.last && self.grid_s(self.next) < t_s - self.tolerance_s
+    }
+
+    /// The state at `t_s`: kept if it is at or past the next grid time. A time within the
+    /// tolerance of a grid time is reported as that grid time, so a CSV reads 45, not
+    /// 44.99999999999999.
+    fn offer(&mut self, t_s: f64, x: &StateVector, earth: &EarthAtLatitude) {
+        if self.next >= self.last || t_s < self.grid_s(self.next) - self.tolerance_s {
+            return;
+        }
+        let on_grid = (t_s / self.spacing_s).round();
+        let t_s =
+            if self.spacing_s > 0.0 && (t_s - on_grid * self.spacing_s).abs() <= self.tolerance_s {
+                on_grid * self.spacing_s
+            } else {
+                t_s
+            };
+        self.samples.push(NavSample::new(t_s, x, earth));
+        while self.next < self.last && self.grid_s(self.next) <= t_s + self.tolerance_s {
+            self.next += 1;
+        }
+    }
+
+    /// The samples, ending with the run's end state at the run's own end time.
+    fn finish(mut self, final_sample: NavSample) -> Vec<NavSample> {
+        match self.samples.last_mut() {
+            Some(last) if last.t_s >= final_sample.t_s - self.tolerance_s => *last = final_sample,
+            _ => self.samples.push(final_sample),
+        }
+        self.samples
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sinusoid_zeros_are_zeros_and_none_is_missed() {
+        let (c0, c1, c2) = (0.3, -0.7, 0.5);
+        let f = |x: f64| c0 + c1 * x.sin() + c2 * x.cos();
+        let zeros = sinusoid_zeros(c0, c1, c2, -10.0, 10.0);
+        for &x in &zeros {
+            assert!(f(x).abs() < 1e-12, "f({x}) = {}", f(x));
+        }
+        // Count the sign changes on a fine grid.
+        let n = 200_000;
+        let changes = (0..n)
+            .filter(|&i| {
+                let a = -10.0 + 20.0 * i as f64 / n as f64;
+                let b = -10.0 + 20.0 * (i + 1) as f64 / n as f64;
+                f(a).signum() != f(b).signum()
+            })
+            .count();
+        assert_eq!(zeros.len(), changes);
+        assert!(sinusoid_zeros(2.0, 1.0, 1.0, -10.0, 10.0).is_empty());
     }
 }

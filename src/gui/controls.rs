@@ -347,6 +347,7 @@ fn preset_tooltip(p: SchemePreset) -> &'static str {
         SchemePreset::FourPosition => "The WSN-7B four-position rotate-stop of conclusion (4): 270° forward, 270° back, with stops.",
         SchemePreset::DualAxis8 => "Dual-axis eight-position sequence: outer and inner 180° turns, each gimbal as far back as forward.",
         SchemePreset::DualAxis16 => "Dual-axis sixteen positions: the eight followed by the same eight reversed.",
+        SchemePreset::Static => "No rotation at all: the baseline against which every scheme's auto-compensation is measured.",
         SchemePreset::Custom => "Your own list of steps: rotate a gimbal by a signed angle at a speed, or dwell.",
     }
 }
@@ -393,7 +394,7 @@ fn scheme_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsSta
                 state.errors.retain(|k, _| !k.starts_with("scheme"));
                 changed = true;
             }
-            if scenario.scheme.preset != SchemePreset::Custom {
+            if scenario.scheme.preset.has_rate() {
                 changed |= number_row(
                 ui, scenario, &mut state.errors, "scheme.rate_deg_s", "omega",
                 "ω: rotation rate, deg/s, nonzero, |ω| ≤ 1000. The sign is the direction: + turns \

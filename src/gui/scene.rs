@@ -300,7 +300,7 @@ pub fn build_scene(
 
     let names_body = ["x_b", "y_b", "z_b"];
     let names_gyro = ["gyro x", "gyro y", "gyro z"];
-    let dc = input.gyro.matrix();
+    let dc = input.gyro.mounting.matrix();
     for i in 0..3 {
         let e_b = Vector3::ith(i, 1.0);
         let body_n = (c_b_n * e_b).cast::<f32>();

@@ -5,6 +5,7 @@ use rins_explorer::engine::attitude::ImuMounting;
 use rins_explorer::engine::earth::EarthModel;
 use rins_explorer::engine::mounting::MountingAngles;
 use rins_explorer::engine::scheme::Scheme;
+use rins_explorer::engine::sensor_errors::{AccelErrors, GyroErrors};
 use rins_explorer::engine::simulation::SimulationInput;
 
 /// A run with only gyro mounting errors.
@@ -16,8 +17,8 @@ pub fn gyro_input(
     duration_s: f64,
 ) -> SimulationInput {
     SimulationInput {
-        gyro,
-        accel: MountingAngles::default(),
+        gyro: GyroErrors::mounting_only(gyro),
+        accel: AccelErrors::default(),
         imu,
         latitude_rad: latitude_deg.to_radians(),
         earth_model: EarthModel::Sphere,

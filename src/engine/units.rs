@@ -1,0 +1,65 @@
+//! Units: the one home of every conversion factor the project uses.
+//!
+//! The engine computes in SI (rad, s, m, m/s^2); files, controls and reports speak the units of
+//! the trade (arcsec, deg/h, ppm, micro-g, hours, nautical miles). Each factor below is
+//! "how many of the trade unit in one SI unit" or the reverse, as its name says.
+
+use std::f64::consts::PI;
+
+/// Arcseconds in one radian.
+pub const ARCSEC_PER_RAD: f64 = 180.0 * 3600.0 / PI;
+/// Seconds in one hour.
+pub const S_PER_H: f64 = 3600.0;
+/// Metres in one international nautical mile.
+pub const M_PER_NMI: f64 = 1852.0;
+/// Degrees per hour in one radian per second (a gyro drift of 1 rad/s is this many deg/h).
+pub const DEG_H_PER_RAD_S: f64 = 180.0 / PI * S_PER_H;
+/// One part per million, as a plain ratio.
+pub const PER_PPM: f64 = 1e-6;
+/// One micro-g in m/s^2 (1 ug = 1e-6 of standard gravity, 9.80665e-6 m/s^2).
+pub const MPS2_PER_UG: f64 = 9.806_65e-6;
+
+/// Arcseconds to radians.
+pub fn arcsec_to_rad(arcsec: f64) -> f64 {
+    arcsec / ARCSEC_PER_RAD
+}
+
+/// Radians to arcseconds.
+pub fn rad_to_arcsec(rad: f64) -> f64 {
+    rad * ARCSEC_PER_RAD
+}
+
+/// A drift in deg/h to rad/s.
+pub fn deg_h_to_rad_s(deg_h: f64) -> f64 {
+    deg_h / DEG_H_PER_RAD_S
+}
+
+/// A drift in rad/s to deg/h.
+pub fn rad_s_to_deg_h(rad_s: f64) -> f64 {
+    rad_s * DEG_H_PER_RAD_S
+}
+
+/// Parts per million to a plain ratio.
+pub fn ppm_to_ratio(ppm: f64) -> f64 {
+    ppm * PER_PPM
+}
+
+/// Micro-g to m/s^2.
+pub fn ug_to_mps2(ug: f64) -> f64 {
+    ug * MPS2_PER_UG
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_deg_h_is_4_85e_minus_6_rad_s() {
+        // 1 deg/h = (pi / 180) / 3600 rad/s = 4.8481368e-6 rad/s.
+        assert!((deg_h_to_rad_s(1.0) - 4.848_136_811_095_36e-6).abs() < 1e-18);
+        assert!((rad_s_to_deg_h(deg_h_to_rad_s(0.01)) - 0.01).abs() < 1e-15);
+        // One arcsecond is 4.8481368e-6 rad as well: 1 deg/h turns 1" in one second.
+        assert!((arcsec_to_rad(1.0) - deg_h_to_rad_s(1.0)).abs() < 1e-20);
+        assert!((ug_to_mps2(1.0e6) - crate::engine::earth::STANDARD_GRAVITY_MPS2).abs() < 1e-12);
+    }
+}
