@@ -1,7 +1,7 @@
 //! The `rins-explorer` command: the desktop app with no arguments, `simulate` headless.
 
 use clap::{Parser, Subcommand};
-use rins_explorer::engine::simulation::simulate;
+use rins_explorer::engine::simulation::{simulate_with, PropagationOptions};
 use rins_explorer::report::{write_csv, write_json, write_summary};
 use rins_explorer::scenario::Scenario;
 use std::io::Write;
@@ -86,7 +86,12 @@ fn run_simulate(
             return ExitCode::from(2);
         }
     };
-    let output = simulate(&input, samples);
+    // A CSV is read as a table on an even time grid: sample exactly there.
+    let options = PropagationOptions {
+        exact_sample_times: csv.is_some(),
+        ..Default::default()
+    };
+    let output = simulate_with(&input, samples, options);
     if let Some(path) = csv {
         let written = std::fs::File::create(path).and_then(|f| {
             let mut w = std::io::BufWriter::new(f);

@@ -264,6 +264,70 @@ fn every_new_table_drives_the_run_and_the_closed_form_follows_the_model() {
 }
 
 #[test]
+fn csv_times_fall_on_an_even_grid() {
+    let dir = std::env::temp_dir().join(format!("rins-csv-grid-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = dir.join("grid.toml");
+    // 1 h in 97 samples: a spacing of 37.5 s, which no piece of the 6 deg/s turn ends on.
+    std::fs::write(
+        &scenario,
+        "[gyro_mounting_arcsec]\nxz = 10\n[run]\nduration_h = 1\n",
+    )
+    .unwrap();
+    let csv = dir.join("grid.csv");
+    let out = run(&[
+        "simulate",
+        scenario.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--samples",
+        "97",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let times: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 97);
+    for (k, t) in times.iter().enumerate() {
+        assert_eq!(*t, k as f64 * 3600.0 / 96.0, "row {k}");
+    }
+    // The state at 37.5 s is that of a run that ends there (not of the piece end at 40 s).
+    let row1: Vec<f64> = text
+        .lines()
+        .nth(2)
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let short = dir.join("short.toml");
+    std::fs::write(
+        &short,
+        format!(
+            "[gyro_mounting_arcsec]\nxz = 10\n[run]\nduration_h = {}\n",
+            37.5 / 3600.0
+        ),
+    )
+    .unwrap();
+    let v: Value =
+        serde_json::from_slice(&run(&["simulate", short.to_str().unwrap(), "--json"]).stdout)
+            .unwrap();
+    let phi_u = v["final"]["phi_rad"][2].as_f64().unwrap();
+    assert!(
+        (row1[9] - phi_u).abs() <= 1e-9 * phi_u.abs(),
+        "{} vs {phi_u}",
+        row1[9]
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn an_empty_file_is_the_default_scenario() {
     let out = simulate_bytes("empty.toml", b"");
     assert!(out.status.success());

@@ -191,6 +191,10 @@ pub struct PropagationOptions {
     /// plot of a few thousand points over hours would alias. Ignored when the scheme never
     /// returns to its start (see [`cycle_periods`]).
     pub samples_at_cycle_ends: bool,
+    /// Take each sample exactly at its grid time `k * duration / (n - 1)`, propagating to it
+    /// inside its piece (a one-off map per sample: about a millisecond per 100 samples), instead
+    /// of at the first piece end past it. For exports, where a reader expects an even grid.
+    pub exact_sample_times: bool,
 }
 
 impl Default for PropagationOptions {
@@ -199,6 +203,7 @@ impl Default for PropagationOptions {
             use_periodicity: true,
             refinement: 1,
             samples_at_cycle_ends: false,
+            exact_sample_times: false,
         }
     }
 }
@@ -261,6 +266,14 @@ pub fn simulate_with(
                 break 'cycles;
             }
             let map = &cycle.maps[piece.map_index];
+            if options.exact_sample_times && !strobe {
+                let t1_s = t0_s + piece.length_s;
+                while let Some(t_s) = sampler.next_grid_time_inside(t0_s, t1_s) {
+                    let part = IntervalMap::new(&quadrature.a, t_s - t0_s);
+                    let x_at = part.transition * x + quadrature.forced(&part, period_k, piece);
+                    sampler.offer(t_s, &x_at, &earth);
+                }
+            }
             let g = match &cycle.repeat {
                 Some(repeat) => repeat.forced[j],
                 None => {
@@ -633,6 +646,13 @@ impl Sampler {
     /// Whether a grid time before `t_s` is still to be sampled.
     fn wants_sample_before(&self, t_s: f64) -> bool {
         self.next < self.last && self.grid_s(self.next) < t_s - self.tolerance_s
+    }
+
+    /// The next grid time still wanted if it falls strictly inside `(t0_s, t1_s)`.
+    fn next_grid_time_inside(&self, t0_s: f64, t1_s: f64) -> Option<f64> {
+        let t_s = self.grid_s(self.next);
+        (self.next < self.last && t_s > t0_s + self.tolerance_s && t_s < t1_s - self.tolerance_s)
+            .then_some(t_s)
     }
 
     /// The state at `t_s`: kept if it is at or past the next grid time. A time within the
