@@ -1,14 +1,23 @@
-//! The `rins-explorer` command: the desktop app with no arguments, `simulate` headless.
+//! The `rins-explorer` command: the desktop app with no arguments; `simulate`, `compare` and
+//! `budget` headless (`docs/scenario-format.md` fixes their outputs).
 
 use clap::{Parser, Subcommand};
+use rins_explorer::design::budget::budget;
+use rins_explorer::design::compare::compare;
+use rins_explorer::design::sensitivity::{sensitivity_matrix, UnitSizes};
+use rins_explorer::design::SchemeChoice;
 use rins_explorer::engine::simulation::{simulate_with, PropagationOptions};
+use rins_explorer::report::design::{
+    budget_json, compare_json, write_budget_csv, write_compare_csv, write_value,
+};
 use rins_explorer::report::{write_csv, write_json, write_summary};
-use rins_explorer::scenario::Scenario;
+use rins_explorer::scenario::{FieldError, Scenario};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// Explore how gyro mounting errors couple with rotation and Earth rate in a rotating INS.
+/// Explore how the sensor errors of a rotating INS (bias, scale factor, mounting) couple with the
+/// rotation and the Earth's rate, and which rotation schemes cancel them.
 #[derive(Parser)]
 #[command(version, about, long_about = None)]
 struct Cli {
@@ -32,19 +41,70 @@ enum Command {
         #[arg(long, default_value_t = 2000, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
         samples: u32,
     },
+    /// The file's IMU under several schemes, ranked by the run-length position error.
+    Compare {
+        /// The scenario (TOML, see docs/scenario-format.md).
+        file: PathBuf,
+        /// Schemes to compare, comma-separated: presets (static, continuous, reversing,
+        /// four-position, dual-axis-8, dual-axis-16) and `file` (the file's own scheme).
+        /// Default: every preset, and `file` when the file's scheme is custom.
+        #[arg(long, value_delimiter = ',')]
+        schemes: Option<Vec<String>>,
+        /// Print the JSON object on standard output.
+        #[arg(long)]
+        json: bool,
+        /// Write the ranked table as CSV.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+    },
+    /// The error budget under the file's sigmas and the sensitivity matrix of every error term.
+    Budget {
+        /// The scenario (TOML, see docs/scenario-format.md).
+        file: PathBuf,
+        /// Print the JSON object on standard output.
+        #[arg(long)]
+        json: bool,
+        /// Write the per-term table and the sensitivity matrix as CSV.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match cli.command {
-        None => open_app(),
+    let result = match cli.command {
+        None => return open_app(),
         Some(Command::Simulate {
             file,
             json,
             csv,
             samples,
         }) => run_simulate(&file, json, csv.as_deref(), samples as usize),
+        Some(Command::Compare {
+            file,
+            schemes,
+            json,
+            csv,
+        }) => run_compare(&file, schemes.as_deref(), json, csv.as_deref()),
+        Some(Command::Budget { file, json, csv }) => run_budget(&file, json, csv.as_deref()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::BadInput(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Output(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
     }
+}
+
+/// Why a command stopped: bad input exits 2, a failed write 1.
+enum Failure {
+    BadInput(String),
+    Output(String),
 }
 
 #[cfg(feature = "gui")]
@@ -66,26 +126,50 @@ fn open_app() -> ExitCode {
     ExitCode::SUCCESS
 }
 
+fn load(file: &Path) -> Result<Scenario, Failure> {
+    let scenario = Scenario::from_file(file).map_err(|e| Failure::BadInput(e.to_string()))?;
+    // Validated again as the engine's input: a refusal there names the file too.
+    scenario.to_input().map_err(|e| invalid(file, e))?;
+    Ok(scenario)
+}
+
+fn invalid(file: &Path, e: FieldError) -> Failure {
+    Failure::BadInput(format!("{}: {e}", file.display()))
+}
+
+fn write_file(
+    path: &Path,
+    what: &str,
+    body: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>,
+) -> Result<(), Failure> {
+    std::fs::File::create(path)
+        .and_then(|f| {
+            let mut w = std::io::BufWriter::new(f);
+            body(&mut w)?;
+            w.flush()
+        })
+        .map_err(|e| Failure::Output(format!("{}: cannot write the {what}: {e}", path.display())))
+}
+
+fn write_stdout(body: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), Failure> {
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    match body(&mut out).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        // A closed pipe (`| head`) is not an error worth a message.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::Output(format!("cannot write the output: {e}"))),
+    }
+}
+
 fn run_simulate(
-    file: &std::path::Path,
+    file: &Path,
     json: bool,
-    csv: Option<&std::path::Path>,
+    csv: Option<&Path>,
     samples: usize,
-) -> ExitCode {
-    let scenario = match Scenario::from_file(file) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(2);
-        }
-    };
-    let input = match scenario.to_input() {
-        Ok(i) => i,
-        Err(e) => {
-            eprintln!("error: {}: {e}", file.display());
-            return ExitCode::from(2);
-        }
-    };
+) -> Result<(), Failure> {
+    let scenario = load(file)?;
+    let input = scenario.to_input().map_err(|e| invalid(file, e))?;
     // A CSV is read as a table on an even time grid: sample exactly there.
     let options = PropagationOptions {
         exact_sample_times: csv.is_some(),
@@ -93,30 +177,121 @@ fn run_simulate(
     };
     let output = simulate_with(&input, samples, options);
     if let Some(path) = csv {
-        let written = std::fs::File::create(path).and_then(|f| {
-            let mut w = std::io::BufWriter::new(f);
-            write_csv(&mut w, &input, &output)?;
-            w.flush()
-        });
-        if let Err(e) = written {
-            eprintln!("error: {}: cannot write the CSV: {e}", path.display());
-            return ExitCode::FAILURE;
-        }
+        write_file(path, "CSV", |w| write_csv(w, &input, &output))?;
     }
-    let stdout = std::io::stdout();
-    let mut out = std::io::BufWriter::new(stdout.lock());
-    let printed = if json {
-        write_json(&mut out, &scenario.name, &output)
-    } else {
-        write_summary(&mut out, &scenario.name, &output)
+    write_stdout(|mut w| {
+        if json {
+            write_json(&mut w, &scenario.name, &output)
+        } else {
+            write_summary(&mut w, &scenario.name, &output)
+        }
+    })
+}
+
+fn parse_schemes(
+    file: &Path,
+    scenario: &Scenario,
+    names: Option<&[String]>,
+) -> Result<Vec<SchemeChoice>, Failure> {
+    let Some(names) = names else {
+        return Ok(SchemeChoice::defaults_for(scenario));
     };
-    match printed.and_then(|()| out.flush()) {
-        Ok(()) => ExitCode::SUCCESS,
-        // A closed pipe (`| head`) is not an error worth a message.
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: cannot write the output: {e}");
-            ExitCode::FAILURE
+    let mut choices = Vec::new();
+    for name in names.iter().map(|n| n.trim()).filter(|n| !n.is_empty()) {
+        let choice = SchemeChoice::from_name(name).ok_or_else(|| {
+            Failure::BadInput(format!(
+                "--schemes: unknown scheme \"{name}\" (known: static, continuous, reversing, four-position, dual-axis-8, dual-axis-16, file)"
+            ))
+        })?;
+        if !choices.contains(&choice) {
+            choices.push(choice);
         }
     }
+    if choices.is_empty() {
+        return Err(Failure::BadInput("--schemes: no scheme named".into()));
+    }
+    // Each scheme's scenario must pass the same validation as a file.
+    for c in &choices {
+        c.apply(scenario).to_input().map_err(|e| invalid(file, e))?;
+    }
+    Ok(choices)
+}
+
+fn run_compare(
+    file: &Path,
+    schemes: Option<&[String]>,
+    json: bool,
+    csv: Option<&Path>,
+) -> Result<(), Failure> {
+    let scenario = load(file)?;
+    let choices = parse_schemes(file, &scenario, schemes)?;
+    let runs = compare(&scenario, &choices).map_err(|e| invalid(file, e))?;
+    if let Some(path) = csv {
+        write_file(path, "CSV", |w| write_compare_csv(w, &runs))?;
+    }
+    write_stdout(|mut w| {
+        if json {
+            write_value(&mut w, &compare_json(&scenario.name, &runs))
+        } else {
+            writeln!(
+                w,
+                "scenario: {} (ranked by the position error at the end)",
+                scenario.name
+            )?;
+            for (i, r) in runs.iter().enumerate() {
+                writeln!(
+                    w,
+                    "{:>2}. {:<14} {:>12.1} m at the end, {:>12.1} m at most",
+                    i + 1,
+                    r.choice.name(),
+                    r.output.final_sample.position_error_m,
+                    r.max_position_error_m
+                )?;
+            }
+            Ok(())
+        }
+    })
+}
+
+fn run_budget(file: &Path, json: bool, csv: Option<&Path>) -> Result<(), Failure> {
+    let scenario = load(file)?;
+    let result = budget(&scenario).map_err(|e| invalid(file, e))?;
+    let choices = SchemeChoice::defaults_for(&scenario);
+    let matrix = sensitivity_matrix(&scenario, &choices, &UnitSizes::default())
+        .map_err(|e| invalid(file, e))?;
+    if let Some(path) = csv {
+        write_file(path, "CSV", |w| write_budget_csv(w, &result, &matrix))?;
+    }
+    write_stdout(|mut w| {
+        if json {
+            write_value(&mut w, &budget_json(&scenario.name, &result, &matrix))
+        } else {
+            let last = result.final_sample();
+            writeln!(w, "scenario: {}", scenario.name)?;
+            writeln!(
+                w,
+                "rms position error at {:.1} h: {:.1} m (nominal {:.1} m)",
+                last.t_s / 3600.0,
+                last.position_error_m_rms,
+                result.nominal.final_sample.position_error_m
+            )?;
+            if result.terms.is_empty() {
+                writeln!(
+                    w,
+                    "no term has a sigma: add <table>_sigma tables to the file"
+                )?;
+            }
+            for t in &result.terms {
+                writeln!(
+                    w,
+                    "  {:<34} sigma {:>10} {:<6} {:>6.1} % of the position variance",
+                    t.term.name(),
+                    t.sigma,
+                    t.term.table.unit(),
+                    100.0 * t.position_variance_share
+                )?;
+            }
+            Ok(())
+        }
+    })
 }

@@ -266,6 +266,32 @@ impl ErrorTable {
         }
     }
 
+    /// The "unit size" of a term of this table in the sensitivity matrix: 1 arcsec,
+    /// 0.01 deg/h, 10 ppm, 10 ug (the size of a good navigation-grade residual).
+    pub fn unit_size(self) -> f64 {
+        match self {
+            ErrorTable::GyroMounting | ErrorTable::AccelMounting => 1.0,
+            ErrorTable::GyroBias => 0.01,
+            ErrorTable::AccelBias => 10.0,
+            ErrorTable::GyroScaleFactor
+            | ErrorTable::GyroScaleAsymmetry
+            | ErrorTable::AccelScaleFactor => 10.0,
+        }
+    }
+
+    /// Short symbol of the table's terms, as the controls and plots label them.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            ErrorTable::GyroMounting => "η",
+            ErrorTable::AccelMounting => "accel η",
+            ErrorTable::GyroBias => "b_g",
+            ErrorTable::GyroScaleFactor => "dK_g",
+            ErrorTable::GyroScaleAsymmetry => "dKa_g",
+            ErrorTable::AccelBias => "b_a",
+            ErrorTable::AccelScaleFactor => "dK_a",
+        }
+    }
+
     /// The largest magnitude accepted.
     pub fn max_abs(self) -> f64 {
         match self {
@@ -331,7 +357,7 @@ pub struct ImuSpec {
 }
 
 /// Named schemes.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum SchemePreset {
     /// One turn of +360 deg at `rate` (sign = direction).

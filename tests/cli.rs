@@ -328,6 +328,86 @@ fn csv_times_fall_on_an_even_grid() {
 }
 
 #[test]
+fn compare_and_budget_print_their_json_and_refuse_bad_input() {
+    let dir = std::env::temp_dir().join(format!("rins-design-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("budget.toml");
+    std::fs::write(
+        &file,
+        "[gyro_bias_deg_h]\nx = 0.01\n[gyro_bias_deg_h_sigma]\nz = 0.01\n[accel_bias_ug_sigma]\nx = 20\n[run]\nduration_h = 6\n",
+    )
+    .unwrap();
+    let f = file.to_str().unwrap();
+    let out = run(&[
+        "compare",
+        f,
+        "--schemes",
+        "static,reversing,continuous",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let schemes = v["schemes"].as_array().unwrap();
+    assert_eq!(schemes.len(), 3);
+    let errors: Vec<f64> = schemes
+        .iter()
+        .map(|s| s["final"]["position_error_m"].as_f64().unwrap())
+        .collect();
+    assert!(errors.windows(2).all(|w| w[0] <= w[1]), "{errors:?}");
+    for s in schemes {
+        assert!(
+            s["max_position_error_m"].as_f64().unwrap()
+                >= s["final"]["position_error_m"].as_f64().unwrap()
+        );
+        assert_eq!(s["period_s"].is_null(), s["scheme"] == "static");
+    }
+    assert_eq!(v["t_s"].as_f64().unwrap(), 6.0 * 3600.0);
+
+    let out = run(&["budget", f, "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let terms = v["terms"].as_array().unwrap();
+    let names: Vec<&str> = terms.iter().map(|t| t["term"].as_str().unwrap()).collect();
+    assert_eq!(names.len(), 2);
+    assert!(names.contains(&"gyro_bias_deg_h.z") && names.contains(&"accel_bias_ug.x"));
+    let shares: f64 = terms
+        .iter()
+        .map(|t| t["position_variance_share"].as_f64().unwrap())
+        .sum();
+    assert!((shares - 1.0).abs() < 1e-12);
+    assert!(v["final_sigma"]["position_error_m_rms"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["final_sigma"]["phi_rad"].as_array().unwrap().len(), 3);
+    // The mean is the simulate run of the file.
+    let sim: Value = serde_json::from_slice(&run(&["simulate", f, "--json"]).stdout).unwrap();
+    assert_eq!(v["final_mean"]["dlon_rad"], sim["final"]["dlon_rad"]);
+    let rows = v["sensitivity"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 6 + 6 + 5 * 3);
+
+    let csv = dir.join("c.csv");
+    let out = run(&["compare", f, "--csv", csv.to_str().unwrap()]);
+    assert!(out.status.success());
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("rank,scheme,period_s"));
+    assert_eq!(text.lines().count(), 1 + 6);
+
+    let bad = run(&["compare", f, "--schemes", "reversing,spinning", "--json"]);
+    assert_refused(&bad, &["spinning", "--schemes"]);
+    let broken = dir.join("broken.toml");
+    std::fs::write(&broken, "[gyro_bias_deg_h_sigma]\nx = -1\n").unwrap();
+    let bad = run(&["budget", broken.to_str().unwrap(), "--json"]);
+    assert_refused(&bad, &["gyro_bias_deg_h_sigma.x", ":2:"]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn an_empty_file_is_the_default_scenario() {
     let out = simulate_bytes("empty.toml", b"");
     assert!(out.status.success());

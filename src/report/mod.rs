@@ -3,6 +3,8 @@
 
 use crate::engine::simulation::{SimulationInput, SimulationOutput};
 use crate::engine::units::{rad_to_arcsec, M_PER_NMI, S_PER_H};
+
+pub mod design;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 use std::io::{self, Write};
 

@@ -1,0 +1,204 @@
+//! The error budget under calibration uncertainty. Each error term is known only to within its
+//! 1-sigma (the `<table>_sigma` companions of the scenario file). The error model is linear in
+//! the terms, so with `J` the responses of the navigation error state to each term at one sigma
+//! (one run per term), the state's covariance under independent terms is exactly `J S J^T`,
+//! `S` = I, and its mean is the run of the nominal values. No sampling is involved; the Monte
+//! Carlo of [`super::monte_carlo`] checks it.
+
+use super::{par_map, run};
+use crate::engine::earth::EarthAtLatitude;
+use crate::engine::navigation::{NavErrorState, StateVector, STATE_DIM};
+use crate::engine::simulation::SimulationOutput;
+use crate::scenario::{ErrorTerm, FieldError, Scenario};
+use nalgebra::{Matrix2, Vector2};
+use std::f64::consts::TAU;
+
+/// One term's response at one sigma.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermResponse {
+    /// The term.
+    pub term: ErrorTerm,
+    /// Its 1-sigma, in its table's unit.
+    pub sigma: f64,
+    /// The run with that term alone at one sigma.
+    pub output: SimulationOutput,
+    /// Its share of the final horizontal position variance (the shares sum to 1).
+    pub position_variance_share: f64,
+}
+
+/// The mean and 1-sigma of the navigation error at one sample time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BudgetSample {
+    /// Time, s.
+    pub t_s: f64,
+    /// The mean state (the nominal run).
+    pub mean: NavErrorState,
+    /// The 1-sigma of each state component, in [`NavErrorState`]'s units.
+    pub sigma: NavErrorState,
+    /// `sqrt(E[position error^2])`, m, the mean included.
+    pub position_error_m_rms: f64,
+}
+
+/// The whole budget.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Budget {
+    /// The nominal run (every term at its value).
+    pub nominal: SimulationOutput,
+    /// The terms with a nonzero sigma, largest position-variance share first.
+    pub terms: Vec<TermResponse>,
+    /// Mean and sigma at each sample time of the nominal run (the end included).
+    pub series: Vec<BudgetSample>,
+    /// Mean `[north, east]` position error at the end, m.
+    pub final_position_mean_m: Vector2<f64>,
+    /// Covariance of `[north, east]` position error at the end, m^2.
+    pub final_position_covariance_m2: Matrix2<f64>,
+}
+
+impl Budget {
+    /// Mean and sigma at the end of the run.
+    pub fn final_sample(&self) -> BudgetSample {
+        self.series.last().copied().unwrap_or(BudgetSample {
+            t_s: self.nominal.final_sample.t_s,
+            mean: self.nominal.final_sample.state,
+            sigma: NavErrorState::default(),
+            position_error_m_rms: self.nominal.final_sample.position_error_m,
+        })
+    }
+
+    /// The probability density of the final position error `r = |[north, east]|` (m^-1): the
+    /// 2D Gaussian of the budget integrated around the circle of radius `r`. `None` when the
+    /// covariance is singular (no sigma, or all along one direction).
+    pub fn position_error_pdf(&self, r_m: f64) -> Option<f64> {
+        let cov = self.final_position_covariance_m2;
+        let inv = cov.try_inverse()?;
+        let det = cov.determinant();
+        if det <= 0.0 || !det.is_finite() {
+            return None;
+        }
+        let norm = 1.0 / (TAU * det.sqrt());
+        let n = 256;
+        let mut sum = 0.0;
+        for i in 0..n {
+            let theta = TAU * (i as f64 + 0.5) / n as f64;
+            let d = Vector2::new(r_m * theta.cos(), r_m * theta.sin()) - self.final_position_mean_m;
+            sum += (-0.5 * (d.transpose() * inv * d)[(0, 0)]).exp();
+        }
+        Some(norm * sum * r_m * TAU / n as f64)
+    }
+}
+
+/// `[north, east]` position error of a state, m.
+pub fn position_ne_m(state: &NavErrorState, earth: &EarthAtLatitude) -> Vector2<f64> {
+    Vector2::new(
+        earth.r_m_m * state.dlat_rad,
+        earth.r_n_m * earth.latitude_rad.cos() * state.dlon_rad,
+    )
+}
+
+/// The spec of one term's run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermSpec {
+    /// The term.
+    pub term: ErrorTerm,
+    /// Its sigma.
+    pub sigma: f64,
+    /// The scenario with that term alone at one sigma.
+    pub scenario: Scenario,
+}
+
+/// The terms with a nonzero sigma and their one-sigma scenarios.
+pub fn term_specs(scenario: &Scenario) -> Vec<TermSpec> {
+    ErrorTerm::all()
+        .into_iter()
+        .filter(|&t| scenario.sigma(t) > 0.0)
+        .map(|term| {
+            let sigma = scenario.sigma(term);
+            TermSpec {
+                term,
+                sigma,
+                scenario: super::sensitivity::one_term_scenario(scenario, term, sigma),
+            }
+        })
+        .collect()
+}
+
+/// Computes the budget (the runs across the cores natively).
+pub fn budget(scenario: &Scenario) -> Result<Budget, FieldError> {
+    let specs = term_specs(scenario);
+    let nominal = run(scenario)?;
+    let outputs = par_map(&specs, |spec| run(&spec.scenario))
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
+    let earth = scenario.to_input()?.earth();
+    Ok(assemble(nominal, specs, outputs, &earth))
+}
+
+/// Assembles the budget from the nominal run and the term runs (in the order of `specs`).
+pub fn assemble(
+    nominal: SimulationOutput,
+    specs: Vec<TermSpec>,
+    outputs: Vec<SimulationOutput>,
+    earth: &EarthAtLatitude,
+) -> Budget {
+    // Mean and sigma at each sample time: every run of one scheme and duration samples the
+    // same times (the samples fall where the same pieces end).
+    let series = nominal
+        .samples
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let mut var = StateVector::zeros();
+            let mut cov = Matrix2::zeros();
+            for out in &outputs {
+                let x = out
+                    .samples
+                    .get(i)
+                    .map_or(out.final_sample.state, |t| t.state);
+                var += x.to_vector().component_mul(&x.to_vector());
+                let p = position_ne_m(&x, earth);
+                cov += p * p.transpose();
+            }
+            let mean_p = position_ne_m(&s.state, earth);
+            BudgetSample {
+                t_s: s.t_s,
+                mean: s.state,
+                sigma: NavErrorState::from_vector(&var.map(f64::sqrt)),
+                position_error_m_rms: (mean_p.norm_squared() + cov.trace()).sqrt(),
+            }
+        })
+        .collect();
+    let finals: Vec<NavErrorState> = outputs.iter().map(|o| o.final_sample.state).collect();
+    let per_term_p: Vec<Vector2<f64>> = finals.iter().map(|x| position_ne_m(x, earth)).collect();
+    let cov: Matrix2<f64> = per_term_p.iter().map(|p| p * p.transpose()).sum();
+    let total = cov.trace();
+    let mut terms: Vec<TermResponse> = specs
+        .into_iter()
+        .zip(outputs)
+        .zip(&per_term_p)
+        .map(|((spec, output), p)| TermResponse {
+            term: spec.term,
+            sigma: spec.sigma,
+            output,
+            position_variance_share: if total > 0.0 {
+                p.norm_squared() / total
+            } else {
+                0.0
+            },
+        })
+        .collect();
+    terms.sort_by(|a, b| {
+        b.position_variance_share
+            .total_cmp(&a.position_variance_share)
+    });
+    let final_position_mean_m = position_ne_m(&nominal.final_sample.state, earth);
+    Budget {
+        nominal,
+        terms,
+        series,
+        final_position_mean_m,
+        final_position_covariance_m2: cov,
+    }
+}
+
+/// Number of state components, for callers that walk [`BudgetSample::sigma`] as a vector.
+pub const BUDGET_STATE_DIM: usize = STATE_DIM;

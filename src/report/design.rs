@@ -1,0 +1,179 @@
+//! What `compare` and `budget` print: the JSON objects of `docs/scenario-format.md` and their
+//! CSV tables.
+
+use crate::design::budget::Budget;
+use crate::design::compare::SchemeRun;
+use crate::design::sensitivity::SensitivityMatrix;
+use crate::engine::navigation::NavErrorState;
+use crate::engine::simulation::NavSample;
+use serde_json::{json, Value};
+use std::io::{self, Write};
+
+/// The state's keys as in `simulate`'s `final` (without time and position error).
+pub fn state_json(st: &NavErrorState) -> Value {
+    json!({
+        "phi_rad": [st.phi_n.x, st.phi_n.y, st.phi_n.z],
+        "dv_mps": [st.dv_n.x, st.dv_n.y],
+        "dlat_rad": st.dlat_rad,
+        "dlon_rad": st.dlon_rad,
+        "accumulated_rad": [st.eps_integral_n.x, st.eps_integral_n.y, st.eps_integral_n.z],
+    })
+}
+
+/// `simulate`'s `final` object for a sample.
+pub fn final_json(f: &NavSample) -> Value {
+    let mut v = state_json(&f.state);
+    v["t_s"] = json!(f.t_s);
+    v["position_error_m"] = json!(f.position_error_m);
+    v
+}
+
+/// The `compare` object: the runs as ranked.
+pub fn compare_json(name: &str, runs: &[SchemeRun]) -> Value {
+    let t_s = runs.first().map_or(0.0, |r| r.output.final_sample.t_s);
+    let schemes: Vec<Value> = runs
+        .iter()
+        .map(|r| {
+            json!({
+                "scheme": r.choice.name(),
+                "period_s": r.output.rotation_period_s,
+                "final": final_json(&r.output.final_sample),
+                "max_position_error_m": r.max_position_error_m,
+                "residual_drift_deg_h": r.residual_drift_deg_h().map(|v| [v.x, v.y, v.z]),
+            })
+        })
+        .collect();
+    json!({ "name": name, "t_s": t_s, "schemes": schemes })
+}
+
+/// The `budget` object: per-term responses and shares, mean and sigma of the final state, and
+/// the sensitivity matrix.
+pub fn budget_json(name: &str, budget: &Budget, matrix: &SensitivityMatrix) -> Value {
+    let last = budget.final_sample();
+    let terms: Vec<Value> = budget
+        .terms
+        .iter()
+        .map(|t| {
+            json!({
+                "term": t.term.name(),
+                "sigma": t.sigma,
+                "unit": t.term.table.unit(),
+                "final_per_sigma": state_json(&t.output.final_sample.state),
+                "position_error_m_per_sigma": t.output.final_sample.position_error_m,
+                "position_variance_share": t.position_variance_share,
+            })
+        })
+        .collect();
+    let mut sigma = state_json(&last.sigma);
+    sigma["position_error_m_rms"] = json!(last.position_error_m_rms);
+    let rows: Vec<Value> = matrix
+        .terms
+        .iter()
+        .zip(&matrix.rows)
+        .map(|(term, cells)| {
+            json!({
+                "term": term.name(),
+                "size": matrix.sizes.get(term.table),
+                "unit": term.table.unit(),
+                "position_error_m": cells.iter().map(|c| c.position_error_m).collect::<Vec<_>>(),
+                "residual_drift_deg_h": cells
+                    .iter()
+                    .map(|c| c.residual_drift_deg_h.map(|v| [v.x, v.y, v.z]))
+                    .collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    json!({
+        "name": name,
+        "t_s": last.t_s,
+        "terms": terms,
+        "final_mean": state_json(&last.mean),
+        "final_sigma": sigma,
+        "sensitivity": {
+            "schemes": matrix.schemes.iter().map(|s| s.name()).collect::<Vec<_>>(),
+            "rows": rows,
+        },
+    })
+}
+
+/// Writes a JSON value pretty-printed, with a newline.
+pub fn write_value(w: &mut impl Write, v: &Value) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *w, v)?;
+    writeln!(w)
+}
+
+/// The `compare` table as CSV, one row per scheme in rank order.
+pub fn write_compare_csv(w: &mut impl Write, runs: &[SchemeRun]) -> io::Result<()> {
+    writeln!(
+        w,
+        "rank,scheme,period_s,residual_e_deg_h,residual_n_deg_h,residual_u_deg_h,phi_e_rad,phi_n_rad,phi_u_rad,position_error_m,max_position_error_m"
+    )?;
+    for (i, r) in runs.iter().enumerate() {
+        let d = r.residual_drift_deg_h();
+        let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:e}"));
+        let phi = r.output.final_sample.state.phi_n;
+        writeln!(
+            w,
+            "{},{},{},{},{},{},{:e},{:e},{:e},{},{}",
+            i + 1,
+            r.choice.name(),
+            r.output
+                .rotation_period_s
+                .map_or(String::new(), |p| p.to_string()),
+            opt(d.map(|v| v.x)),
+            opt(d.map(|v| v.y)),
+            opt(d.map(|v| v.z)),
+            phi.x,
+            phi.y,
+            phi.z,
+            r.output.final_sample.position_error_m,
+            r.max_position_error_m
+        )?;
+    }
+    Ok(())
+}
+
+/// The budget as CSV: one row per term (largest share first), then the sensitivity matrix
+/// (one row per term, one column per scheme, the run-length position error in m).
+pub fn write_budget_csv(
+    w: &mut impl Write,
+    budget: &Budget,
+    matrix: &SensitivityMatrix,
+) -> io::Result<()> {
+    writeln!(
+        w,
+        "term,sigma,unit,position_variance_share,position_error_m_per_sigma,dlat_rad_per_sigma,dlon_rad_per_sigma"
+    )?;
+    for t in &budget.terms {
+        let f = &t.output.final_sample;
+        writeln!(
+            w,
+            "{},{},{},{},{},{:e},{:e}",
+            t.term.name(),
+            t.sigma,
+            t.term.table.unit(),
+            t.position_variance_share,
+            f.position_error_m,
+            f.state.dlat_rad,
+            f.state.dlon_rad
+        )?;
+    }
+    writeln!(w)?;
+    let names: Vec<&str> = matrix.schemes.iter().map(|s| s.name()).collect();
+    writeln!(w, "term,size,unit,{}", names.join(","))?;
+    for (term, cells) in matrix.terms.iter().zip(&matrix.rows) {
+        let values: Vec<String> = cells
+            .iter()
+            .map(|c| c.position_error_m.to_string())
+            .collect();
+        writeln!(
+            w,
+            "{},{},{},{}",
+            term.name(),
+            matrix.sizes.get(term.table),
+            term.table.unit(),
+            values.join(",")
+        )?;
+    }
+    Ok(())
+}
