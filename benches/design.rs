@@ -1,0 +1,61 @@
+//! The design views' targets: the sensitivity matrix of every term under six schemes (72 h
+//! each) in at most 0.5 s, the analytic budget in at most 50 ms, and 1000 Monte Carlo runs of
+//! 72 h in at most 2 s on the 2-core machine.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use rins_explorer::design::budget::budget;
+use rins_explorer::design::monte_carlo::monte_carlo;
+use rins_explorer::design::sensitivity::{sensitivity_matrix, UnitSizes};
+use rins_explorer::design::SchemeChoice;
+use rins_explorer::scenario::Scenario;
+
+const FILE: &str = r#"
+latitude_deg = 40.0
+[gyro_bias_deg_h_sigma]
+x = 0.005
+y = 0.005
+z = 0.005
+[gyro_scale_factor_ppm_sigma]
+x = 5.0
+y = 5.0
+z = 5.0
+[gyro_mounting_arcsec_sigma]
+xy = 2.0
+xz = 2.0
+yx = 2.0
+yz = 2.0
+zx = 2.0
+zy = 2.0
+[accel_bias_ug_sigma]
+x = 20.0
+y = 20.0
+z = 20.0
+[imu]
+tilt_deg = 2.0
+[scheme]
+preset = "four-position"
+rate_deg_s = 10.0
+dwell_s = 300.0
+[run]
+duration_h = 72.0
+"#;
+
+fn design(c: &mut Criterion) {
+    let Ok(scenario) = Scenario::from_toml_str(FILE, "bench") else {
+        return;
+    };
+    let schemes = SchemeChoice::defaults_for(&scenario);
+    let mut group = c.benchmark_group("design_72h");
+    group.sample_size(10);
+    group.bench_function("sensitivity_matrix_all_terms_6_schemes", |b| {
+        b.iter(|| sensitivity_matrix(black_box(&scenario), &schemes, &UnitSizes::default()))
+    });
+    group.bench_function("budget_15_terms", |b| b.iter(|| budget(black_box(&scenario))));
+    group.bench_function("monte_carlo_1000", |b| {
+        b.iter(|| monte_carlo(black_box(&scenario), 1000, 7))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, design);
+criterion_main!(benches);
