@@ -1,4 +1,5 @@
-//! Shareable links: a scenario carried in a URL fragment, `#s=<base64url of the TOML>`.
+//! Shareable links: a scenario carried in a URL fragment, `#s=<base64url of the TOML>`, and
+//! the lesson it was made in, `&lesson=<id>` (a lesson's stable id, not its place in the list).
 //!
 //! The fragment is whatever the page's visitor pasted, so decoding trusts nothing: size is
 //! capped, the payload must be base64url of UTF-8 TOML, and the scenario must validate.
@@ -9,6 +10,10 @@ use base64::Engine as _;
 
 /// The fragment's key.
 pub const FRAGMENT_KEY: &str = "s=";
+/// The lesson's key.
+pub const LESSON_KEY: &str = "lesson=";
+/// The longest lesson id accepted, bytes.
+pub const MAX_LESSON_ID_BYTES: usize = 64;
 /// The longest fragment accepted, bytes (a scenario with many custom steps fits easily).
 pub const MAX_FRAGMENT_BYTES: usize = 64 * 1024;
 
@@ -18,6 +23,12 @@ pub enum FragmentError {
     /// Longer than [`MAX_FRAGMENT_BYTES`].
     #[error("the link's scenario is too long ({0} bytes)")]
     TooLong(usize),
+    /// `s=` with nothing after it.
+    #[error("the link's scenario is empty (nothing after #s=)")]
+    Empty,
+    /// The lesson id is not an id (too long, or characters other than `a-z 0-9 _ -`).
+    #[error("the link's lesson is not a lesson id: {0:?}")]
+    BadLesson(String),
     /// No `s=` key.
     #[error("the link holds no scenario (expected #s=...)")]
     NoScenario,
@@ -29,16 +40,44 @@ pub enum FragmentError {
     Invalid(#[from] ScenarioError),
 }
 
-/// The fragment (without `#`) that carries `scenario`.
-pub fn scenario_to_fragment(scenario: &Scenario) -> String {
-    format!(
-        "{FRAGMENT_KEY}{}",
-        URL_SAFE_NO_PAD.encode(scenario.to_toml_string())
-    )
+/// What a link carries.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// The id of the lesson open when the link was made (not checked against the lessons
+    /// here: the app says when it knows no such lesson).
+    pub lesson: Option<String>,
 }
 
-/// Reads a fragment (with or without the leading `#`). `Ok(None)` for an empty fragment.
+/// The fragment (without `#`) that carries `scenario`.
+pub fn scenario_to_fragment(scenario: &Scenario) -> String {
+    link_to_fragment(scenario, None)
+}
+
+/// The fragment (without `#`) that carries `scenario` and the lesson `lesson` (an id).
+pub fn link_to_fragment(scenario: &Scenario, lesson: Option<&str>) -> String {
+    let mut fragment = format!(
+        "{FRAGMENT_KEY}{}",
+        URL_SAFE_NO_PAD.encode(scenario.to_toml_string())
+    );
+    if let Some(id) = lesson {
+        fragment.push('&');
+        fragment.push_str(LESSON_KEY);
+        fragment.push_str(id);
+    }
+    fragment
+}
+
+/// Reads a fragment's scenario (with or without the leading `#`). `Ok(None)` for an empty
+/// fragment.
 pub fn scenario_from_fragment(fragment: &str) -> Result<Option<Scenario>, FragmentError> {
+    Ok(link_from_fragment(fragment)?.map(|link| link.scenario))
+}
+
+/// Reads a fragment (with or without the leading `#`). `Ok(None)` for an empty fragment (no
+/// link at all); `#s=` with nothing after it is an error, like any other broken link.
+pub fn link_from_fragment(fragment: &str) -> Result<Option<Link>, FragmentError> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
     if fragment.is_empty() {
         return Ok(None);
@@ -50,10 +89,36 @@ pub fn scenario_from_fragment(fragment: &str) -> Result<Option<Scenario>, Fragme
         .split('&')
         .find_map(|part| part.strip_prefix(FRAGMENT_KEY))
         .ok_or(FragmentError::NoScenario)?;
+    let payload = payload.trim_end_matches('=');
+    if payload.trim().is_empty() {
+        return Err(FragmentError::Empty);
+    }
     let bytes = URL_SAFE_NO_PAD
-        .decode(payload.trim_end_matches('='))
+        .decode(payload)
         .map_err(|e| FragmentError::NotBase64(e.to_string()))?;
-    Ok(Some(Scenario::from_bytes(&bytes, "link")?))
+    let scenario = Scenario::from_bytes(&bytes, "link")?;
+    let lesson = match fragment
+        .split('&')
+        .find_map(|part| part.strip_prefix(LESSON_KEY))
+    {
+        None => None,
+        Some(id) if is_lesson_id(id) => Some(id.to_owned()),
+        Some(id) => {
+            let shown: String = id.chars().take(MAX_LESSON_ID_BYTES).collect();
+            return Err(FragmentError::BadLesson(shown));
+        }
+    };
+    Ok(Some(Link { scenario, lesson }))
+}
+
+/// Whether `id` may be a lesson id: short, and only `a-z 0-9 _ -` (what a link can carry
+/// without escaping, and nothing that could be markup).
+fn is_lesson_id(id: &str) -> bool {
+    !id.is_empty()
+        && id.len() <= MAX_LESSON_ID_BYTES
+        && id
+            .bytes()
+            .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_' || b == b'-')
 }
 
 #[cfg(test)]
@@ -73,6 +138,29 @@ mod tests {
             .bytes()
             .all(|b| b.is_ascii_alphanumeric() || b"-_=".contains(&b)));
         assert_eq!(scenario_from_fragment(&format!("#{fragment}")), Ok(Some(s)));
+    }
+
+    #[test]
+    fn a_link_carries_its_lesson() {
+        let s = Scenario::default();
+        let fragment = link_to_fragment(&s, Some("sec3_3_skew_dual_axis"));
+        assert!(
+            fragment.ends_with("&lesson=sec3_3_skew_dual_axis"),
+            "{fragment}"
+        );
+        assert_eq!(
+            link_from_fragment(&fragment),
+            Ok(Some(Link {
+                scenario: s.clone(),
+                lesson: Some("sec3_3_skew_dual_axis".into()),
+            }))
+        );
+        // The order of the keys does not matter.
+        let swapped = format!("lesson=a-b_1&{}", scenario_to_fragment(&s));
+        assert_eq!(
+            link_from_fragment(&swapped).map(|l| l.and_then(|l| l.lesson)),
+            Ok(Some("a-b_1".into()))
+        );
     }
 
     #[test]
@@ -96,6 +184,17 @@ mod tests {
         assert!(matches!(
             scenario_from_fragment(&format!("s={bad}")),
             Err(FragmentError::Invalid(ScenarioError::Invalid { .. }))
+        ));
+        // Issue 10.11: an empty scenario is a broken link, not an all-zero scenario.
+        assert_eq!(scenario_from_fragment("#s="), Err(FragmentError::Empty));
+        assert_eq!(
+            scenario_from_fragment("s=&lesson=x"),
+            Err(FragmentError::Empty)
+        );
+        let ok = scenario_to_fragment(&Scenario::default());
+        assert!(matches!(
+            link_from_fragment(&format!("{ok}&lesson=<b>")),
+            Err(FragmentError::BadLesson(_))
         ));
         let long = "s=".to_owned() + &"A".repeat(MAX_FRAGMENT_BYTES);
         assert!(matches!(

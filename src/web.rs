@@ -5,7 +5,7 @@
 //!
 //! - installs a panic hook that writes the panic message into the page (element
 //!   [`MESSAGE_ELEMENT_ID`]) instead of leaving a frozen or blank canvas;
-//! - reads `window.location.hash` and decodes it with [`scenario_from_fragment`]. A fragment
+//! - reads `window.location.hash` and decodes it with [`link_from_fragment`] (the scenario and the lesson it was made in). A fragment
 //!   that does not hold a valid scenario never stops the app: it opens the default scenario and
 //!   says why in [`Startup::notice`];
 //! - runs [`RinsApp`] with [`eframe::WebRunner`] on wgpu, WebGPU where the browser has it and
@@ -15,7 +15,7 @@
 //! the promise `start` returns; `index.html` shows them.
 
 use crate::gui::{RinsApp, Startup};
-use crate::share::scenario_from_fragment;
+use crate::share::link_from_fragment;
 use eframe::{egui_wgpu, wgpu};
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
@@ -82,19 +82,21 @@ pub fn stop() {
 /// Never fails: a fragment that holds no valid scenario gives the default scenario and a
 /// notice saying why.
 pub fn startup_from_fragment(fragment: &str) -> Startup {
-    match scenario_from_fragment(fragment) {
-        Ok(scenario) => Startup {
-            scenario,
+    match link_from_fragment(fragment) {
+        Ok(Some(link)) => Startup {
+            scenario: Some(link.scenario),
+            lesson: link.lesson,
             notice: None,
         },
+        Ok(None) => Startup::default(),
         Err(e) => {
             let why = e.to_string();
             Startup {
-                scenario: None,
                 notice: Some(format!(
                     "{}. The default scenario is open instead.",
                     why.trim_end_matches('.')
                 )),
+                ..Startup::default()
             }
         }
     }

@@ -1,7 +1,8 @@
 //! The app, driven through its controls as a user would (egui_kittest, no GPU): the plots must
 //! show what the engine computes, and bad input must be refused visibly.
 
-use egui_kittest::kittest::Queryable;
+use eframe::egui::Key;
+use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use rins_explorer::engine::mounting::ARCSEC_PER_RAD;
 use rins_explorer::engine::simulation::simulate;
@@ -17,7 +18,7 @@ fn harness(scenario: Scenario) -> Harness<'static, RinsApp> {
                 cc,
                 Startup {
                     scenario: Some(scenario),
-                    notice: None,
+                    ..Default::default()
                 },
             )
         });
@@ -115,11 +116,8 @@ fn bad_values_are_refused_with_a_visible_message() {
         .field_error("latitude_deg")
         .expect("a message")
         .to_owned();
-    assert!(
-        msg.contains("latitude_deg") && msg.contains("finite"),
-        "{msg}"
-    );
-    h.get_by_label_contains("refused: latitude_deg");
+    assert!(msg.ends_with("is not a finite number"), "{msg}");
+    h.get_by_label_contains("is not a finite number");
 
     h.get_by_label("L").set_value_accesskit(95.0);
     h.run();
@@ -129,13 +127,16 @@ fn bad_values_are_refused_with_a_visible_message() {
         .field_error("latitude_deg")
         .expect("a message")
         .to_owned();
-    assert!(msg.contains("-89.9 ..= 89.9"), "{msg}");
+    assert_eq!(
+        msg, "`95` is out of range: L must be within ±89.9°",
+        "words, not `..=`"
+    );
 
     h.get_by_label("eta_zy").set_value_accesskit(5000.0);
     h.run();
     assert_eq!(h.state().scenario(), &before);
     assert!(h.state().field_error("gyro_mounting_arcsec.zy").is_some());
-    h.get_by_label_contains("refused: gyro_mounting_arcsec.zy");
+    h.get_by_label_contains("`5000` is out of range: eta_zy must be within ±3600 arcsec");
 
     h.get_by_label("omega").set_value_accesskit(0.0);
     h.run();
@@ -151,6 +152,172 @@ fn bad_values_are_refused_with_a_visible_message() {
     h.run();
     assert_eq!(h.state().scenario().latitude_deg, 45.0);
     assert!(h.state().field_error("latitude_deg").is_none());
+}
+
+/// Clicks the field labelled `label` and types `text` one key at a time, checking after each
+/// keystroke that nothing was applied yet; does not commit.
+fn type_keys(h: &mut Harness<'static, RinsApp>, label: &str, text: &str) {
+    h.get_by_label(label).click();
+    h.run();
+    let before = h.state().scenario().clone();
+    for c in text.chars() {
+        h.get_by_label(label).type_text(&c.to_string());
+        h.run();
+        assert_eq!(
+            h.state().scenario(),
+            &before,
+            "a keystroke of {text:?} was applied before the commit"
+        );
+    }
+}
+
+/// Types `text` into the field labelled `label` and presses Enter.
+fn type_and_enter(h: &mut Harness<'static, RinsApp>, label: &str, text: &str) {
+    type_keys(h, label, text);
+    h.key_press(Key::Enter);
+    h.run();
+    h.run();
+}
+
+#[test]
+fn a_typed_value_applies_on_enter_and_a_refused_one_keeps_the_old_value() {
+    let mut h = harness(lesson_scenario("sec3_2_aligned_axis.toml"));
+    let before = h.state().scenario().clone();
+    let width = h.state().layout().controls_width;
+    assert!(width > 200.0, "{width}");
+
+    // Issue 10.1: 3700 is out of range; the "370" typed on the way there must not stick.
+    type_and_enter(&mut h, "eta_xy", "3700");
+    assert_eq!(h.state().scenario(), &before);
+    let msg = h
+        .state()
+        .field_error("gyro_mounting_arcsec.xy")
+        .expect("a message")
+        .to_owned();
+    assert_eq!(
+        msg,
+        "`3700` is out of range: eta_xy must be within ±3600 arcsec"
+    );
+    h.get_by_label_contains("`3700` is out of range");
+    // Issue 10.3: the message wraps inside the panel, the panel keeps its width.
+    assert_eq!(h.state().layout().controls_width, width);
+
+    type_and_enter(&mut h, "L", "95");
+    assert_eq!(h.state().scenario(), &before);
+    type_and_enter(&mut h, "run length", "100000");
+    assert_eq!(h.state().scenario(), &before);
+    assert!(h
+        .state()
+        .field_error("run.duration_h")
+        .unwrap_or("")
+        .starts_with(
+            "`100000` is out of range: run length must be more than 0 h and at most 720 h"
+        ));
+    type_and_enter(&mut h, "eta_yx", "1e9");
+    assert_eq!(h.state().scenario(), &before);
+    assert!(h
+        .state()
+        .field_error("gyro_mounting_arcsec.yx")
+        .unwrap_or("")
+        .starts_with("`1e9` is out of range"));
+    assert_eq!(h.state().layout().controls_width, width);
+
+    // A good value applies on Enter and clears the field's message.
+    type_and_enter(&mut h, "eta_xy", "25");
+    assert_eq!(h.state().scenario().gyro_mounting_arcsec.xy, 25.0);
+    assert!(h.state().field_error("gyro_mounting_arcsec.xy").is_none());
+    assert_plots_match_engine(h.state());
+}
+
+#[test]
+fn text_that_is_not_a_number_is_named_in_the_message() {
+    let mut h = harness(Scenario::default());
+    let before = h.state().scenario().clone();
+    let width = h.state().layout().controls_width;
+
+    // Issue 10.2: `abc` used to revert silently, `nan` to say "inf".
+    type_and_enter(&mut h, "eta_xz", "abc");
+    assert_eq!(h.state().scenario(), &before);
+    let msg = h
+        .state()
+        .field_error("gyro_mounting_arcsec.xz")
+        .expect("a message for abc")
+        .to_owned();
+    assert!(msg.starts_with("`abc` is not a number"), "{msg}");
+    h.get_by_label_contains("`abc` is not a number");
+
+    type_and_enter(&mut h, "L", "nan");
+    assert_eq!(h.state().scenario(), &before);
+    let msg = h
+        .state()
+        .field_error("latitude_deg")
+        .expect("a message for nan")
+        .to_owned();
+    assert_eq!(msg, "`nan` is not a finite number");
+
+    // A long refusal wraps: the panel keeps its width.
+    type_and_enter(
+        &mut h,
+        "theta",
+        "this is not a number at all, and it is long enough to widen any panel",
+    );
+    assert!(h.state().field_error("imu.tilt_deg").is_some());
+    assert_eq!(h.state().layout().controls_width, width);
+}
+
+#[test]
+fn a_typed_value_applies_when_the_field_loses_focus() {
+    let mut h = harness(Scenario::default());
+    type_keys(&mut h, "L", "12.5");
+    assert_eq!(
+        h.state().scenario().latitude_deg,
+        Scenario::default().latitude_deg
+    );
+    // Clicking elsewhere commits.
+    h.get_by_label("eta_xy").click();
+    h.run();
+    h.run();
+    assert_eq!(h.state().scenario().latitude_deg, 12.5);
+}
+
+#[test]
+fn custom_step_errors_name_the_row_the_user_sees_and_the_last_step_stays() {
+    let mut s = Scenario::default();
+    s.scheme.preset = rins_explorer::scenario::SchemePreset::Custom;
+    s.scheme.steps = (0..17)
+        .map(|_| rins_explorer::scenario::StepSpec::Dwell { dwell_s: 10.0 })
+        .collect();
+    let mut h = harness(s.clone());
+    // The 17th row's dwell, the last of the drag values labelled "s" in the steps list.
+    let nodes: Vec<_> = h.query_all_by_value("10 s").collect();
+    assert_eq!(nodes.len(), 17);
+    nodes[16].set_value_accesskit(-5.0);
+    h.run();
+    assert_eq!(h.state().scenario(), &s);
+    let msg = h
+        .state()
+        .field_error("scheme.steps[16].dwell_s")
+        .expect("a message")
+        .to_owned();
+    assert!(msg.contains("-5"), "{msg}");
+    let shown = h.get_by_label_contains("step 17, dwell_s:");
+    assert!(!shown
+        .accesskit_node()
+        .label()
+        .unwrap_or_default()
+        .contains("steps[16]"));
+
+    // One step left: its remove button is disabled and says why.
+    let mut one = Scenario::default();
+    one.scheme.preset = rins_explorer::scenario::SchemePreset::Custom;
+    one.scheme.steps = vec![rins_explorer::scenario::StepSpec::Dwell { dwell_s: 10.0 }];
+    let mut h = harness(one.clone());
+    let remove = h.get_by_label("x");
+    assert!(remove.accesskit_node().is_disabled());
+    remove.hover();
+    h.run();
+    h.get_by_label_contains("needs at least one step");
+    assert_eq!(h.state().scenario(), &one);
 }
 
 #[test]
@@ -230,4 +397,220 @@ fn whole_cycles_samples_the_hours_plots_where_the_imu_is_back_at_its_start() {
     h.get_by_label("whole cycles").click();
     h.run();
     assert_eq!(before, h.state().plotted().phi_arcsec);
+}
+
+fn harness_with(startup: Startup, size: eframe::egui::Vec2) -> Harness<'static, RinsApp> {
+    let mut h = Harness::builder()
+        .with_size(size)
+        .build_eframe(move |cc| RinsApp::new(cc, startup));
+    h.state_mut().set_playing(false);
+    h.state_mut().set_synchronous(true);
+    h.run();
+    h
+}
+
+#[test]
+fn a_link_with_a_lesson_opens_the_lesson_and_an_edit_keeps_its_text_marked_modified() {
+    use rins_explorer::gui::lessons::LESSONS;
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.id() == "sec3_3_skew_dual_axis")
+        .expect("the skew lesson");
+    let own = lesson.scenario().expect("lesson parses");
+    // Issue 10.7: the link's scenario and its lesson id.
+    let mut h = harness_with(
+        Startup {
+            scenario: Some(own.clone()),
+            lesson: Some(lesson.id().to_owned()),
+            ..Default::default()
+        },
+        eframe::egui::vec2(1600.0, 1000.0),
+    );
+    assert_eq!(h.state().lesson_id(), Some(lesson.id()));
+    assert!(!h.state().lesson_modified());
+    h.get_by_label_contains(&lesson.text[..40]);
+    assert!(h.query_by_label("back to the lesson's values").is_none());
+
+    // Issue 10.8: an edit keeps the text, marked modified, with the way back.
+    h.get_by_label("L").set_value_accesskit(45.0);
+    h.run();
+    assert_eq!(h.state().scenario().latitude_deg, 45.0);
+    assert_eq!(h.state().lesson_id(), Some(lesson.id()));
+    assert!(h.state().lesson_modified());
+    h.get_by_label_contains(&lesson.text[..40]);
+    h.get_by_label("modified");
+    h.get_by_label("back to the lesson's values").click();
+    h.run();
+    assert_eq!(h.state().scenario(), &own);
+    assert!(!h.state().lesson_modified());
+    assert_plots_match_engine(h.state());
+}
+
+#[test]
+fn a_link_with_an_unknown_lesson_opens_its_scenario_with_a_notice() {
+    let s = Scenario {
+        latitude_deg: 12.0,
+        ..Default::default()
+    };
+    let h = harness_with(
+        Startup {
+            scenario: Some(s.clone()),
+            lesson: Some("no-such-lesson".into()),
+            ..Default::default()
+        },
+        eframe::egui::vec2(1600.0, 1000.0),
+    );
+    assert_eq!(h.state().scenario(), &s);
+    assert_eq!(h.state().lesson_id(), None);
+    assert!(h.state().notice().unwrap_or("").contains("no-such-lesson"));
+}
+
+#[test]
+fn a_lesson_file_opens_its_lesson() {
+    let mut h = harness(Scenario::default());
+    assert_eq!(h.state().lesson_id(), None);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/scenarios/sec4_four_position.toml");
+    let bytes = std::fs::read(path).expect("lesson file");
+    let ctx = h.ctx.clone();
+    assert!(h
+        .state_mut()
+        .open_scenario_bytes(&ctx, "sec4_four_position.toml", &bytes));
+    h.run();
+    assert_eq!(h.state().lesson_id(), Some("sec4_four_position"));
+    assert!(!h.state().lesson_modified());
+}
+
+#[test]
+fn reset_view_resets_the_playback_speed() {
+    let mut h = harness(Scenario::default());
+    h.get_by_label("speed").click();
+    h.run();
+    h.get_by_label("1000×").click();
+    h.run();
+    assert_eq!(h.state().speed(), 1000.0);
+    h.get_by_label("Reset view").click();
+    h.run();
+    assert_eq!(h.state().speed(), 100.0);
+}
+
+/// Whether `label`'s widget lies inside the window `size`.
+fn on_screen(h: &Harness<'static, RinsApp>, label: &str, size: eframe::egui::Vec2) -> bool {
+    let window = eframe::egui::Rect::from_min_size(eframe::egui::Pos2::ZERO, size);
+    let nodes: Vec<_> = h.get_all_by_label(label).collect();
+    nodes
+        .iter()
+        .all(|n| window.expand(0.5).contains_rect(n.rect()))
+}
+
+#[test]
+fn at_1024x700_every_control_and_plot_is_on_screen() {
+    use rins_explorer::gui::lessons::LESSONS;
+    use rins_explorer::gui::LayoutMode;
+    // Issue 10.5: the lessons panel covered the period and position plots, Reset view, the
+    // time field and "whole cycles".
+    let size = eframe::egui::vec2(1024.0, 700.0);
+    let mut h = harness_with(
+        Startup {
+            scenario: Some(lesson_scenario("sec3_1_one_direction.toml")),
+            ..Default::default()
+        },
+        size,
+    );
+    let layout = h.state().layout();
+    assert_eq!(layout.mode, LayoutMode::Medium);
+    for label in [
+        "Play",
+        "Restart",
+        "speed",
+        "time t",
+        "whole cycles",
+        "Reset view",
+        "exaggeration k",
+        "Scenario",
+        "Lessons",
+        "eta_xy",
+    ] {
+        assert!(on_screen(&h, label, size), "{label} is off screen");
+    }
+    // The plots lie right of the side panel and inside the window.
+    let plots = layout.plots;
+    assert!(plots.left() >= layout.controls_width - 1.0, "{plots:?}");
+    assert!(
+        plots.right() <= size.x + 0.5 && plots.bottom() <= size.y + 0.5,
+        "{plots:?}"
+    );
+    assert!(plots.width() > 500.0 && plots.height() > 200.0, "{plots:?}");
+    // The time slider takes the free width of the time bar (issue 10.6: 77 px on 1600).
+    assert!(h.state().layout().time_slider_width > 300.0);
+
+    // The lessons and the readout are one click away, beside the same view and plots.
+    h.get_by_label("Lessons").click();
+    h.run();
+    h.run();
+    assert!(on_screen(&h, LESSONS[1].title, size));
+    assert!(on_screen(&h, "Readout", size));
+    assert!(on_screen(&h, "Reset view", size));
+    let width = h.state().layout().lessons_width;
+    for lesson in &LESSONS {
+        h.get_by_label(lesson.title).click();
+        h.run();
+        h.run();
+        assert_eq!(h.state().layout().lessons_width, width, "{}", lesson.title);
+    }
+}
+
+#[test]
+fn the_side_panels_keep_their_width_when_a_lesson_changes() {
+    use rins_explorer::gui::lessons::LESSONS;
+    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    let before = h.state().layout();
+    assert!(h.state().layout().time_slider_width > 700.0, "{:?}", before);
+    for lesson in &LESSONS {
+        h.get_by_label(lesson.title).click();
+        h.run();
+        h.run();
+        let now = h.state().layout();
+        // Within rounding (a scroll bar coming or going); the defect was 120 px.
+        assert!(
+            (now.controls_width - before.controls_width).abs() <= 2.0,
+            "{}: {} -> {}",
+            lesson.title,
+            before.controls_width,
+            now.controls_width
+        );
+        assert_eq!(now.lessons_width, before.lessons_width, "{}", lesson.title);
+    }
+}
+
+#[test]
+fn a_phone_gets_one_column_with_the_view_and_plots_below() {
+    use rins_explorer::gui::LayoutMode;
+    let size = eframe::egui::vec2(390.0, 844.0);
+    let mut h = harness_with(
+        Startup {
+            scenario: Some(lesson_scenario("sec3_1_one_direction.toml")),
+            ..Default::default()
+        },
+        size,
+    );
+    assert_eq!(h.state().layout().mode, LayoutMode::Narrow);
+    for label in ["Play", "time t", "Scenario", "Lessons and readout"] {
+        assert!(on_screen(&h, label, size), "{label} is off screen");
+    }
+    // The 3D view and the plots are in the column, as wide as the window.
+    let plots = h.state().layout().plots;
+    assert!(
+        plots.width() <= size.x && plots.width() > 300.0,
+        "{plots:?}"
+    );
+    h.get_by_label("Reset view").scroll_to_me();
+    h.run();
+    assert!(on_screen(&h, "Reset view", size));
+    // The scenario opens in the same column.
+    h.get_by_label("Scenario").click();
+    h.run();
+    h.get_by_label("eta_xy").scroll_to_me();
+    h.run();
+    assert!(on_screen(&h, "eta_xy", size));
 }

@@ -20,7 +20,7 @@ fn the_whole_window_matches_the_reference() {
                 cc,
                 Startup {
                     scenario: Some(scenario),
-                    notice: None,
+                    ..Default::default()
                 },
             )
         });

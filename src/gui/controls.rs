@@ -1,37 +1,258 @@
 //! The side panel: every scenario value, named by its symbol in the paper, with tooltips.
 //!
-//! A change is tried on a copy of the scenario and kept only if [`Scenario::validate`] accepts
-//! it; otherwise the field keeps its old value and shows the validator's message in red.
+//! A typed value is applied when the edit is committed (Enter or focus lost), never per
+//! keystroke: a half-typed `370` on the way to `3700` must not become the scenario. A commit (or
+//! a drag) is tried on a copy of the scenario and kept only if the field's limits and
+//! [`Scenario::validate`] accept it; otherwise the field keeps the value from before the edit
+//! and shows, under it, a message naming the text that was typed.
 
 use crate::engine::earth::EarthModel;
 use crate::engine::mounting::{split_orthogonal_skew, ARCSEC_PER_RAD};
 use crate::engine::scheme::{GimbalAxis, Step};
-use crate::scenario::{Scenario, SchemePreset, StepSpec, MAX_DWELL_S};
+use crate::scenario::{
+    MountingArcsec, Scenario, SchemePreset, StepSpec, MAX_DURATION_H, MAX_DWELL_S,
+    MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
+};
 use eframe::egui;
+use std::cell::RefCell;
 use std::collections::BTreeMap;
 
-/// Refused edits: the key's dotted path and the validator's message.
+/// Refused edits: the key's dotted path (as in [`Scenario::validate`]) and the message.
 pub type FieldErrors = BTreeMap<String, String>;
 
 /// State of the controls that is not part of the scenario.
 #[derive(Default)]
 pub struct ControlsState {
-    /// Refused edits, shown next to their fields.
+    /// Refused edits, shown under their fields.
     pub errors: FieldErrors,
     /// The custom steps kept while another preset is chosen (a preset must have no steps).
     pub stashed_steps: Vec<StepSpec>,
 }
 
+/// The six mounting angles of eq. (8), `eta_ij`: the gyro (or accelerometer) on body axis i
+/// tilted toward body axis j.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MountingAngle {
+    /// `eta_xy`.
+    Xy,
+    /// `eta_xz`.
+    Xz,
+    /// `eta_yx`.
+    Yx,
+    /// `eta_yz`.
+    Yz,
+    /// `eta_zx`.
+    Zx,
+    /// `eta_zy`.
+    Zy,
+}
+
+impl MountingAngle {
+    /// All six, in the file's order.
+    pub const ALL: [MountingAngle; 6] = [
+        MountingAngle::Xy,
+        MountingAngle::Xz,
+        MountingAngle::Yx,
+        MountingAngle::Yz,
+        MountingAngle::Zx,
+        MountingAngle::Zy,
+    ];
+
+    /// The subscript, also the key in the scenario file (`xy`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            MountingAngle::Xy => "xy",
+            MountingAngle::Xz => "xz",
+            MountingAngle::Yx => "yx",
+            MountingAngle::Yz => "yz",
+            MountingAngle::Zx => "zx",
+            MountingAngle::Zy => "zy",
+        }
+    }
+
+    /// What the angle means, for the tooltip.
+    fn meaning(self) -> &'static str {
+        match self {
+            MountingAngle::Xy => "on body x tilted toward body y",
+            MountingAngle::Xz => "on body x tilted toward body z",
+            MountingAngle::Yx => "on body y tilted toward body x",
+            MountingAngle::Yz => "on body y tilted toward body z",
+            MountingAngle::Zx => "on body z tilted toward body x",
+            MountingAngle::Zy => "on body z tilted toward body y",
+        }
+    }
+
+    /// The row of `dC` in eq. (8) the angle sits in.
+    fn row(self) -> &'static str {
+        &self.name()[..1]
+    }
+
+    /// The angle's value, arcsec.
+    pub fn get(self, m: &MountingArcsec) -> f64 {
+        match self {
+            MountingAngle::Xy => m.xy,
+            MountingAngle::Xz => m.xz,
+            MountingAngle::Yx => m.yx,
+            MountingAngle::Yz => m.yz,
+            MountingAngle::Zx => m.zx,
+            MountingAngle::Zy => m.zy,
+        }
+    }
+
+    /// Sets the angle, arcsec.
+    pub fn set(self, m: &mut MountingArcsec, arcsec: f64) {
+        let slot = match self {
+            MountingAngle::Xy => &mut m.xy,
+            MountingAngle::Xz => &mut m.xz,
+            MountingAngle::Yx => &mut m.yx,
+            MountingAngle::Yz => &mut m.yz,
+            MountingAngle::Zx => &mut m.zx,
+            MountingAngle::Zy => &mut m.zy,
+        };
+        *slot = arcsec;
+    }
+}
+
+/// The values a field accepts, said in words in its refusal message (the validator's
+/// `lo ..= hi` is for files; the panel speaks to a person).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Limit {
+    /// Any finite number.
+    Finite,
+    /// Within `±max`.
+    Within(f64),
+    /// From `lo` to `hi`, both included.
+    Between(f64, f64),
+    /// More than zero, at most `max`.
+    PositiveAtMost(f64),
+    /// Nonzero and within `±max`.
+    NonzeroWithin(f64),
+}
+
+impl Limit {
+    /// Why `v` breaks the limit, completing "`text` is ...", or `None` if it fits.
+    fn breach(self, v: f64, symbol: &str, unit: &str) -> Option<String> {
+        if v.is_nan() || v.is_infinite() {
+            return Some("not a finite number".to_owned());
+        }
+        let u = |x: f64| with_unit(x, unit);
+        let (fits, rule) = match self {
+            Limit::Finite => (true, String::new()),
+            Limit::Within(max) => (v.abs() <= max, format!("within ±{}", u(max))),
+            Limit::Between(lo, hi) => (
+                (lo..=hi).contains(&v),
+                format!("between {} and {}", u(lo), u(hi)),
+            ),
+            Limit::PositiveAtMost(max) => (
+                v > 0.0 && v <= max,
+                format!("more than {} and at most {}", u(0.0), u(max)),
+            ),
+            Limit::NonzeroWithin(max) => (
+                v != 0.0 && v.abs() <= max,
+                format!("nonzero and within ±{}", u(max)),
+            ),
+        };
+        (!fits).then(|| format!("out of range: {symbol} must be {rule}"))
+    }
+}
+
+/// `x` with its unit: `30°`, `3600 arcsec`.
+fn with_unit(x: f64, unit: &str) -> String {
+    if unit == "°" || unit.is_empty() {
+        format!("{x}{unit}")
+    } else {
+        format!("{x} {unit}")
+    }
+}
+
+/// A value the user committed: the number, and the text typed if it was typed (a drag or an
+/// accessibility "set value" has no text).
+#[derive(Clone, Debug, PartialEq)]
+struct Commit {
+    value: f64,
+    typed: Option<String>,
+}
+
+impl Commit {
+    /// How the message names the value: the text as typed, else the number.
+    fn shown(&self) -> String {
+        match &self.typed {
+            Some(t) => t.trim().to_owned(),
+            None => format!("{}", self.value),
+        }
+    }
+}
+
+/// A number as typed: egui's reading (whitespace ignored, `−` as minus), `None` if not one.
+fn parse_number(text: &str) -> Option<f64> {
+    let cleaned: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| if c == '−' { '-' } else { c })
+        .collect();
+    cleaned.parse().ok()
+}
+
+/// A number edited by drag or by typing, applied only on commit. Returns the committed value
+/// when there is one this frame (which may equal the old value).
+fn committed_value(
+    ui: &mut egui::Ui,
+    width: f32,
+    value: f64,
+    unit: &str,
+    speed: f64,
+    label: Option<egui::Id>,
+    tooltip: &str,
+) -> Option<Commit> {
+    // The parser runs once, on commit; it keeps the typed text for the message. Text that is
+    // not a number becomes NaN so that the commit is seen (egui would revert it silently).
+    let typed: RefCell<Option<String>> = RefCell::new(None);
+    let mut v = value;
+    // A fixed width that holds the text as typed (scrolled inside): a long text must not
+    // widen the panel.
+    let drag = egui::DragValue::new(&mut v)
+        .min_size(egui::vec2(width, ui.spacing().interact_size.y))
+        .clip_text(true)
+        .speed(speed)
+        .max_decimals(6)
+        .update_while_editing(false)
+        .custom_parser(|text| {
+            typed.replace(Some(text.to_owned()));
+            Some(parse_number(text).unwrap_or(f64::NAN))
+        });
+    let drag = if unit.is_empty() {
+        drag
+    } else {
+        drag.suffix(format!(" {unit}"))
+    };
+    let mut response = ui.add(drag);
+    if let Some(label) = label {
+        response = response.labelled_by(label);
+    }
+    response.on_hover_text(tooltip);
+    let typed = typed.into_inner();
+    // `to_bits`: a committed NaN differs from any old value, and an unchanged commit of the
+    // same text is not an edit.
+    if typed.is_some() || v.to_bits() != value.to_bits() {
+        Some(Commit { value: v, typed })
+    } else {
+        None
+    }
+}
+
 /// Tries `edit` on a copy of `scenario`; keeps it if valid. Returns whether it changed.
+/// A refusal is stored under `key` as "`text` is refused: why".
 fn try_edit(
     scenario: &mut Scenario,
     errors: &mut FieldErrors,
     key: &str,
+    shown: &str,
     edit: impl FnOnce(&mut Scenario),
 ) -> bool {
     let mut candidate = scenario.clone();
     edit(&mut candidate);
     if candidate == *scenario {
+        errors.remove(key);
         return false;
     }
     match candidate.validate() {
@@ -41,78 +262,113 @@ fn try_edit(
             true
         }
         Err(e) => {
-            errors.insert(key.to_owned(), e.to_string());
+            // The validator's words, less its file syntax (`lo ..= hi`).
+            let why = e.message.replace(" ..= ", " to ");
+            let why = if e.key == key {
+                why
+            } else {
+                format!("{}: {why}", e.key)
+            };
+            errors.insert(key.to_owned(), format!("`{shown}` is refused: {why}"));
             false
         }
     }
 }
 
-/// One numeric row: the symbol (with tooltip), the value, the unit; the error below it.
-#[allow(clippy::too_many_arguments)]
-fn number_row(
-    ui: &mut egui::Ui,
-    scenario: &mut Scenario,
-    errors: &mut FieldErrors,
-    key: &str,
-    symbol: &str,
-    tooltip: &str,
-    unit: &str,
+/// A refusal message, in red, wrapped to the panel's width (it must never widen the panel).
+fn error_label(ui: &mut egui::Ui, message: &str) {
+    ui.add(
+        egui::Label::new(egui::RichText::new(message).color(ui.visuals().error_fg_color)).wrap(),
+    );
+}
+
+/// Width of a value field, points.
+const VALUE_WIDTH: f32 = 96.0;
+/// Width of a value field of the step editor, points (five widgets share a row).
+const STEP_VALUE_WIDTH: f32 = 64.0;
+/// Width of the symbol column of the value rows, points.
+const SYMBOL_WIDTH: f32 = 110.0;
+
+/// The symbol of a value row, left-aligned in a column of [`SYMBOL_WIDTH`].
+fn symbol_label(ui: &mut egui::Ui, text: &str) -> egui::Response {
+    let size = egui::vec2(SYMBOL_WIDTH, ui.spacing().interact_size.y);
+    ui.allocate_ui_with_layout(
+        size,
+        egui::Layout::left_to_right(egui::Align::Center),
+        |ui| {
+            ui.set_min_size(size);
+            ui.add(egui::Label::new(text).truncate())
+        },
+    )
+    .inner
+}
+
+/// One numeric value of the scenario as the panel shows it: its symbol (with tooltip), the
+/// value and its unit, and its refusal message under it.
+struct NumberField<'a> {
+    /// The key in [`Scenario::validate`]'s terms, e.g. `latitude_deg`.
+    key: &'a str,
+    /// The symbol shown, e.g. `L` (also the accessible name).
+    symbol: &'a str,
+    tooltip: &'a str,
+    unit: &'a str,
+    /// Drag speed, value units per point.
     speed: f64,
-    get: impl Fn(&Scenario) -> f64,
-    set: impl FnOnce(&mut Scenario, f64),
-) -> bool {
-    let mut value = get(scenario);
-    let mut changed = false;
-    let label = ui.label(symbol).on_hover_text(tooltip);
-    let response = ui
-        .add(
-            egui::DragValue::new(&mut value)
-                .speed(speed)
-                .max_decimals(6)
-                .suffix(format!(" {unit}")),
-        )
-        .labelled_by(label.id)
-        .on_hover_text(tooltip);
-    if response.changed() {
-        changed = try_edit(scenario, errors, key, |s| set(s, value));
-    }
-    ui.end_row();
-    if let Some(message) = errors.get(key) {
-        ui.label("");
-        ui.colored_label(ui.visuals().error_fg_color, format!("refused: {message}"));
-        ui.end_row();
-    }
-    changed
+    limit: Limit,
 }
 
-const GYRO_KEYS: [(&str, &str); 6] = [
-    ("xy", "gyro on body x tilted toward body y"),
-    ("xz", "gyro on body x tilted toward body z"),
-    ("yx", "gyro on body y tilted toward body x"),
-    ("yz", "gyro on body y tilted toward body z"),
-    ("zx", "gyro on body z tilted toward body x"),
-    ("zy", "gyro on body z tilted toward body y"),
-];
-
-fn mounting_get(m: &crate::scenario::MountingArcsec, k: &str) -> f64 {
-    match k {
-        "xy" => m.xy,
-        "xz" => m.xz,
-        "yx" => m.yx,
-        "yz" => m.yz,
-        "zx" => m.zx,
-        _ => m.zy,
+impl NumberField<'_> {
+    /// Draws the row; returns whether the scenario changed.
+    fn show(
+        &self,
+        ui: &mut egui::Ui,
+        scenario: &mut Scenario,
+        errors: &mut FieldErrors,
+        get: impl Fn(&Scenario) -> f64,
+        set: impl FnOnce(&mut Scenario, f64),
+    ) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            let label = symbol_label(ui, self.symbol).on_hover_text(self.tooltip);
+            let old = get(scenario);
+            if let Some(commit) = committed_value(
+                ui,
+                VALUE_WIDTH,
+                old,
+                self.unit,
+                self.speed,
+                Some(label.id),
+                self.tooltip,
+            ) {
+                changed = self.apply(scenario, errors, &commit, set);
+            }
+        });
+        if let Some(message) = errors.get(self.key) {
+            error_label(ui, message);
+        }
+        changed
     }
-}
 
-fn mounting_set(m: &mut crate::scenario::MountingArcsec, k: &str, v: f64) {
-    match k {
-        "xy" => m.xy = v,
-        "xz" => m.xz = v,
-        "yx" => m.yx = v,
-        "yz" => m.yz = v,
-        "zx" => m.zx = v,
-        _ => m.zy = v,
+    fn apply(
+        &self,
+        scenario: &mut Scenario,
+        errors: &mut FieldErrors,
+        commit: &Commit,
+        set: impl FnOnce(&mut Scenario, f64),
+    ) -> bool {
+        let shown = commit.shown();
+        if commit.typed.is_some() && parse_number(&shown).is_none() {
+            errors.insert(
+                self.key.to_owned(),
+                format!("`{shown}` is not a number: {} keeps its value", self.symbol),
+            );
+            return false;
+        }
+        if let Some(why) = self.limit.breach(commit.value, self.symbol, self.unit) {
+            errors.insert(self.key.to_owned(), format!("`{shown}` is {why}"));
+            return false;
+        }
+        try_edit(scenario, errors, self.key, &shown, |s| set(s, commit.value))
     }
 }
 
@@ -126,8 +382,9 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
             .label("name")
             .on_hover_text("Free text, saved in the scenario file.");
         let mut name = scenario.name.clone();
+        let width = ui.available_width().clamp(80.0, 220.0);
         if ui
-            .add(egui::TextEdit::singleline(&mut name).desired_width(220.0))
+            .add(egui::TextEdit::singleline(&mut name).desired_width(width))
             .labelled_by(label.id)
             .changed()
         {
@@ -139,103 +396,115 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
     egui::CollapsingHeader::new("Gyro mounting errors  η_ij (eq. 8)")
         .default_open(true)
         .show(ui, |ui| {
-            egui::Grid::new("gyro_grid")
-                .num_columns(2)
-                .spacing([12.0, 3.0])
-                .show(ui, |ui| {
-                    for (k, what) in GYRO_KEYS {
-                        let key = format!("gyro_mounting_arcsec.{k}");
-                        let tip = format!(
-                            "η_{k}: {what}, arcsec (within ±3600). Row {} of ΔC in eq. (8); \
-                         the rate error is ΔC·ω_ib^b (eq. 13).",
-                            &k[..1]
-                        );
-                        changed |= number_row(
-                            ui,
-                            scenario,
-                            errors,
-                            &key,
-                            &format!("eta_{k}"),
-                            &tip,
-                            "arcsec",
-                            0.1,
-                            |s| mounting_get(&s.gyro_mounting_arcsec, k),
-                            |s, v| mounting_set(&mut s.gyro_mounting_arcsec, k, v),
-                        );
-                    }
-                });
+            for angle in MountingAngle::ALL {
+                let k = angle.name();
+                let key = format!("gyro_mounting_arcsec.{k}");
+                let symbol = format!("eta_{k}");
+                let tooltip = format!(
+                    "η_{k}: gyro {}, arcsec (within ±{MAX_MOUNTING_ARCSEC}). Row {} of ΔC in \
+                     eq. (8); the rate error is ΔC·ω_ib^b (eq. 13).",
+                    angle.meaning(),
+                    angle.row()
+                );
+                changed |= NumberField {
+                    key: &key,
+                    symbol: &symbol,
+                    tooltip: &tooltip,
+                    unit: "arcsec",
+                    speed: 0.1,
+                    limit: Limit::Within(MAX_MOUNTING_ARCSEC),
+                }
+                .show(
+                    ui,
+                    scenario,
+                    errors,
+                    |s| angle.get(&s.gyro_mounting_arcsec),
+                    |s, v| angle.set(&mut s.gyro_mounting_arcsec, v),
+                );
+            }
             mounting_split_ui(ui, scenario);
         });
 
     egui::CollapsingHeader::new("Accelerometer mounting errors  ΔA")
         .default_open(false)
         .show(ui, |ui| {
-            egui::Grid::new("accel_grid")
-                .num_columns(2)
-                .spacing([12.0, 3.0])
-                .show(ui, |ui| {
-                    for (k, what) in GYRO_KEYS {
-                        let key = format!("accel_mounting_arcsec.{k}");
-                        let what = what.replace("gyro", "accelerometer");
-                        let tip = format!(
-                        "The accelerometers' η_{k}: {what}, arcsec (within ±3600). Same layout as \
-                         eq. (8); the force error is ΔA·f^b."
-                    );
-                        changed |= number_row(
-                            ui,
-                            scenario,
-                            errors,
-                            &key,
-                            &format!("accel eta_{k}"),
-                            &tip,
-                            "arcsec",
-                            0.1,
-                            |s| mounting_get(&s.accel_mounting_arcsec, k),
-                            |s, v| mounting_set(&mut s.accel_mounting_arcsec, k, v),
-                        );
-                    }
-                });
+            for angle in MountingAngle::ALL {
+                let k = angle.name();
+                let key = format!("accel_mounting_arcsec.{k}");
+                let symbol = format!("accel eta_{k}");
+                let tooltip = format!(
+                    "The accelerometers' η_{k}: accelerometer {}, arcsec (within \
+                     ±{MAX_MOUNTING_ARCSEC}). Same layout as eq. (8); the force error is ΔA·f^b.",
+                    angle.meaning()
+                );
+                changed |= NumberField {
+                    key: &key,
+                    symbol: &symbol,
+                    tooltip: &tooltip,
+                    unit: "arcsec",
+                    speed: 0.1,
+                    limit: Limit::Within(MAX_MOUNTING_ARCSEC),
+                }
+                .show(
+                    ui,
+                    scenario,
+                    errors,
+                    |s| angle.get(&s.accel_mounting_arcsec),
+                    |s, v| angle.set(&mut s.accel_mounting_arcsec, v),
+                );
+            }
         });
 
     egui::CollapsingHeader::new("IMU attitude  M = Rz(θ0)·Rot(a, θ) (eq. 9, 19)")
         .default_open(true)
         .show(ui, |ui| {
-            egui::Grid::new("imu_grid")
-                .num_columns(2)
-                .spacing([12.0, 3.0])
-                .show(ui, |ui| {
-                    changed |= number_row(
-                        ui,
-                        scenario,
-                        errors,
-                        "imu.heading_deg",
-                        "theta0",
-                        "θ0: initial heading of body x from East toward North (eq. 19), deg.",
-                        "°",
-                        0.5,
-                        |s| s.imu.heading_deg,
-                        |s, v| s.imu.heading_deg = v,
-                    );
-                    changed |= number_row(
-                        ui,
-                        scenario,
-                        errors,
-                        "imu.tilt_deg",
-                        "theta",
-                        "θ: tilt between body z and the rotation axis, deg, 0 ..= 90. Zero is the \
-                     aligned case of sec. 3.2 (eq. 20); small tilts give eq. (21).",
-                        "°",
-                        0.1,
-                        |s| s.imu.tilt_deg,
-                        |s, v| s.imu.tilt_deg = v,
-                    );
-                    changed |= number_row(
-                    ui, scenario, errors, "imu.tilt_azimuth_deg", "psi",
-                    "ψ: azimuth, from body x, of the body-horizontal axis a = [cos ψ, sin ψ, 0] \
-                     the tilt turns about, deg.",
-                    "°", 0.5, |s| s.imu.tilt_azimuth_deg, |s, v| s.imu.tilt_azimuth_deg = v,
-                );
-                });
+            changed |= NumberField {
+                key: "imu.heading_deg",
+                symbol: "theta0",
+                tooltip: "θ0: initial heading of body x from East toward North (eq. 19), deg.",
+                unit: "°",
+                speed: 0.5,
+                limit: Limit::Finite,
+            }
+            .show(
+                ui,
+                scenario,
+                errors,
+                |s| s.imu.heading_deg,
+                |s, v| s.imu.heading_deg = v,
+            );
+            changed |= NumberField {
+                key: "imu.tilt_deg",
+                symbol: "theta",
+                tooltip: "θ: tilt between body z and the rotation axis, deg, from 0 to 90. Zero \
+                          is the aligned case of sec. 3.2 (eq. 20); small tilts give eq. (21).",
+                unit: "°",
+                speed: 0.1,
+                limit: Limit::Between(0.0, 90.0),
+            }
+            .show(
+                ui,
+                scenario,
+                errors,
+                |s| s.imu.tilt_deg,
+                |s, v| s.imu.tilt_deg = v,
+            );
+            changed |= NumberField {
+                key: "imu.tilt_azimuth_deg",
+                symbol: "psi",
+                tooltip: "ψ: azimuth, from body x, of the body-horizontal axis a = [cos ψ, sin ψ, \
+                          0] the tilt turns about, deg.",
+                unit: "°",
+                speed: 0.5,
+                limit: Limit::Finite,
+            }
+            .show(
+                ui,
+                scenario,
+                errors,
+                |s| s.imu.tilt_azimuth_deg,
+                |s, v| s.imu.tilt_azimuth_deg = v,
+            );
         });
 
     egui::CollapsingHeader::new("Rotation scheme")
@@ -248,21 +517,43 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
     egui::CollapsingHeader::new("Site and run")
         .default_open(true)
         .show(ui, |ui| {
-            egui::Grid::new("site_grid").num_columns(2).spacing([12.0, 3.0]).show(ui, |ui| {
-                changed |= number_row(
-                    ui, scenario, errors, "latitude_deg", "L",
-                    "L: latitude, deg, within ±89.9. Sets ω_ie^n = [0, ω_ie cos L, ω_ie sin L] \
-                     (ω_ieN, ω_ieU in the paper).",
-                    "°", 0.5, |s| s.latitude_deg, |s, v| s.latitude_deg = v,
+            changed |= NumberField {
+                key: "latitude_deg",
+                symbol: "L",
+                tooltip: "L: latitude, deg, within ±89.9. Sets ω_ie^n = [0, ω_ie cos L, ω_ie sin \
+                          L] (ω_ieN, ω_ieU in the paper).",
+                unit: "°",
+                speed: 0.5,
+                limit: Limit::Within(MAX_LATITUDE_DEG),
+            }
+            .show(
+                ui,
+                scenario,
+                errors,
+                |s| s.latitude_deg,
+                |s, v| s.latitude_deg = v,
+            );
+            changed |= NumberField {
+                key: "run.duration_h",
+                symbol: "run length",
+                tooltip: "How long the navigation error is propagated, h, more than 0 and at \
+                          most 720.",
+                unit: "h",
+                speed: 0.5,
+                limit: Limit::PositiveAtMost(MAX_DURATION_H),
+            }
+            .show(
+                ui,
+                scenario,
+                errors,
+                |s| s.run.duration_h,
+                |s, v| s.run.duration_h = v,
+            );
+            ui.horizontal(|ui| {
+                let label = symbol_label(ui, "Earth model").on_hover_text(
+                    "wgs84: meridian and prime-vertical radii and normal gravity at L; \
+                         sphere: R = 6378137 m, g = 9.80665 m/s².",
                 );
-                changed |= number_row(
-                    ui, scenario, errors, "run.duration_h", "run length",
-                    "How long the navigation error is propagated, h, > 0 and ≤ 720.",
-                    "h", 0.5, |s| s.run.duration_h, |s, v| s.run.duration_h = v,
-                );
-                let label = ui
-                    .label("Earth model")
-                    .on_hover_text("wgs84: meridian and prime-vertical radii and normal gravity at L; sphere: R = 6378137 m, g = 9.80665 m/s².");
                 let mut earth = scenario.earth;
                 egui::ComboBox::from_id_salt("earth_model")
                     .selected_text(earth.name())
@@ -277,7 +568,6 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
                     scenario.earth = earth;
                     changed = true;
                 }
-                ui.end_row();
             });
         });
     changed
@@ -295,23 +585,22 @@ fn mounting_split_ui(ui: &mut egui::Ui, scenario: &Scenario) {
              are not orthogonal (skew mounting error: no rotation relative to the local level \
              frame cancels it).",
         );
-    egui::Grid::new("split_grid")
-        .num_columns(4)
-        .spacing([10.0, 2.0])
-        .show(ui, |ui| {
-            ui.label("orthogonal  v");
-            ui.monospace(format!("{:+.3}", o.x));
-            ui.monospace(format!("{:+.3}", o.y));
-            ui.monospace(format!("{:+.3} arcsec", o.z));
-            ui.end_row();
-            ui.label("skew  s_xy s_xz s_yz");
-            ui.monospace(format!("{:+.3}", s.x));
-            ui.monospace(format!("{:+.3}", s.y));
-            ui.monospace(format!("{:+.3} arcsec", s.z));
-            ui.end_row();
+    // Wrapped labels, not a grid: larger angles must not widen the panel.
+    for (name, v) in [("orthogonal v", o), ("skew s_xy s_xz s_yz", s)] {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(name);
+            ui.monospace(format!("{:+.3} {:+.3} {:+.3} arcsec", v.x, v.y, v.z));
         });
-    ui.weak(
-        "v: rotation vector of the antisymmetric part; s: off-diagonals of the symmetric part.",
+    }
+    ui.add(
+        egui::Label::new(
+            egui::RichText::new(
+                "v: rotation vector of the antisymmetric part; s: off-diagonals of the symmetric \
+                 part.",
+            )
+            .weak(),
+        )
+        .wrap(),
     );
 }
 
@@ -353,222 +642,332 @@ fn preset_tooltip(p: SchemePreset) -> &'static str {
 
 fn scheme_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsState) -> bool {
     let mut changed = false;
-    egui::Grid::new("scheme_grid")
-        .num_columns(2)
-        .spacing([12.0, 3.0])
-        .show(ui, |ui| {
-            let label = ui.label("scheme").on_hover_text(
-                "The rotation scheme: a list of steps repeated forever (physics.md).",
-            );
-            let mut preset = scenario.scheme.preset;
-            egui::ComboBox::from_id_salt("scheme_preset")
-                .selected_text(preset.name())
-                .width(170.0)
-                .show_ui(ui, |ui| {
-                    for p in SchemePreset::ALL {
-                        ui.selectable_value(&mut preset, p, p.name())
-                            .on_hover_text(preset_tooltip(p));
-                    }
-                })
-                .response
-                .labelled_by(label.id)
-                .on_hover_text(preset_tooltip(preset));
-            ui.end_row();
-            if preset != scenario.scheme.preset {
-                let old = scenario.scheme.preset;
-                if preset == SchemePreset::Custom {
-                    let steps = if state.stashed_steps.is_empty() {
-                        steps_of(scenario)
-                    } else {
-                        std::mem::take(&mut state.stashed_steps)
-                    };
-                    scenario.scheme.steps = steps;
-                } else if old == SchemePreset::Custom {
-                    state.stashed_steps = std::mem::take(&mut scenario.scheme.steps);
+    ui.horizontal(|ui| {
+        let label = symbol_label(ui, "scheme")
+            .on_hover_text("The rotation scheme: a list of steps repeated forever (physics.md).");
+        let mut preset = scenario.scheme.preset;
+        egui::ComboBox::from_id_salt("scheme_preset")
+            .selected_text(preset.name())
+            .width(170.0)
+            .show_ui(ui, |ui| {
+                for p in SchemePreset::ALL {
+                    ui.selectable_value(&mut preset, p, p.name())
+                        .on_hover_text(preset_tooltip(p));
                 }
-                scenario.scheme.preset = preset;
-                if preset != SchemePreset::Custom && scenario.scheme.rate_deg_s == 0.0 {
-                    scenario.scheme.rate_deg_s = 6.0;
-                }
-                state.errors.retain(|k, _| !k.starts_with("scheme"));
+            })
+            .response
+            .labelled_by(label.id)
+            .on_hover_text(preset_tooltip(preset));
+        if preset != scenario.scheme.preset {
+            let old = scenario.scheme.preset;
+            if preset == SchemePreset::Custom {
+                let steps = if state.stashed_steps.is_empty() {
+                    steps_of(scenario)
+                } else {
+                    std::mem::take(&mut state.stashed_steps)
+                };
+                scenario.scheme.steps = steps;
+            } else if old == SchemePreset::Custom {
+                state.stashed_steps = std::mem::take(&mut scenario.scheme.steps);
+            }
+            scenario.scheme.preset = preset;
+            if preset != SchemePreset::Custom && scenario.scheme.rate_deg_s == 0.0 {
+                scenario.scheme.rate_deg_s = 6.0;
+            }
+            state.errors.retain(|k, _| !k.starts_with("scheme"));
+            changed = true;
+        }
+    });
+    if scenario.scheme.preset != SchemePreset::Custom {
+        changed |= NumberField {
+            key: "scheme.rate_deg_s",
+            symbol: "omega",
+            tooltip: "ω: rotation rate, deg/s, nonzero, |ω| at most 1000. The sign is the \
+                      direction: + turns counter-clockwise about U seen from above. Eq. (17)'s \
+                      2π·sign(ω)·Δ'33 term follows it.",
+            unit: "°/s",
+            speed: 0.1,
+            limit: Limit::NonzeroWithin(MAX_RATE_DEG_S),
+        }
+        .show(
+            ui,
+            scenario,
+            &mut state.errors,
+            |s| s.scheme.rate_deg_s,
+            |s, v| s.scheme.rate_deg_s = v,
+        );
+        ui.horizontal(|ui| {
+            symbol_label(ui, "direction");
+            let positive = scenario.scheme.rate_deg_s > 0.0;
+            ui.label(if positive {
+                "+ (counter-clockwise)"
+            } else {
+                "− (clockwise)"
+            });
+            if ui
+                .button("reverse")
+                .on_hover_text("Flip the sign of ω: the direction of every turn.")
+                .clicked()
+            {
+                scenario.scheme.rate_deg_s = -scenario.scheme.rate_deg_s;
                 changed = true;
             }
-            if scenario.scheme.preset != SchemePreset::Custom {
-                changed |= number_row(
-                ui, scenario, &mut state.errors, "scheme.rate_deg_s", "omega",
-                "ω: rotation rate, deg/s, nonzero, |ω| ≤ 1000. The sign is the direction: + turns \
-                 counter-clockwise about U seen from above. Eq. (17)'s 2π·sign(ω)·Δ'33 term \
-                 follows it.",
-                "°/s", 0.1, |s| s.scheme.rate_deg_s, |s, v| s.scheme.rate_deg_s = v,
-            );
-                ui.label("direction");
-                ui.horizontal(|ui| {
-                    let positive = scenario.scheme.rate_deg_s > 0.0;
-                    ui.label(if positive {
-                        "+ (counter-clockwise)"
-                    } else {
-                        "− (clockwise)"
-                    });
-                    if ui
-                        .button("reverse")
-                        .on_hover_text("Flip the sign of ω: the direction of every turn.")
-                        .clicked()
-                    {
-                        scenario.scheme.rate_deg_s = -scenario.scheme.rate_deg_s;
-                        changed = true;
-                    }
-                });
-                ui.end_row();
-                if scenario.scheme.preset.has_stops() {
-                    changed |= number_row(
-                        ui,
-                        scenario,
-                        &mut state.errors,
-                        "scheme.dwell_s",
-                        "dwell",
-                        "How long the IMU stops at each position, s, 0 ..= 86400.",
-                        "s",
-                        1.0,
-                        |s| s.scheme.dwell_s,
-                        |s, v| s.scheme.dwell_s = v,
-                    );
-                }
-            }
         });
+        if scenario.scheme.preset.has_stops() {
+            changed |= NumberField {
+                key: "scheme.dwell_s",
+                symbol: "dwell",
+                tooltip: "How long the IMU stops at each position, s, from 0 to 86400.",
+                unit: "s",
+                speed: 1.0,
+                limit: Limit::Between(0.0, MAX_DWELL_S),
+            }
+            .show(
+                ui,
+                scenario,
+                &mut state.errors,
+                |s| s.scheme.dwell_s,
+                |s, v| s.scheme.dwell_s = v,
+            );
+        }
+    }
     if scenario.scheme.preset == SchemePreset::Custom {
         changed |= steps_ui(ui, scenario, &mut state.errors);
     }
     if let Ok(scheme) = scenario.build_scheme() {
         let net = scheme.net_angles();
-        ui.weak(format!(
-            "period T = {:.1} s; net turn per period: outer {:+.0}°, inner {:+.0}°",
-            scheme.period_s(),
-            net.outer_rad.to_degrees(),
-            net.inner_rad.to_degrees()
-        ));
+        ui.add(
+            egui::Label::new(
+                egui::RichText::new(format!(
+                    "period T = {:.1} s; net turn per period: outer {:+.0}°, inner {:+.0}°",
+                    scheme.period_s(),
+                    net.outer_rad.to_degrees(),
+                    net.inner_rad.to_degrees()
+                ))
+                .weak(),
+            )
+            .wrap(),
+        );
     }
     changed
 }
 
+/// What a button of the step editor asks for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum StepAction {
+    MoveUp(usize),
+    Remove(usize),
+    Add(StepKind),
+}
+
+/// The kinds of step the editor adds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum StepKind {
+    Outer,
+    Inner,
+    Dwell,
+}
+
+/// The validator's key of step `i` (0-based), e.g. `scheme.steps[3].angle_deg`.
+fn step_key(i: usize, field: &str) -> String {
+    format!("scheme.steps[{i}].{field}")
+}
+
+/// The message of a refused step edit, named by the row number the user sees (1-based).
+fn step_message(i: usize, field: &str, message: &str) -> String {
+    // The validator says `scheme.steps[16].rate_deg_s`; the row is labelled 17.
+    let internal = step_key(i, field);
+    let message = message.replace(&format!("{internal}: "), "");
+    format!("step {}, {field}: {message}", i + 1)
+}
+
 fn steps_ui(ui: &mut egui::Ui, scenario: &mut Scenario, errors: &mut FieldErrors) -> bool {
     let mut changed = false;
-    let mut action: Option<(usize, &str)> = None;
+    let mut action: Option<StepAction> = None;
     ui.label("custom steps (repeated forever):");
     let steps = scenario.scheme.steps.clone();
-    egui::Grid::new("steps_grid")
-        .num_columns(5)
-        .spacing([6.0, 3.0])
-        .show(ui, |ui| {
-            for (i, step) in steps.iter().enumerate() {
-                ui.label(format!("{}.", i + 1));
-                match *step {
-                    StepSpec::Rotate {
-                        axis,
-                        angle_deg,
-                        rate_deg_s,
-                    } => {
-                        let mut axis_v = axis;
-                        egui::ComboBox::from_id_salt(("step_axis", i))
-                            .selected_text(axis_v.name())
-                            .width(60.0)
-                            .show_ui(ui, |ui| {
-                                ui.selectable_value(&mut axis_v, GimbalAxis::Outer, "outer");
-                                ui.selectable_value(&mut axis_v, GimbalAxis::Inner, "inner");
-                            });
-                        let mut a = angle_deg;
-                        let ra = ui
-                            .add(egui::DragValue::new(&mut a).speed(1.0).suffix(" °"))
-                            .on_hover_text("Signed angle, deg: the sign is the direction.");
-                        let mut r = rate_deg_s;
-                        let rr = ui
-                            .add(egui::DragValue::new(&mut r).speed(0.1).suffix(" °/s"))
-                            .on_hover_text("Speed, deg/s, positive, ≤ 1000.");
-                        if axis_v != axis || ra.changed() || rr.changed() {
-                            let key = if rr.changed() {
-                                "rate_deg_s"
-                            } else {
-                                "angle_deg"
-                            };
-                            changed |= try_edit(
-                                scenario,
-                                errors,
-                                &format!("scheme.steps[{i}].{key}"),
-                                |s| {
-                                    s.scheme.steps[i] = StepSpec::Rotate {
-                                        axis: axis_v,
-                                        angle_deg: a,
-                                        rate_deg_s: r,
-                                    };
-                                },
-                            );
-                        }
+    let count = steps.len();
+    for (i, step) in steps.iter().enumerate() {
+        ui.horizontal_wrapped(|ui| {
+            ui.add_sized([24.0, ui.spacing().interact_size.y], egui::Label::new(format!("{}.", i + 1)));
+            match *step {
+                StepSpec::Rotate {
+                    axis,
+                    angle_deg,
+                    rate_deg_s,
+                } => {
+                    let mut axis_v = axis;
+                    let name = format!("step {} axis", i + 1);
+                    egui::ComboBox::from_id_salt(("step_axis", i))
+                        .selected_text(axis_v.name())
+                        .width(60.0)
+                        .show_ui(ui, |ui| {
+                            ui.selectable_value(&mut axis_v, GimbalAxis::Outer, "outer");
+                            ui.selectable_value(&mut axis_v, GimbalAxis::Inner, "inner");
+                        })
+                        .response
+                        .widget_info(|| {
+                            egui::WidgetInfo::labeled(egui::Role::ComboBox, true, &name)
+                        });
+                    if axis_v != axis {
+                        changed |= try_edit(
+                            scenario,
+                            errors,
+                            &step_key(i, "axis"),
+                            axis_v.name(),
+                            |s| {
+                                s.scheme.steps[i] = StepSpec::Rotate {
+                                    axis: axis_v,
+                                    angle_deg,
+                                    rate_deg_s,
+                                };
+                            },
+                        );
                     }
-                    StepSpec::Dwell { dwell_s } => {
-                        ui.label("dwell");
-                        let mut d = dwell_s;
-                        if ui
-                            .add(egui::DragValue::new(&mut d).speed(1.0).suffix(" s"))
-                            .on_hover_text(format!("Stop, s, > 0 and ≤ {MAX_DWELL_S}."))
-                            .changed()
-                        {
-                            changed |= try_edit(
-                                scenario,
-                                errors,
-                                &format!("scheme.steps[{i}].dwell_s"),
-                                |s| {
-                                    s.scheme.steps[i] = StepSpec::Dwell { dwell_s: d };
-                                },
-                            );
+                    let angle = committed_value(
+                        ui,
+                        STEP_VALUE_WIDTH,
+                        angle_deg,
+                        "°",
+                        1.0,
+                        None,
+                        "Signed angle, deg, nonzero: the sign is the direction.",
+                    );
+                    let rate = committed_value(
+                        ui,
+                        STEP_VALUE_WIDTH,
+                        rate_deg_s,
+                        "°/s",
+                        0.1,
+                        None,
+                        "Speed, deg/s, more than 0 and at most 1000.",
+                    );
+                    for (field, commit) in [("angle_deg", angle), ("rate_deg_s", rate)] {
+                        let Some(commit) = commit else { continue };
+                        let key = step_key(i, field);
+                        let shown = commit.shown();
+                        if !commit.value.is_finite() {
+                            let what = if parse_number(&shown).is_none() {
+                                "not a number"
+                            } else {
+                                "not a finite number"
+                            };
+                            errors.insert(key, format!("`{shown}` is {what}"));
+                            continue;
                         }
-                        ui.label("");
+                        changed |= try_edit(scenario, errors, &key, &shown, |s| {
+                            if let StepSpec::Rotate {
+                                angle_deg, rate_deg_s, ..
+                            } = &mut s.scheme.steps[i]
+                            {
+                                if field == "angle_deg" {
+                                    *angle_deg = commit.value;
+                                } else {
+                                    *rate_deg_s = commit.value;
+                                }
+                            }
+                        });
                     }
                 }
-                ui.horizontal(|ui| {
-                    if ui.small_button("up").on_hover_text("Move up").clicked() {
-                        action = Some((i, "up"));
+                StepSpec::Dwell { dwell_s } => {
+                    ui.add_sized([60.0, ui.spacing().interact_size.y], egui::Label::new("dwell"));
+                    if let Some(commit) = committed_value(
+                        ui,
+                        STEP_VALUE_WIDTH,
+                        dwell_s,
+                        "s",
+                        1.0,
+                        None,
+                        &format!("Stop, s, more than 0 and at most {MAX_DWELL_S}."),
+                    ) {
+                        let key = step_key(i, "dwell_s");
+                        let shown = commit.shown();
+                        if commit.value.is_finite() {
+                            changed |= try_edit(scenario, errors, &key, &shown, |s| {
+                                s.scheme.steps[i] = StepSpec::Dwell {
+                                    dwell_s: commit.value,
+                                };
+                            });
+                        } else {
+                            let what = if parse_number(&shown).is_none() {
+                                "not a number"
+                            } else {
+                                "not a finite number"
+                            };
+                            errors.insert(key, format!("`{shown}` is {what}"));
+                        }
                     }
-                    if ui.small_button("x").on_hover_text("Remove").clicked() {
-                        action = Some((i, "remove"));
-                    }
-                });
-                ui.end_row();
+                }
+            }
+            if ui
+                .add_enabled(i > 0, egui::Button::new("up").small())
+                .on_hover_text("Move this step up")
+                .on_disabled_hover_text("The first step cannot move up.")
+                .clicked()
+            {
+                action = Some(StepAction::MoveUp(i));
+            }
+            if ui
+                .add_enabled(count > 1, egui::Button::new("x").small())
+                .on_hover_text("Remove this step")
+                .on_disabled_hover_text(
+                    "A custom scheme needs at least one step: add another before removing this one.",
+                )
+                .clicked()
+            {
+                action = Some(StepAction::Remove(i));
             }
         });
-    for (key, message) in errors.iter().filter(|(k, _)| k.starts_with("scheme.steps")) {
-        ui.colored_label(ui.visuals().error_fg_color, format!("refused: {message}"))
-            .on_hover_text(key.as_str());
+        // This row's refusals, under it, named by the row's own number.
+        let prefix = format!("scheme.steps[{i}].");
+        let mine: Vec<String> = errors
+            .iter()
+            .filter_map(|(k, m)| {
+                k.strip_prefix(&prefix)
+                    .map(|field| step_message(i, field, m))
+            })
+            .collect();
+        for message in mine {
+            error_label(ui, &message);
+        }
     }
-    ui.horizontal(|ui| {
+    if let Some(message) = errors.get("scheme.steps") {
+        error_label(ui, message);
+    }
+    ui.horizontal_wrapped(|ui| {
         if ui.button("+ outer turn").clicked() {
-            action = Some((usize::MAX, "outer"));
+            action = Some(StepAction::Add(StepKind::Outer));
         }
         if ui.button("+ inner turn").clicked() {
-            action = Some((usize::MAX, "inner"));
+            action = Some(StepAction::Add(StepKind::Inner));
         }
         if ui.button("+ dwell").clicked() {
-            action = Some((usize::MAX, "dwell"));
+            action = Some(StepAction::Add(StepKind::Dwell));
         }
     });
-    if let Some((i, what)) = action {
+    if let Some(action) = action {
         let steps = &mut scenario.scheme.steps;
         let len = steps.len();
-        match what {
-            "up" if i > 0 && i < len => steps.swap(i, i - 1),
-            "remove" if i < len && len > 1 => {
+        match action {
+            StepAction::MoveUp(i) if i > 0 && i < len => steps.swap(i, i - 1),
+            StepAction::Remove(i) if i < len && len > 1 => {
                 steps.remove(i);
             }
-            "outer" | "inner" => steps.push(StepSpec::Rotate {
-                axis: if what == "outer" {
-                    GimbalAxis::Outer
-                } else {
-                    GimbalAxis::Inner
+            StepAction::Add(kind) => steps.push(match kind {
+                StepKind::Outer | StepKind::Inner => StepSpec::Rotate {
+                    axis: if kind == StepKind::Outer {
+                        GimbalAxis::Outer
+                    } else {
+                        GimbalAxis::Inner
+                    },
+                    angle_deg: 180.0,
+                    rate_deg_s: 10.0,
                 },
-                angle_deg: 180.0,
-                rate_deg_s: 10.0,
+                StepKind::Dwell => StepSpec::Dwell { dwell_s: 60.0 },
             }),
-            "dwell" => steps.push(StepSpec::Dwell { dwell_s: 60.0 }),
             _ => {}
         }
+        // Row numbers moved: the old messages would point at the wrong rows.
         errors.retain(|k, _| !k.starts_with("scheme.steps"));
         changed = true;
     }

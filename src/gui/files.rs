@@ -339,10 +339,11 @@ impl Files {
     }
 }
 
-/// Writes the scenario into the page URL, so that a copied link reproduces the view.
+/// Writes the scenario (and the open lesson's id) into the page URL, so that a copied link
+/// reproduces the view, lesson text and all.
 #[cfg(target_arch = "wasm32")]
-pub fn write_url_fragment(scenario: &crate::scenario::Scenario) {
-    let fragment = format!("#{}", crate::share::scenario_to_fragment(scenario));
+pub fn write_url_fragment(scenario: &crate::scenario::Scenario, lesson: Option<&str>) {
+    let fragment = format!("#{}", crate::share::link_to_fragment(scenario, lesson));
     if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
         let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&fragment));
     }

@@ -21,6 +21,12 @@ pub struct Lesson {
 }
 
 impl Lesson {
+    /// The lesson's stable id, carried by links (`&lesson=<id>`) and stored views: its file's
+    /// stem, e.g. `sec3_3_skew_dual_axis` (a place in the list would change with the list).
+    pub fn id(&self) -> &'static str {
+        self.file.strip_suffix(".toml").unwrap_or(self.file)
+    }
+
     /// The lesson's scenario.
     pub fn scenario(&self) -> Result<Scenario, ScenarioError> {
         Scenario::from_toml_str(self.toml, self.file)
@@ -49,6 +55,11 @@ const fn lesson(
         equation,
         text,
     }
+}
+
+/// The index in [`LESSONS`] of the lesson with id `id`.
+pub fn index_of(id: &str) -> Option<usize> {
+    LESSONS.iter().position(|l| l.id() == id)
 }
 
 /// The lessons, in the paper's order.

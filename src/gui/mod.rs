@@ -38,6 +38,8 @@ const STORAGE_VIEW: &str = "rins_view";
 pub struct Startup {
     /// The scenario to open, if the entry point has one.
     pub scenario: Option<Scenario>,
+    /// The id of the lesson the scenario belongs to (a link made while a lesson was open).
+    pub lesson: Option<String>,
     /// A notice to show once, e.g. "the link's scenario is refused: ...".
     pub notice: Option<String>,
 }
@@ -50,7 +52,8 @@ struct ViewState {
     exaggeration: f64,
     speed: f64,
     t_s: f64,
-    lesson: Option<usize>,
+    /// The open lesson's id ([`lessons::Lesson::id`]).
+    lesson: Option<String>,
     /// The hours plots sampled only where a whole cycle ends (the engine's
     /// `samples_at_cycle_ends`).
     cycle_ends: bool,
@@ -69,11 +72,127 @@ impl Default for ViewState {
     }
 }
 
+impl ViewState {
+    /// The stored view with every value the app could not use replaced by its default, and
+    /// what was replaced (stored state is checked as strictly as files and links: a NaN camera
+    /// draws a black view, a speed of -1 plays backwards).
+    fn validated(mut self) -> (Self, Vec<&'static str>) {
+        let default = Self::default();
+        let mut replaced = Vec::new();
+        let c = &self.camera;
+        let camera_ok = c.yaw_rad.is_finite()
+            && c.pitch_rad.is_finite()
+            && (-1.5..=1.5).contains(&c.pitch_rad)
+            && c.distance.is_finite()
+            && (2.5..=40.0).contains(&c.distance);
+        if !camera_ok {
+            self.camera = default.camera;
+            replaced.push("camera");
+        }
+        if !(self.exaggeration.is_finite() && (1.0..=100_000.0).contains(&self.exaggeration)) {
+            self.exaggeration = default.exaggeration;
+            replaced.push("exaggeration");
+        }
+        if !SPEEDS.contains(&self.speed) {
+            self.speed = default.speed;
+            replaced.push("speed");
+        }
+        if !(self.t_s.is_finite() && self.t_s >= 0.0) {
+            self.t_s = 0.0;
+            replaced.push("time");
+        }
+        if let Some(id) = &self.lesson {
+            if lessons::index_of(id).is_none() {
+                self.lesson = None;
+                replaced.push("lesson");
+            }
+        }
+        (self, replaced)
+    }
+}
+
 /// A message for the user.
 #[derive(Clone, Debug, PartialEq)]
 struct Notice {
     text: String,
     is_error: bool,
+}
+
+/// Default width of the scenario panel, points.
+const CONTROLS_WIDTH_PX: f32 = 350.0;
+/// Default width of the lessons panel, points.
+const LESSONS_WIDTH_PX: f32 = 330.0;
+
+/// How the window is laid out, by its width.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LayoutMode {
+    /// Scenario | view and plots | lessons.
+    #[default]
+    Wide,
+    /// One side panel with tabs (scenario or lessons) beside the view and plots.
+    Medium,
+    /// One scrolled column (a phone).
+    Narrow,
+}
+
+impl LayoutMode {
+    /// Narrowest window with both side panels, points: the plots keep about 330 points each.
+    pub const WIDE_MIN_PX: f32 = 1360.0;
+    /// Narrowest window with a side panel, points.
+    pub const MEDIUM_MIN_PX: f32 = 760.0;
+
+    /// The layout of a window `width_px` points wide.
+    pub fn for_width(width_px: f32) -> Self {
+        if width_px >= Self::WIDE_MIN_PX {
+            LayoutMode::Wide
+        } else if width_px >= Self::MEDIUM_MIN_PX {
+            LayoutMode::Medium
+        } else {
+            LayoutMode::Narrow
+        }
+    }
+}
+
+/// Which side panel [`LayoutMode::Medium`] shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum SideTab {
+    #[default]
+    Scenario,
+    Lessons,
+}
+
+/// Where the last frame put things, points (for tests: a message must not move the layout,
+/// every control must be on screen).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Layout {
+    /// The layout chosen for the window's width.
+    pub mode: LayoutMode,
+    /// The whole window.
+    pub window: egui::Rect,
+    /// The area of the four plots.
+    pub plots: egui::Rect,
+    /// Width of the lessons panel (the last time it was shown).
+    pub lessons_width: f32,
+    /// Width of the scenario panel.
+    pub controls_width: f32,
+    /// Whether the `eps^n` plot was dragged or zoomed away from the cursor.
+    pub eps_detached: bool,
+    /// Width of the time slider with its value box.
+    pub time_slider_width: f32,
+}
+
+impl Default for Layout {
+    fn default() -> Self {
+        Self {
+            mode: LayoutMode::default(),
+            window: egui::Rect::NOTHING,
+            plots: egui::Rect::NOTHING,
+            lessons_width: 0.0,
+            controls_width: 0.0,
+            eps_detached: false,
+            time_slider_width: 0.0,
+        }
+    }
 }
 
 /// The rins-explorer app.
@@ -82,10 +201,16 @@ pub struct RinsApp {
     run: Option<Run>,
     plotted: Plotted,
     eps_window_start_s: f64,
+    /// The `eps^n` window the plot last drew, s (a new one re-attaches a detached plot).
+    eps_start_drawn_s: f64,
     run_error: Option<String>,
     notice: Option<Notice>,
     controls: ControlsState,
     view: ViewState,
+    /// The open lesson's own scenario, to tell when the controls have moved away from it.
+    lesson_scenario: Option<Scenario>,
+    layout: Layout,
+    side_tab: SideTab,
     playing: bool,
     has_wgpu: bool,
     files: Files,
@@ -115,36 +240,63 @@ impl RinsApp {
             .storage
             .and_then(|s| eframe::get_value::<String>(s, STORAGE_SCENARIO))
             .and_then(|text| Scenario::from_toml_str(&text, "last session").ok());
-        let mut view = cc
+        let (mut view, replaced) = cc
             .storage
             .and_then(|s| eframe::get_value::<ViewState>(s, STORAGE_VIEW))
-            .unwrap_or_default();
+            .unwrap_or_default()
+            .validated();
+        let mut notices: Vec<String> = startup.notice.into_iter().collect();
+        if !replaced.is_empty() {
+            notices.push(format!(
+                "the stored view had an unusable {}; the default is used",
+                replaced.join(", ")
+            ));
+        }
         let from_entry = startup.scenario.is_some();
         let scenario = match (startup.scenario, stored_scenario) {
             (Some(s), _) => s,
             (None, Some(s)) => s,
             // A first start opens the first lesson, text and all.
             (None, None) => {
-                view.lesson = Some(0);
+                view.lesson = Some(lessons::LESSONS[0].id().to_owned());
                 lessons::LESSONS[0].scenario().unwrap_or_default()
             }
         };
         if from_entry {
-            view.lesson = None;
+            view.lesson = match startup.lesson {
+                Some(id) if lessons::index_of(&id).is_some() => Some(id),
+                Some(id) => {
+                    notices.push(format!(
+                        "the link's lesson \"{id}\" is not one of the lessons; its scenario is \
+                         open without a lesson"
+                    ));
+                    None
+                }
+                None => None,
+            };
         }
+        let lesson_scenario = view
+            .lesson
+            .as_deref()
+            .and_then(lessons::index_of)
+            .and_then(|i| lessons::LESSONS[i].scenario().ok());
         let (screenshot_tx, screenshot_rx) = mpsc::channel();
         let mut app = Self {
             scenario,
             run: None,
             plotted: Plotted::default(),
             eps_window_start_s: 0.0,
+            eps_start_drawn_s: f64::NAN,
             run_error: None,
-            notice: startup.notice.map(|text| Notice {
-                text,
+            notice: (!notices.is_empty()).then(|| Notice {
+                text: notices.join(". "),
                 is_error: true,
             }),
+            lesson_scenario,
             controls: ControlsState::default(),
             view,
+            layout: Layout::default(),
+            side_tab: SideTab::default(),
             playing: true,
             has_wgpu,
             files: Files::default(),
@@ -179,6 +331,29 @@ impl RinsApp {
     /// The message shown next to a refused field (`key` as in [`Scenario::validate`]).
     pub fn field_error(&self, key: &str) -> Option<&str> {
         self.controls.errors.get(key).map(String::as_str)
+    }
+
+    /// The id of the open lesson, if any (its text is shown, marked "modified" once the
+    /// controls differ from its scenario).
+    pub fn lesson_id(&self) -> Option<&str> {
+        self.view.lesson.as_deref()
+    }
+
+    /// Whether the scenario differs from the open lesson's own (false without a lesson).
+    pub fn lesson_modified(&self) -> bool {
+        self.lesson_scenario
+            .as_ref()
+            .is_some_and(|own| *own != self.scenario)
+    }
+
+    /// The playback speed, simulated seconds per second.
+    pub fn speed(&self) -> f64 {
+        self.view.speed
+    }
+
+    /// Where the last frame put the panels.
+    pub fn layout(&self) -> Layout {
+        self.layout
     }
 
     /// The notice shown in the top bar, if any.
@@ -226,7 +401,11 @@ impl RinsApp {
     pub fn open_scenario_bytes(&mut self, ctx: &egui::Context, name: &str, bytes: &[u8]) -> bool {
         match Scenario::from_bytes(bytes, name) {
             Ok(s) => {
-                self.set_scenario(ctx, s, None);
+                // A lesson's own file opens the lesson, text and all.
+                let lesson = lessons::LESSONS
+                    .iter()
+                    .position(|l| l.scenario().is_ok_and(|ls| ls == s));
+                self.set_scenario(ctx, s, lesson);
                 self.notice = Some(Notice {
                     text: format!("opened {name}"),
                     is_error: false,
@@ -264,15 +443,17 @@ impl RinsApp {
     }
 
     fn set_scenario(&mut self, ctx: &egui::Context, scenario: Scenario, lesson: Option<usize>) {
+        let lesson = lesson.and_then(|i| lessons::LESSONS.get(i));
+        self.lesson_scenario = lesson.and_then(|l| l.scenario().ok());
+        self.view.lesson = lesson.map(|l| l.id().to_owned());
         self.scenario = scenario;
-        self.view.lesson = lesson;
         self.controls = ControlsState::default();
         self.recompute(ctx);
     }
 
     fn recompute(&mut self, ctx: &egui::Context) {
         #[cfg(target_arch = "wasm32")]
-        files::write_url_fragment(&self.scenario);
+        files::write_url_fragment(&self.scenario, self.view.lesson.as_deref());
         let _ = ctx;
         #[cfg(not(target_arch = "wasm32"))]
         if self.last_run_ms > SLOW_RUN_MS && !self.synchronous {
@@ -393,7 +574,7 @@ impl RinsApp {
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.heading(RichText::new("rins-explorer").strong());
             ui.separator();
             if ui
@@ -445,100 +626,149 @@ impl RinsApp {
                     repaint.request_repaint();
                 });
             }
-            ui.separator();
-            if let Some(n) = &self.notice {
-                let color = if n.is_error {
-                    ui.visuals().error_fg_color
-                } else {
-                    Color32::from_rgb(140, 200, 140)
-                };
-                ui.add(egui::Label::new(RichText::new(&n.text).color(color)).truncate())
-                    .on_hover_text(&n.text);
+        });
+        // The notice on its own row, wrapped: a phone must read all of it.
+        if let Some(n) = &self.notice {
+            let color = if n.is_error {
+                ui.visuals().error_fg_color
+            } else {
+                Color32::from_rgb(140, 200, 140)
+            };
+            let text = n.text.clone();
+            ui.horizontal(|ui| {
                 if ui.small_button("x").on_hover_text("Dismiss").clicked() {
                     self.notice = None;
                 }
-            }
-        });
+                ui.add(egui::Label::new(RichText::new(text).color(color)).wrap());
+            });
+        }
     }
 
-    fn time_bar(&mut self, ui: &mut egui::Ui) {
-        let duration_s = self.scenario.run.duration_h * S_PER_H;
+    fn time_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
         let mut recompute = false;
-        ui.horizontal(|ui| {
-            let label = if self.playing { "Pause" } else { "Play" };
-            if ui.button(label).on_hover_text("Play or pause the gimbal motion.").clicked() {
-                self.playing = !self.playing;
-            }
-            if ui.button("Restart").on_hover_text("Back to t = 0").clicked() {
-                self.set_time_s(0.0);
-            }
-            let speed_label = ui.label("speed");
-            egui::ComboBox::from_id_salt("speed")
-                .selected_text(format!("{}×", self.view.speed))
-                .width(80.0)
-                .show_ui(ui, |ui| {
-                    for s in SPEEDS {
-                        ui.selectable_value(&mut self.view.speed, s, format!("{s}×"));
-                    }
-                })
-                .response
-                .labelled_by(speed_label.id)
-                .on_hover_text("Simulated seconds per second of wall-clock time.");
-            let time_label = ui.label("time t");
-            let mut t_h = self.view.t_s / S_PER_H;
-            // What follows the slider: its value, the gimbal angles, the "whole cycles" box.
-            ui.spacing_mut().slider_width = (ui.available_width() - 340.0).max(80.0);
-            let slider = ui
-                .add(
-                    egui::Slider::new(&mut t_h, 0.0..=duration_s / S_PER_H)
-                        .suffix(" h")
-                        .max_decimals(3),
-                )
-                .labelled_by(time_label.id)
-                .on_hover_text("The time shown by the 3D view and the plot cursors (shared).");
-            if slider.changed() {
-                self.set_time_s(t_h * S_PER_H);
-            }
-            if let Some(run) = &self.run {
-                let st = run.input.scheme.state_at(self.view.t_s);
-                ui.monospace(format!(
-                    "α {:5.1}° β {:5.1}°",
-                    st.angles.outer_rad.to_degrees().rem_euclid(360.0),
-                    st.angles.inner_rad.to_degrees().rem_euclid(360.0)
-                ))
-                .on_hover_text("Outer gimbal angle α (about U) and inner gimbal angle β (about L(α)·x), mod 360°.");
-            }
-            ui.separator();
-            // Sampling at cycle ends shows the trend only while it still resolves the Schuler
-            // oscillation: a cycle of at most an eighth of its period.
-            let enabled = self.run.as_ref().is_some_and(|run| run.short_cycle_s.is_some());
-            let r = ui
-                .add_enabled(
-                    enabled,
-                    egui::Checkbox::new(&mut self.view.cycle_ends, "whole cycles"),
-                )
-                .on_hover_text(
-                    "Sample the hours plots only where the IMU is back at its start: the trend \
-                     without the swing inside each cycle, which samples seconds to minutes apart \
-                     draw as a band. Off: evenly spaced samples.",
-                )
-                .on_disabled_hover_text(
-                    "Only for schemes that come back to their start within an eighth of the \
-                     Schuler period (about 10 min): sampled less often, the Schuler oscillation \
-                     itself would alias.",
-                );
-            if r.changed() {
-                recompute = true;
-            }
-        });
+        if narrow {
+            // A phone: the buttons on one (wrapped) row, the slider on its own.
+            ui.horizontal_wrapped(|ui| {
+                self.time_buttons(ui);
+                recompute |= self.time_extras(ui);
+            });
+            ui.horizontal(|ui| {
+                let time_label = ui.label("time t");
+                self.time_slider(ui, time_label.id);
+            });
+        } else {
+            ui.horizontal(|ui| {
+                self.time_buttons(ui);
+                let time_label = ui.label("time t");
+                // The slider takes the width the other items leave: the trailing items are
+                // laid out first, right to left, and the slider fills the rest (issue 10.6).
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    recompute |= self.time_extras(ui);
+                    ui.separator();
+                    ui.with_layout(egui::Layout::left_to_right(egui::Align::Center), |ui| {
+                        self.time_slider(ui, time_label.id);
+                    });
+                });
+            });
+        }
         if recompute {
             let ctx = ui.ctx().clone();
             self.recompute(&ctx);
         }
     }
 
+    /// Play or pause, restart, speed.
+    fn time_buttons(&mut self, ui: &mut egui::Ui) {
+        let label = if self.playing { "Pause" } else { "Play" };
+        if ui
+            .button(label)
+            .on_hover_text("Play or pause the gimbal motion.")
+            .clicked()
+        {
+            self.playing = !self.playing;
+        }
+        if ui
+            .button("Restart")
+            .on_hover_text("Back to t = 0")
+            .clicked()
+        {
+            self.set_time_s(0.0);
+        }
+        let speed_label = ui.label("speed");
+        egui::ComboBox::from_id_salt("speed")
+            .selected_text(format!("{}×", self.view.speed))
+            .width(80.0)
+            .show_ui(ui, |ui| {
+                for s in SPEEDS {
+                    ui.selectable_value(&mut self.view.speed, s, format!("{s}×"));
+                }
+            })
+            .response
+            .labelled_by(speed_label.id)
+            .on_hover_text("Simulated seconds per second of wall-clock time.");
+    }
+
+    /// The "whole cycles" box and the gimbal angles; returns whether to recompute.
+    fn time_extras(&mut self, ui: &mut egui::Ui) -> bool {
+        // Sampling at cycle ends shows the trend only while it still resolves the Schuler
+        // oscillation: a cycle of at most an eighth of its period.
+        let enabled = self
+            .run
+            .as_ref()
+            .is_some_and(|run| run.short_cycle_s.is_some());
+        let r = ui
+            .add_enabled(
+                enabled,
+                egui::Checkbox::new(&mut self.view.cycle_ends, "whole cycles"),
+            )
+            .on_hover_text(
+                "Sample the hours plots only where the IMU is back at its start: the trend \
+                 without the swing inside each cycle, which samples seconds to minutes apart \
+                 draw as a band. Off: evenly spaced samples.",
+            )
+            .on_disabled_hover_text(
+                "Only for schemes that come back to their start within an eighth of the \
+                 Schuler period (about 10 min): sampled less often, the Schuler oscillation \
+                 itself would alias.",
+            );
+        if let Some(run) = &self.run {
+            let st = run.input.scheme.state_at(self.view.t_s);
+            ui.monospace(format!(
+                "α {:5.1}° β {:5.1}°",
+                st.angles.outer_rad.to_degrees().rem_euclid(360.0),
+                st.angles.inner_rad.to_degrees().rem_euclid(360.0)
+            ))
+            .on_hover_text(
+                "Outer gimbal angle α (about U) and inner gimbal angle β (about L(α)·x), \
+                 mod 360°.",
+            );
+        }
+        r.changed()
+    }
+
+    /// The time slider, as wide as the space left.
+    fn time_slider(&mut self, ui: &mut egui::Ui, label: egui::Id) {
+        let duration_s = self.scenario.run.duration_h * S_PER_H;
+        let mut t_h = self.view.t_s / S_PER_H;
+        // The slider's own value box is about this wide.
+        const VALUE_BOX_PX: f32 = 100.0;
+        ui.spacing_mut().slider_width = (ui.available_width() - VALUE_BOX_PX).max(60.0);
+        let slider = ui
+            .add(
+                egui::Slider::new(&mut t_h, 0.0..=duration_s / S_PER_H)
+                    .suffix(" h")
+                    .max_decimals(3),
+            )
+            .labelled_by(label)
+            .on_hover_text("The time shown by the 3D view and the plot cursors (shared).");
+        self.layout.time_slider_width = slider.rect.width();
+        if slider.changed() {
+            self.set_time_s(t_h * S_PER_H);
+        }
+    }
+
     fn view3d(&mut self, ui: &mut egui::Ui, height: f32) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("3D view").strong());
             ui.separator();
             let label = ui.label("exaggeration k").on_hover_text(
@@ -552,10 +782,13 @@ impl RinsApp {
             .labelled_by(label.id);
             if ui
                 .button("Reset view")
-                .on_hover_text("Back to the default camera (or double-click the view).")
+                .on_hover_text(
+                    "Back to the default camera and playback speed (double-click the view: \
+                     the camera only).",
+                )
                 .clicked()
             {
-                self.view.camera = OrbitCamera::default();
+                self.reset_view();
             }
             ui.weak("drag: orbit · wheel: zoom");
         });
@@ -646,32 +879,127 @@ impl RinsApp {
         );
     }
 
-    fn lesson_panel(&mut self, ui: &mut egui::Ui) {
+    /// The scenario controls; an edit recomputes and keeps the lesson open (its text then
+    /// shows "modified" and a way back).
+    fn controls_ui(&mut self, ui: &mut egui::Ui) {
+        if controls::controls_ui(ui, &mut self.scenario, &mut self.controls) {
+            let ctx = ui.ctx().clone();
+            self.recompute(&ctx);
+        }
+    }
+
+    /// The tabs of the one side panel of [`LayoutMode::Medium`].
+    fn side_tabs(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.selectable_value(
+                &mut self.side_tab,
+                SideTab::Scenario,
+                RichText::new("Scenario").heading(),
+            );
+            ui.selectable_value(
+                &mut self.side_tab,
+                SideTab::Lessons,
+                RichText::new("Lessons").heading(),
+            )
+            .on_hover_text("The lessons and the readout of the numbers.");
+        });
+    }
+
+    /// The 3D view and the plots; `one_column` for a phone (fixed heights, scrolled).
+    fn center(&mut self, ui: &mut egui::Ui, one_column: bool) {
+        let height = if one_column {
+            260.0
+        } else {
+            (ui.available_height() * 0.42).max(160.0)
+        };
+        self.view3d(ui, height);
+        ui.add_space(4.0);
+        let duration_s = self.scenario.run.duration_h * S_PER_H;
+        // The eps plot follows the cursor again on Play or when its window moved.
+        let follow =
+            self.playing || self.eps_window_start_s.to_bits() != self.eps_start_drawn_s.to_bits();
+        self.eps_start_drawn_s = self.eps_window_start_s;
+        let top = ui.cursor().top();
+        let outcome = plots::plots_ui(
+            ui,
+            &self.plotted,
+            self.view.t_s,
+            duration_s,
+            follow,
+            one_column,
+        );
+        self.layout.plots = egui::Rect::from_min_max(
+            egui::pos2(ui.min_rect().left(), top),
+            ui.min_rect().right_bottom(),
+        );
+        self.layout.eps_detached = outcome.eps_detached;
+        if let Some(t) = outcome.clicked_s {
+            self.set_time_s(t);
+        }
+    }
+
+    /// Back to the default camera and playback speed.
+    pub fn reset_view(&mut self) {
+        let default = ViewState::default();
+        self.view.camera = default.camera;
+        self.view.speed = default.speed;
+    }
+
+    /// The lessons, the open one's text, and the readout; `heading` where no tab or header
+    /// already names it.
+    fn lesson_panel(&mut self, ui: &mut egui::Ui, heading: bool) {
         let ctx = ui.ctx().clone();
-        ui.heading("Lessons");
+        if heading {
+            ui.heading("Lessons");
+        }
         ui.weak("Each loads a scenario that shows one result of the paper.");
         let mut chosen = None;
+        let open = self.view.lesson.as_deref().and_then(lessons::index_of);
         for (i, lesson) in lessons::LESSONS.iter().enumerate() {
-            let selected = self.view.lesson == Some(i);
+            let selected = open == Some(i);
             if ui.selectable_label(selected, lesson.title).clicked() {
                 chosen = Some(i);
             }
         }
-        if let Some(i) = chosen {
-            self.open_lesson(&ctx, i);
-        }
-        if let Some(lesson) = self.view.lesson.and_then(|i| lessons::LESSONS.get(i)) {
+        if let Some((i, lesson)) = open.and_then(|i| lessons::LESSONS.get(i).map(|l| (i, l))) {
             ui.separator();
             ui.label(RichText::new(lesson.title).strong());
+            if self.lesson_modified() {
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(
+                        RichText::new("modified")
+                            .color(Color32::from_rgb(230, 190, 120))
+                            .strong(),
+                    )
+                    .on_hover_text(
+                        "The controls differ from the lesson's scenario: the numbers of the text \
+                         are the lesson's, not the screen's.",
+                    );
+                    if ui
+                        .button("back to the lesson's values")
+                        .on_hover_text("Reload the lesson's scenario.")
+                        .clicked()
+                    {
+                        chosen = Some(i);
+                    }
+                });
+            }
             // The theme's code background, so the equation reads in light and dark mode alike.
             egui::Frame::new()
                 .fill(ui.visuals().code_bg_color)
                 .inner_margin(6.0)
                 .corner_radius(4.0)
                 .show(ui, |ui| {
-                    ui.label(RichText::new(lesson.equation).monospace().strong());
+                    // Wrapped: a long equation must not widen the panel.
+                    ui.add(
+                        egui::Label::new(RichText::new(lesson.equation).monospace().strong())
+                            .wrap(),
+                    );
                 });
             ui.label(lesson.text);
+        }
+        if let Some(i) = chosen {
+            self.open_lesson(&ctx, i);
         }
         ui.separator();
         self.readout(ui);
@@ -688,66 +1016,113 @@ impl RinsApp {
         };
         let out = &run.output;
         let a = ARCSEC_PER_RAD;
-        egui::Grid::new("readout")
-            .num_columns(2)
-            .spacing([8.0, 2.0])
-            .striped(true)
-            .show(ui, |ui| {
-                ui.label("period T");
+        // A name line above each value, not a grid: a grid's columns widen the panel when a
+        // scheme adds rows with longer names or values.
+        ui.vertical(|ui| {
+            ui.label("period T");
+            ui.monospace(format!(
+                "{:.1} s ({} whole)",
+                out.period_s,
+                out.periods.len()
+            ));
+            ui.add_space(3.0);
+            if let Some(p) = out.periods.get(0) {
+                ui.label("∫ε^n dt, period 1")
+                    .on_hover_text("E, N, U, arcsec");
                 ui.monospace(format!(
-                    "{:.1} s ({} whole)",
-                    out.period_s,
-                    out.periods.len()
+                    "{:+.4} {:+.4} {:+.4} \"",
+                    p.x * a,
+                    p.y * a,
+                    p.z * a
                 ));
-                ui.end_row();
-                if let Some(p) = out.periods.get(0) {
-                    ui.label("∫ε^n dt, period 1")
-                        .on_hover_text("E, N, U, arcsec");
-                    ui.monospace(format!(
-                        "{:+.4} {:+.4} {:+.4} \"",
-                        p.x * a,
-                        p.y * a,
-                        p.z * a
-                    ));
-                    ui.end_row();
+                ui.add_space(3.0);
+            }
+            // A scheme back at its start only every few periods: each period of the cycle,
+            // and the cycle, so that the readout tells the same story as the period plot.
+            let cycle = run.cycle_periods.unwrap_or(1);
+            if cycle > 1 && out.periods.len() >= cycle {
+                let mut sum = nalgebra::Vector3::zeros();
+                for k in 1..cycle {
+                    if let Some(p) = out.periods.get(k) {
+                        ui.label(format!("∫ε^n dt, period {}", k + 1))
+                            .on_hover_text("E, N, U, arcsec");
+                        ui.monospace(format!(
+                            "{:+.4} {:+.4} {:+.4} \"",
+                            p.x * a,
+                            p.y * a,
+                            p.z * a
+                        ));
+                        ui.add_space(3.0);
+                    }
                 }
-                if let Some(c) = out.closed_form_period_rad {
-                    ui.label("eq. (17)")
-                        .on_hover_text("closed form, E, N, U, arcsec");
-                    ui.monospace(format!(
-                        "{:+.4} {:+.4} {:+.4} \"",
-                        c.x * a,
-                        c.y * a,
-                        c.z * a
-                    ));
-                    ui.end_row();
+                for k in 0..cycle {
+                    sum += out.periods.get(k).unwrap_or_else(nalgebra::Vector3::zeros);
                 }
-                let f = &out.final_sample;
-                let acc = f.state.eps_integral_n * a;
-                ui.label(format!("∫ε^n dt, {:.0} h", f.t_s / S_PER_H))
+                ui.label(format!("per cycle ({cycle} periods)"))
                     .on_hover_text(
-                        "The paper's accumulated error angle over the run, E, N, U, arcsec",
+                        "The scheme is back at its start only after this many periods: \
+                         ∫ε^n dt over one cycle, E, N, U, arcsec",
                     );
-                ui.monospace(format!("{:+.1} {:+.1} {:+.1} \"", acc.x, acc.y, acc.z));
-                ui.end_row();
-                ui.label("  = U in degrees");
-                ui.monospace(format!("{:+.4}°", acc.z / 3600.0));
-                ui.end_row();
-                let phi = f.state.phi_n * a;
-                ui.label(format!("φ at {:.0} h", f.t_s / S_PER_H))
-                    .on_hover_text(
-                        "The navigation attitude error, E, N, U, arcsec (grows like −∫ε^n dt)",
-                    );
-                ui.monospace(format!("{:+.1} {:+.1} {:+.1} \"", phi.x, phi.y, phi.z));
-                ui.end_row();
-                ui.label("position error");
                 ui.monospace(format!(
-                    "{:.1} m = {:.3} nmi",
-                    f.position_error_m,
-                    f.position_error_m / M_PER_NMI
+                    "{:+.4} {:+.4} {:+.4} \"",
+                    sum.x * a,
+                    sum.y * a,
+                    sum.z * a
                 ));
-                ui.end_row();
-            });
+                ui.add_space(3.0);
+            }
+            if let Some(c) = out.closed_form_period_rad {
+                ui.label("eq. (17)")
+                    .on_hover_text("closed form, E, N, U, arcsec");
+                ui.monospace(format!(
+                    "{:+.4} {:+.4} {:+.4} \"",
+                    c.x * a,
+                    c.y * a,
+                    c.z * a
+                ));
+                ui.add_space(3.0);
+            }
+            let (whole, at_whole) = run.whole_cycles;
+            if whole > 0 && out.period_s > 0.0 {
+                let v = at_whole * a;
+                ui.label(format!(
+                    "∫ε^n dt, {:.1} h",
+                    whole as f64 * out.period_s / S_PER_H
+                ))
+                .on_hover_text(format!(
+                    "At the end of the last whole cycle ({whole} periods): without the \
+                         swing inside an unfinished period. E, N, U, arcsec"
+                ));
+                ui.monospace(format!("{:+.1} {:+.1} {:+.1} \"", v.x, v.y, v.z));
+                ui.add_space(3.0);
+            }
+            let f = &out.final_sample;
+            let acc = f.state.eps_integral_n * a;
+            ui.label(format!("∫ε^n dt, {:.0} h (end)", f.t_s / S_PER_H))
+                .on_hover_text(
+                    "The paper's accumulated error angle at the end of the run, E, N, U, \
+                         arcsec (may fall inside a period)",
+                );
+            ui.monospace(format!("{:+.1} {:+.1} {:+.1} \"", acc.x, acc.y, acc.z));
+            ui.add_space(3.0);
+            ui.label("  = U in degrees");
+            ui.monospace(format!("{:+.4}°", acc.z / 3600.0));
+            ui.add_space(3.0);
+            let phi = f.state.phi_n * a;
+            ui.label(format!("φ at {:.0} h", f.t_s / S_PER_H))
+                .on_hover_text(
+                    "The navigation attitude error, E, N, U, arcsec (grows like −∫ε^n dt)",
+                );
+            ui.monospace(format!("{:+.1} {:+.1} {:+.1} \"", phi.x, phi.y, phi.z));
+            ui.add_space(3.0);
+            ui.label("position error");
+            ui.monospace(format!(
+                "{:.1} m = {:.3} nmi",
+                f.position_error_m,
+                f.position_error_m / M_PER_NMI
+            ));
+            ui.add_space(3.0);
+        });
         if self.is_computing() {
             ui.horizontal(|ui| {
                 ui.spinner();
@@ -805,49 +1180,88 @@ impl eframe::App for RinsApp {
             ctx.request_repaint();
         }
 
+        let mode = LayoutMode::for_width(ui.max_rect().width());
+        self.layout.mode = mode;
+        self.layout.window = ui.max_rect();
+
         egui::Panel::top("top_bar").show(ui, |ui| {
             ui.add_space(2.0);
             self.top_bar(ui);
             ui.add_space(2.0);
         });
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(350.0)
-            .min_size(280.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.add_space(4.0);
-                    ui.heading("Scenario");
-                    if controls::controls_ui(ui, &mut self.scenario, &mut self.controls) {
-                        self.view.lesson = None;
-                        self.recompute(&ctx);
-                    }
-                });
-            });
-        egui::Panel::right("lessons")
-            .resizable(true)
-            .default_size(330.0)
-            .min_size(240.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.add_space(4.0);
-                    self.lesson_panel(ui);
-                });
-            });
+        // Before the side panels, so that the time bar spans the whole window.
         egui::Panel::bottom("time_bar").show(ui, |ui| {
             ui.add_space(3.0);
-            self.time_bar(ui);
+            self.time_bar(ui, mode == LayoutMode::Narrow);
             ui.add_space(3.0);
         });
-        egui::CentralPanel::default_margins().show(ui, |ui| {
-            let height = (ui.available_height() * 0.44).max(200.0);
-            self.view3d(ui, height);
-            ui.add_space(4.0);
-            let duration_s = self.scenario.run.duration_h * S_PER_H;
-            if let Some(t) = plots::plots_ui(ui, &self.plotted, self.view.t_s, duration_s) {
-                self.set_time_s(t);
+        match mode {
+            LayoutMode::Wide => {
+                let left = egui::Panel::left("controls")
+                    .resizable(true)
+                    .default_size(CONTROLS_WIDTH_PX)
+                    .min_size(280.0)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            ui.add_space(4.0);
+                            ui.heading("Scenario");
+                            self.controls_ui(ui);
+                        });
+                    });
+                self.layout.controls_width = left.response.rect.width();
+                let right = egui::Panel::right("lessons")
+                    .resizable(true)
+                    .default_size(LESSONS_WIDTH_PX)
+                    .min_size(240.0)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            ui.add_space(4.0);
+                            self.lesson_panel(ui, true);
+                        });
+                    });
+                self.layout.lessons_width = right.response.rect.width();
+                egui::CentralPanel::default_margins().show(ui, |ui| self.center(ui, false));
             }
-        });
+            LayoutMode::Medium => {
+                // One side panel, the scenario or the lessons: both beside the view and plots
+                // leave the plots too narrow to read below this width.
+                let side = egui::Panel::left("side")
+                    .resizable(true)
+                    .default_size(LESSONS_WIDTH_PX)
+                    .min_size(260.0)
+                    .show(ui, |ui| {
+                        ui.add_space(4.0);
+                        self.side_tabs(ui);
+                        ui.separator();
+                        egui::ScrollArea::vertical().show(ui, |ui| match self.side_tab {
+                            SideTab::Scenario => self.controls_ui(ui),
+                            SideTab::Lessons => self.lesson_panel(ui, false),
+                        });
+                    });
+                match self.side_tab {
+                    SideTab::Scenario => self.layout.controls_width = side.response.rect.width(),
+                    SideTab::Lessons => self.layout.lessons_width = side.response.rect.width(),
+                }
+                egui::CentralPanel::default_margins().show(ui, |ui| self.center(ui, false));
+            }
+            LayoutMode::Narrow => {
+                // A phone: one column, everything reachable by scrolling.
+                egui::CentralPanel::default_margins().show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        egui::CollapsingHeader::new(RichText::new("Lessons and readout").heading())
+                            .default_open(self.view.lesson.is_some())
+                            .show(ui, |ui| self.lesson_panel(ui, false));
+                        egui::CollapsingHeader::new(RichText::new("Scenario").heading())
+                            .default_open(false)
+                            .show(ui, |ui| self.controls_ui(ui));
+                        ui.separator();
+                        self.center(ui, true);
+                    });
+                });
+                self.layout.controls_width = self.layout.window.width();
+                self.layout.lessons_width = self.layout.window.width();
+            }
+        }
         self.files.show(&ctx);
     }
 
@@ -893,4 +1307,63 @@ pub fn run_native() -> Result<(), String> {
         };
         format!("{e}\n  {hint}")
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_good_stored_view_is_kept_as_it_is() {
+        let view = ViewState {
+            speed: 1000.0,
+            t_s: 5.0,
+            lesson: Some(lessons::LESSONS[2].id().to_owned()),
+            ..Default::default()
+        };
+        assert_eq!(view.clone().validated(), (view, vec![]));
+    }
+
+    #[test]
+    fn garbage_in_the_stored_view_is_replaced_by_the_defaults() {
+        // Issue 10.16: a NaN camera drew a black view, speed -1 showed "-1x".
+        let mut view = ViewState {
+            speed: -1.0,
+            exaggeration: f64::INFINITY,
+            t_s: f64::NAN,
+            lesson: Some("no-such-lesson".into()),
+            ..Default::default()
+        };
+        view.camera.yaw_rad = f32::NAN;
+        let (fixed, replaced) = view.validated();
+        assert_eq!(
+            replaced,
+            vec!["camera", "exaggeration", "speed", "time", "lesson"]
+        );
+        let default = ViewState::default();
+        assert_eq!(fixed.camera, default.camera);
+        assert_eq!(fixed.speed, default.speed);
+        assert_eq!(fixed.exaggeration, default.exaggeration);
+        assert_eq!(fixed.t_s, 0.0);
+        assert_eq!(fixed.lesson, None);
+
+        for speed in [0.0, 7.0, f64::NAN, 1e300] {
+            let view = ViewState {
+                speed,
+                ..Default::default()
+            };
+            assert_eq!(view.validated().1, vec!["speed"], "{speed}");
+        }
+        let mut far = ViewState::default();
+        far.camera.distance = 1e9;
+        assert_eq!(far.validated().1, vec!["camera"]);
+    }
+
+    #[test]
+    fn stored_views_of_the_older_layout_read_as_the_default() {
+        // The view once stored the lesson as an index: such a view must still load.
+        let view: ViewState =
+            serde_json::from_str(r#"{"speed": 10.0, "lesson": 3}"#).unwrap_or_default();
+        assert_eq!(view.validated().1, Vec::<&str>::new());
+    }
 }

@@ -28,6 +28,11 @@ pub struct Run {
     /// The scheme's cycle (s) when it returns to its start within an eighth of the Schuler
     /// period: the only case where sampling at cycle ends is offered.
     pub short_cycle_s: Option<f64>,
+    /// Periods the scheme takes to come back to its start (1 for most schemes; 2 when a
+    /// period leaves a gimbal half a turn away), if it does.
+    pub cycle_periods: Option<usize>,
+    /// [`whole_cycles_accumulation`] of the run: periods spanned, `int eps^n dt` (rad).
+    pub whole_cycles: (usize, nalgebra::Vector3<f64>),
 }
 
 impl Run {
@@ -37,15 +42,19 @@ impl Run {
     pub fn compute(scenario: &Scenario, cycle_ends: bool) -> Result<Self, FieldError> {
         let input = scenario.to_input()?;
         let short_cycle_s = short_cycle_s(&input);
+        let cycle_periods = cycle_periods(&input.scheme);
         let options = PropagationOptions {
             samples_at_cycle_ends: cycle_ends && short_cycle_s.is_some(),
             ..Default::default()
         };
         let output = simulate_with(&input, NAV_SAMPLES, options);
+        let whole_cycles = whole_cycles_accumulation(&output, cycle_periods.unwrap_or(1));
         Ok(Self {
+            whole_cycles,
             input,
             output,
             short_cycle_s,
+            cycle_periods,
         })
     }
 }
@@ -83,7 +92,7 @@ impl Plotted {
     pub fn from_run(run: &Run) -> Self {
         let out = &run.output;
         let count = out.periods.len();
-        let stride = count.div_ceil(MAX_PERIOD_BARS).max(1);
+        let stride = period_stride(count, run.cycle_periods.unwrap_or(1));
         let period_accumulation_arcsec = (0..count)
             .step_by(stride)
             .filter_map(|k| out.periods.get(k).map(|v| (k, v * ARCSEC_PER_RAD)))
@@ -132,6 +141,42 @@ impl Plotted {
     }
 }
 
+/// Periods between two drawn period bars: enough to keep [`MAX_PERIOD_BARS`], and coprime
+/// with the scheme's cycle of `cycle` periods. A stride that is a multiple of the cycle draws
+/// the same period of every cycle (a scheme back at its start every two periods drew flat
+/// lines where the periods alternate).
+pub fn period_stride(count: usize, cycle: usize) -> usize {
+    let mut stride = count.div_ceil(MAX_PERIOD_BARS).max(1);
+    if stride > 1 {
+        while gcd(stride, cycle.max(1)) != 1 {
+            stride += 1;
+        }
+    }
+    stride
+}
+
+fn gcd(a: usize, b: usize) -> usize {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+/// `int eps^n dt` over the whole cycles of the run (rad), with the number of periods they
+/// span: the value at the last time the scheme was back at its start.
+pub fn whole_cycles_accumulation(
+    out: &SimulationOutput,
+    cycle: usize,
+) -> (usize, nalgebra::Vector3<f64>) {
+    let cycle = cycle.max(1);
+    let periods = out.periods.len() / cycle * cycle;
+    let sum = (0..periods)
+        .filter_map(|k| out.periods.get(k))
+        .fold(nalgebra::Vector3::zeros(), |acc, v| acc + v);
+    (periods, sum)
+}
+
 /// Where the `eps^n` window starts so that it shows time `t_s`: the first periods at the
 /// start, then one period before the current one.
 pub fn eps_window_start_s(period_s: f64, duration_s: f64, t_s: f64) -> f64 {
@@ -141,4 +186,20 @@ pub fn eps_window_start_s(period_s: f64, duration_s: f64, t_s: f64) -> f64 {
     let k = (t_s / period_s).floor() - 1.0;
     let last_start = (duration_s - period_s * EPS_WINDOW_PERIODS).max(0.0);
     (k.max(0.0) * period_s).min(last_start)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_period_stride_never_skips_the_same_period_of_every_cycle() {
+        assert_eq!(period_stride(100, 2), 1);
+        // 1620 periods of 160 s (72 h) used to draw every 2nd: only period 1 of each cycle.
+        let stride = period_stride(1620, 2);
+        assert!(stride > 1 && stride % 2 == 1, "{stride}");
+        assert!(1620usize.div_ceil(stride) <= MAX_PERIOD_BARS);
+        assert_eq!(period_stride(43_200, 1), 29);
+        assert_eq!(gcd(period_stride(43_200, 29), 29), 1);
+    }
 }

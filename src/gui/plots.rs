@@ -1,27 +1,183 @@
 //! The plots: `eps^n` over a few periods, the accumulation per period beside eq. (17), and the
 //! navigation error over the run. The run-wide plots share their time axis; every plot draws a
 //! cursor at the current time, and a click on a plot moves the time there.
+//!
+//! Every axis always shows numbers: egui_plot's default grid steps by powers of ten and hides
+//! the labels of a step closer than its label spacing, so a range like `-54.6 .. 0` on a short
+//! plot showed only `0`. [`tick_marks`] picks 1-2-5 steps that leave room for a label instead,
+//! and [`tick_label`] gives each the decimals its step needs. Legends are drawn above the plots
+//! (never over the data) and show each line's dash.
 
 use super::model::{Plotted, M_PER_NMI, S_PER_H};
-use eframe::egui::{self, Color32};
+use eframe::egui::{self, Color32, Stroke};
 use egui_plot::{
-    AxisHints, Bar, BarChart, Corner, HLine, HPlacement, Legend, Line, LineStyle, Plot, PlotPoints,
-    VLine,
+    AxisHints, Bar, BarChart, GridInput, GridMark, HLine, HPlacement, Line, LineStyle, Plot,
+    PlotPoints, VLine,
 };
 
-/// Component colours, E N U.
+/// Component colours, E N U: red, green, blue.
 pub const ENU_COLORS: [Color32; 3] = [
     Color32::from_rgb(235, 95, 90),
     Color32::from_rgb(95, 205, 95),
     Color32::from_rgb(95, 150, 245),
 ];
+/// The lighter shades of [`ENU_COLORS`] for the dashed companions of the solid lines (`int
+/// eps^n dt` beside `phi`, eq. (17) beside the bars): the same hue, told apart by shade and
+/// dash.
+pub const ENU_LIGHT: [Color32; 3] = [
+    Color32::from_rgb(250, 175, 170),
+    Color32::from_rgb(175, 240, 175),
+    Color32::from_rgb(170, 205, 255),
+];
 const CURSOR: Color32 = Color32::from_rgb(250, 220, 90);
+const POSITION: Color32 = Color32::from_rgb(230, 170, 80);
 const ENU: [&str; 3] = ["E", "N", "U"];
 
-fn legend() -> Legend {
-    Legend::default()
-        .position(Corner::LeftTop)
-        .background_alpha(0.6)
+/// Least distance between two labelled ticks of an x axis, points (labels can be 7 digits).
+pub const X_LABEL_PX: f64 = 90.0;
+/// Least distance between two labelled ticks of a y axis, points (one line of text).
+pub const Y_LABEL_PX: f64 = 36.0;
+/// egui_plot's `grid_spacing().min`, points: its `base_step_size` is this many points of value.
+const GRID_MIN_PX: f64 = 8.0;
+/// Minor grid lines between two labelled ticks.
+const MINOR_PER_MAJOR: i64 = 5;
+/// Most grid marks one axis returns (a guard against a degenerate range).
+const MAX_MARKS: usize = 2000;
+
+/// The smallest step of the 1-2-5 sequence (times a power of ten) at least `raw`.
+pub fn nice_step(raw: f64) -> f64 {
+    if !(raw.is_finite() && raw > 0.0) {
+        return 1.0;
+    }
+    let power = 10f64.powf(raw.log10().floor());
+    for m in [1.0, 2.0, 5.0, 10.0] {
+        let step = m * power;
+        // A relative margin: 0.2 must not become 0.5 because of rounding in log10.
+        if step >= raw * (1.0 - 1e-9) {
+            return step;
+        }
+    }
+    10.0 * power
+}
+
+/// Grid marks for one axis: labelled ticks on a 1-2-5 step at least `label_px` points apart
+/// (integers only when `integer`, e.g. period numbers), and minor lines between them.
+pub fn tick_marks(input: GridInput, label_px: f64, integer: bool) -> Vec<GridMark> {
+    let (lo, hi) = input.bounds;
+    let value_per_px = input.base_step_size / GRID_MIN_PX;
+    if !(lo.is_finite() && hi.is_finite() && hi > lo && value_per_px > 0.0) {
+        return Vec::new();
+    }
+    let mut major = nice_step(value_per_px * label_px);
+    if integer {
+        major = major.max(1.0);
+    }
+    let minor = major / MINOR_PER_MAJOR as f64;
+    let first = (lo / minor).ceil() as i64;
+    let last = (hi / minor).floor() as i64;
+    if last < first || (last - first) as usize > MAX_MARKS {
+        return Vec::new();
+    }
+    (first..=last)
+        .map(|k| {
+            let is_major = k.rem_euclid(MINOR_PER_MAJOR) == 0;
+            GridMark {
+                // k * minor, not a running sum: no drift, and 0 is exactly 0.
+                value: if is_major {
+                    (k / MINOR_PER_MAJOR) as f64 * major
+                } else {
+                    k as f64 * minor
+                },
+                step_size: if is_major { major } else { minor },
+            }
+        })
+        .collect()
+}
+
+/// A tick's label: as many decimals as its step needs (`0.02` for a step of 0.01, `20` for a
+/// step of 10), scientific for tiny steps.
+pub fn tick_label(value: f64, step: f64) -> String {
+    if !(step.is_finite() && step > 0.0) {
+        return format!("{value}");
+    }
+    // -0 and rounding noise at zero read as 0.
+    let value = if value.abs() < step * 1e-6 {
+        0.0
+    } else {
+        value
+    };
+    let decimals = (-(step * (1.0 + 1e-9)).log10().floor()).max(0.0) as usize;
+    if decimals > 6 {
+        format!("{value:.1e}")
+    } else {
+        format!("{value:.decimals$}")
+    }
+}
+
+/// An x axis with readable ticks.
+fn x_axis(label: &str, integer: bool) -> AxisHints<'static> {
+    AxisHints::new_x()
+        .label(label.to_owned())
+        .formatter(|mark, _| tick_label(mark.value, mark.step_size))
+        .label_spacing(40.0..=60.0)
+        .min_thickness(if integer { 14.0 } else { 16.0 })
+}
+
+/// A y axis with readable ticks.
+fn y_axis(label: &str) -> AxisHints<'static> {
+    AxisHints::new_y()
+        .label(label.to_owned())
+        .formatter(|mark, _| tick_label(mark.value, mark.step_size))
+        .label_spacing(20.0..=30.0)
+}
+
+/// A plot with readable ticks on both axes (period numbers on x when `integer_x`).
+fn plot(id: &str, width: f32, height: f32, integer_x: bool) -> Plot<'static> {
+    Plot::new(id)
+        .width(width)
+        .height(height)
+        .x_grid_spacer(move |input| tick_marks(input, X_LABEL_PX, integer_x))
+        .y_grid_spacer(|input| tick_marks(input, Y_LABEL_PX, false))
+        .allow_scroll(false)
+}
+
+/// How a line of a legend is drawn.
+#[derive(Clone, Copy, PartialEq)]
+enum Dash {
+    Solid,
+    Dashed,
+    Bar,
+}
+
+/// A legend above a plot (it must never cover the data): a sample of each line, dash and all.
+fn legend_row(ui: &mut egui::Ui, entries: &[(Color32, Dash, String)]) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
+        for (color, dash, text) in entries {
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(22.0, 12.0), egui::Sense::hover());
+            let y = rect.center().y;
+            let (a, b) = (egui::pos2(rect.left(), y), egui::pos2(rect.right(), y));
+            let painter = ui.painter();
+            match dash {
+                Dash::Solid => {
+                    painter.line_segment([a, b], Stroke::new(2.0, *color));
+                }
+                Dash::Dashed => {
+                    painter.extend(egui::Shape::dashed_line(
+                        &[a, b],
+                        Stroke::new(2.0, *color),
+                        4.0,
+                        3.0,
+                    ));
+                }
+                Dash::Bar => {
+                    painter.rect_filled(rect.shrink2(egui::vec2(6.0, 1.0)), 1.0, *color);
+                }
+            }
+            ui.label(egui::RichText::new(text).small());
+            ui.add_space(6.0);
+        }
+    });
 }
 
 fn series(points: &[[f64; 4]], c: usize) -> PlotPoints<'static> {
@@ -40,229 +196,410 @@ fn steps(points: &[[f64; 4]], c: usize, stride: usize) -> PlotPoints<'static> {
 /// The smallest half-span of the period plot's y axis, arcsec.
 const MIN_PERIOD_SPAN_ARCSEC: f64 = 1e-5;
 
-/// Draws the four plots in `ui`; returns a time (s) the user clicked, if any.
-pub fn plots_ui(ui: &mut egui::Ui, plotted: &Plotted, t_s: f64, duration_s: f64) -> Option<f64> {
-    let mut clicked: Option<f64> = None;
+/// The unit the position plot uses: metres below a nautical mile, nautical miles above, so
+/// that the ticks are round numbers of the unit shown.
+pub fn position_unit(peak_m: f64) -> (&'static str, f64) {
+    if peak_m.is_finite() && peak_m >= M_PER_NMI {
+        ("nmi", M_PER_NMI)
+    } else {
+        ("m", 1.0)
+    }
+}
+
+/// What [`plots_ui`] reports back.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlotsOutcome {
+    /// A time (s) the user clicked, if any.
+    pub clicked_s: Option<f64>,
+    /// Whether the `eps^n` plot was panned or zoomed away from the cursor's window.
+    pub eps_detached: bool,
+}
+
+/// Draws the four plots in `ui`, two by two, or one per row when `one_column`.
+/// `follow_eps` puts the `eps^n` plot back on the cursor's window (on Play, or when the window
+/// moved) after a drag or zoom detached it.
+pub fn plots_ui(
+    ui: &mut egui::Ui,
+    plotted: &Plotted,
+    t_s: f64,
+    duration_s: f64,
+    follow_eps: bool,
+    one_column: bool,
+) -> PlotsOutcome {
+    let mut out = PlotsOutcome::default();
     let link = egui::Id::unique("run_time_axis");
     let spacing = ui.spacing().item_spacing;
-    let width = ((ui.available_width() - spacing.x) / 2.0).max(120.0);
-    let height = ((ui.available_height() - spacing.y) / 2.0).max(100.0);
+    let legend_h = 20.0;
+    let (width, height) = if one_column {
+        (ui.available_width().max(120.0), 220.0)
+    } else {
+        (
+            ((ui.available_width() - spacing.x) / 2.0).max(120.0),
+            ((ui.available_height() - spacing.y) / 2.0 - legend_h).max(100.0),
+        )
+    };
     let t_h = t_s / S_PER_H;
+    let row = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
+        if one_column {
+            add(ui);
+        } else {
+            ui.horizontal_top(|ui| add(ui));
+        }
+    };
+    let cell = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
+        ui.allocate_ui_with_layout(
+            egui::vec2(width, height + legend_h),
+            egui::Layout::top_down(egui::Align::Min),
+            |ui| {
+                ui.set_width(width);
+                add(ui)
+            },
+        );
+    };
 
-    ui.horizontal(|ui| {
-        // eps^n over the window, time in s.
-        let resp = Plot::new("plot_eps")
-            .width(width)
-            .height(height)
-            .legend(legend())
-            .x_axis_label("t (s)")
-            .y_axis_label("ε^n (°/h)")
-            .allow_scroll(false)
-            .show(ui, |p| {
-                for c in 0..3 {
-                    p.line(
-                        Line::new(
-                            format!("ε_{} (°/h)", ENU[c]),
-                            series(&plotted.eps_n_deg_h, c),
-                        )
-                        .color(ENU_COLORS[c]),
-                    );
-                }
-                p.vline(
-                    VLine::new("", t_s)
-                        .color(CURSOR)
-                        .style(LineStyle::dashed_dense()),
-                );
-                p.response()
-                    .clicked()
-                    .then(|| p.pointer_coordinate())
-                    .flatten()
-                    .map(|c| c.x)
-            });
-        clicked = clicked.or(resp.inner);
-
-        // Accumulation per period, with headroom above the bars for the legend.
-        let peak = plotted
-            .period_accumulation_arcsec
-            .iter()
-            .flat_map(|v| v[1..].iter().copied())
-            .chain(plotted.closed_form_arcsec.into_iter().flatten())
-            .filter(|v| v.is_finite())
-            .fold(0.0f64, |m, v| m.max(v.abs()));
-        // A floor on the span: where the accumulations cancel (eq. 24) they are rounding,
-        // ~1e-13 arcsec, and must read as zero, not fill the plot. Real residues are larger
-        // (eq. 22's is ~1e-4 arcsec per 60 s period).
-        let peak = peak.max(MIN_PERIOD_SPAN_ARCSEC);
-        let resp = Plot::new("plot_periods")
-            .include_y(0.0)
-            .include_y(peak * 1.6)
-            .include_y(-peak * 0.1)
-            .width(width)
-            .height(height)
-            .legend(legend())
-            .x_axis_label(if plotted.period_stride > 1 {
-                format!("period k (every {}th shown)", plotted.period_stride)
-            } else {
-                "period k".to_owned()
-            })
-            .y_axis_label("∫ε^n dt per period (arcsec)")
-            .allow_scroll(false)
-            .show(ui, |p| {
-                let n = plotted.period_accumulation_arcsec.len();
-                let bar_width = 0.28 * plotted.period_stride as f64;
-                for c in 0..3 {
-                    let offset = (c as f64 - 1.0) * bar_width;
-                    let bars: Vec<Bar> = plotted
-                        .period_accumulation_arcsec
-                        .iter()
-                        .map(|v| Bar::new(v[0] + offset, v[c + 1]).width(bar_width))
-                        .collect();
-                    if n <= 60 {
-                        p.bar_chart(
-                            BarChart::new(format!("∫ε_{} dt over period k", ENU[c]), bars)
-                                .color(ENU_COLORS[c]),
-                        );
-                    } else {
+    row(ui, &mut |ui| {
+        cell(ui, &mut |ui| {
+            // eps^n over the window, time in s.
+            let entries: Vec<_> = (0..3)
+                .map(|c| (ENU_COLORS[c], Dash::Solid, format!("ε_{} (°/h)", ENU[c])))
+                .collect();
+            legend_row(ui, &entries);
+            let resp = plot("plot_eps", width, height, false)
+                .custom_x_axes(vec![x_axis("t (s)", false)])
+                .custom_y_axes(vec![y_axis("ε^n (°/h)")])
+                .show(ui, |p| {
+                    if follow_eps {
+                        p.set_auto_bounds(true);
+                    }
+                    for c in 0..3 {
                         p.line(
                             Line::new(
-                                format!("∫ε_{} dt over period k", ENU[c]),
-                                steps(
-                                    &plotted.period_accumulation_arcsec,
-                                    c,
-                                    plotted.period_stride,
-                                ),
+                                format!("ε_{} (°/h)", ENU[c]),
+                                series(&plotted.eps_n_deg_h, c),
                             )
                             .color(ENU_COLORS[c]),
                         );
                     }
-                }
-                if let Some(cf) = plotted.closed_form_arcsec {
-                    for c in 0..3 {
-                        p.hline(
-                            HLine::new(format!("eq. (17) closed form, {}", ENU[c]), cf[c])
-                                .color(ENU_COLORS[c].gamma_multiply(0.7))
-                                .style(LineStyle::dashed_loose()),
-                        );
-                    }
-                }
-                if plotted.period_s > 0.0 {
-                    let k_now = (t_s / plotted.period_s).floor() + 1.0;
                     p.vline(
-                        VLine::new("", k_now)
+                        VLine::new("", t_s)
                             .color(CURSOR)
                             .style(LineStyle::dashed_dense()),
                     );
-                }
-                p.response()
-                    .clicked()
-                    .then(|| p.pointer_coordinate())
-                    .flatten()
-                    .map(|c| (c.x - 0.5).max(0.0) * plotted.period_s)
-            });
-        clicked = clicked.or(resp.inner);
+                    let clicked = p
+                        .response()
+                        .clicked()
+                        .then(|| p.pointer_coordinate())
+                        .flatten()
+                        .map(|c| c.x);
+                    (clicked, !p.auto_bounds().any())
+                });
+            out.clicked_s = out.clicked_s.or(resp.inner.0);
+            out.eps_detached = resp.inner.1;
+            if out.eps_detached {
+                // Say the view left the cursor and how to come back, over the plot's corner.
+                ui.painter().text(
+                    resp.response.rect.right_top() + egui::vec2(-6.0, 4.0),
+                    egui::Align2::RIGHT_TOP,
+                    "view detached from the cursor: Play or double-click to follow",
+                    egui::FontId::proportional(12.0),
+                    CURSOR,
+                );
+            }
+        });
+
+        cell(ui, &mut |ui| {
+            // Accumulation per period.
+            let mut entries: Vec<_> = (0..3)
+                .map(|c| {
+                    (
+                        ENU_COLORS[c],
+                        Dash::Bar,
+                        format!("∫ε_{} dt over period k", ENU[c]),
+                    )
+                })
+                .collect();
+            if plotted.closed_form_arcsec.is_some() {
+                entries.push((
+                    Color32::GRAY,
+                    Dash::Dashed,
+                    "eq. (17), light shades".to_owned(),
+                ));
+            }
+            legend_row(ui, &entries);
+            let (lo, hi) = plotted
+                .period_accumulation_arcsec
+                .iter()
+                .flat_map(|v| v[1..].iter().copied())
+                .chain(plotted.closed_form_arcsec.into_iter().flatten())
+                .filter(|v| v.is_finite())
+                .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+            // A floor on the span: where the accumulations cancel (eq. 24) they are rounding,
+            // ~1e-13 arcsec, and must read as zero, not fill the plot. Real residues are
+            // larger (eq. 22's is ~1e-4 arcsec per 60 s period).
+            let (lo, hi) = if hi - lo < MIN_PERIOD_SPAN_ARCSEC {
+                (-MIN_PERIOD_SPAN_ARCSEC, MIN_PERIOD_SPAN_ARCSEC)
+            } else {
+                (lo * 1.05, hi * 1.05)
+            };
+            let x_label = if plotted.period_stride > 1 {
+                format!("period k (every {}th shown)", plotted.period_stride)
+            } else {
+                "period k".to_owned()
+            };
+            let resp = plot("plot_periods", width, height, true)
+                .include_y(lo)
+                .include_y(hi)
+                .custom_x_axes(vec![x_axis(&x_label, true)])
+                .custom_y_axes(vec![y_axis("∫ε^n dt per period (arcsec)")])
+                .show(ui, |p| {
+                    let n = plotted.period_accumulation_arcsec.len();
+                    let bar_width = 0.28 * plotted.period_stride as f64;
+                    for c in 0..3 {
+                        let name = format!("∫ε_{} dt over period k", ENU[c]);
+                        if n <= 60 {
+                            let offset = (c as f64 - 1.0) * bar_width;
+                            let bars: Vec<Bar> = plotted
+                                .period_accumulation_arcsec
+                                .iter()
+                                .map(|v| Bar::new(v[0] + offset, v[c + 1]).width(bar_width))
+                                .collect();
+                            p.bar_chart(BarChart::new(name, bars).color(ENU_COLORS[c]));
+                        } else {
+                            let points = steps(
+                                &plotted.period_accumulation_arcsec,
+                                c,
+                                plotted.period_stride,
+                            );
+                            p.line(Line::new(name, points).color(ENU_COLORS[c]));
+                        }
+                    }
+                    if let Some(cf) = plotted.closed_form_arcsec {
+                        for c in 0..3 {
+                            p.hline(
+                                HLine::new(format!("eq. (17) closed form, {}", ENU[c]), cf[c])
+                                    .color(ENU_LIGHT[c])
+                                    .style(LineStyle::dashed_loose()),
+                            );
+                        }
+                    }
+                    if plotted.period_s > 0.0 {
+                        let k_now = (t_s / plotted.period_s).floor() + 1.0;
+                        p.vline(
+                            VLine::new("", k_now)
+                                .color(CURSOR)
+                                .style(LineStyle::dashed_dense()),
+                        );
+                    }
+                    p.response()
+                        .clicked()
+                        .then(|| p.pointer_coordinate())
+                        .flatten()
+                        .map(|c| (c.x - 0.5).max(0.0) * plotted.period_s)
+                });
+            out.clicked_s = out.clicked_s.or(resp.inner);
+        });
     });
 
-    ui.horizontal(|ui| {
-        let resp = Plot::new("plot_phi")
-            .width(width)
-            .height(height)
-            .legend(legend())
-            .link_axis(link, [true, false])
-            .link_cursor(link, [true, false])
-            .custom_x_axes(vec![AxisHints::new_x()
-                .label("t (h)")
-                .label_spacing(28.0..=40.0)])
-            .y_axis_label("angle (arcsec)")
-            .include_x(0.0)
-            .include_x(duration_s / S_PER_H)
-            .allow_scroll(false)
-            .show(ui, |p| {
-                for c in 0..3 {
-                    p.line(
-                        Line::new(
-                            format!("φ_{}: navigation error", ENU[c]),
-                            series(&plotted.phi_arcsec, c),
-                        )
-                        .color(ENU_COLORS[c]),
+    row(ui, &mut |ui| {
+        cell(ui, &mut |ui| {
+            let mut entries: Vec<_> = (0..3)
+                .map(|c| (ENU_COLORS[c], Dash::Solid, format!("φ_{}", ENU[c])))
+                .collect();
+            entries
+                .extend((0..3).map(|c| (ENU_LIGHT[c], Dash::Dashed, format!("∫ε_{} dt", ENU[c]))));
+            legend_row(ui, &entries);
+            let resp = plot("plot_phi", width, height, false)
+                .link_axis(link, [true, false])
+                .link_cursor(link, [true, false])
+                .custom_x_axes(vec![x_axis("t (h)", false)])
+                .custom_y_axes(vec![y_axis("φ solid, ∫ε^n dt dashed (arcsec)")])
+                .include_x(0.0)
+                .include_x(duration_s / S_PER_H)
+                .show(ui, |p| {
+                    for c in 0..3 {
+                        p.line(
+                            Line::new(
+                                format!("φ_{}: navigation error", ENU[c]),
+                                series(&plotted.phi_arcsec, c),
+                            )
+                            .color(ENU_COLORS[c])
+                            .width(2.0),
+                        );
+                    }
+                    for c in 0..3 {
+                        p.line(
+                            Line::new(
+                                format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
+                                series(&plotted.accumulated_arcsec, c),
+                            )
+                            .color(ENU_LIGHT[c])
+                            .style(LineStyle::dashed_loose()),
+                        );
+                    }
+                    p.vline(
+                        VLine::new("", t_h)
+                            .color(CURSOR)
+                            .style(LineStyle::dashed_dense()),
                     );
-                }
-                for c in 0..3 {
-                    p.line(
-                        Line::new(
-                            format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
-                            series(&plotted.accumulated_arcsec, c),
-                        )
-                        .color(ENU_COLORS[c].gamma_multiply(0.75))
-                        .style(LineStyle::dashed_loose()),
-                    );
-                }
-                p.vline(
-                    VLine::new("", t_h)
-                        .color(CURSOR)
-                        .style(LineStyle::dashed_dense()),
-                );
-                p.response()
-                    .clicked()
-                    .then(|| p.pointer_coordinate())
-                    .flatten()
-                    .map(|c| c.x * S_PER_H)
-            });
-        clicked = clicked.or(resp.inner);
+                    p.response()
+                        .clicked()
+                        .then(|| p.pointer_coordinate())
+                        .flatten()
+                        .map(|c| c.x * S_PER_H)
+                });
+            out.clicked_s = out.clicked_s.or(resp.inner);
+        });
 
-        let resp = Plot::new("plot_position")
-            .width(width)
-            .height(height)
-            .legend(legend())
-            .link_axis(link, [true, false])
-            .link_cursor(link, [true, false])
-            .custom_x_axes(vec![AxisHints::new_x()
-                .label("t (h)")
-                .label_spacing(28.0..=40.0)])
-            .custom_y_axes(vec![
-                AxisHints::new_y().label("position error (m)"),
-                AxisHints::new_y()
-                    .label("(nmi)")
-                    .formatter(|mark, _| format!("{:.3}", mark.value / M_PER_NMI))
-                    .placement(HPlacement::Right),
-            ])
-            .label_formatter(|hover| {
-                let v = match hover {
-                    egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
-                    egui_plot::HoverPosition::Elsewhere { position } => position,
-                };
-                Some(format!(
-                    "t = {:.3} h\n{:.2} m = {:.4} nmi",
-                    v.x,
-                    v.y,
-                    v.y / M_PER_NMI
-                ))
-            })
-            .include_y(0.0)
-            .include_x(0.0)
-            .include_x(duration_s / S_PER_H)
-            .allow_scroll(false)
-            .show(ui, |p| {
-                let points: PlotPoints<'static> = plotted
-                    .position_error_m
-                    .iter()
-                    .map(|v| [v[0], v[1]])
-                    .collect();
-                p.line(
-                    Line::new("position error (m; right axis nmi)", points)
-                        .color(Color32::from_rgb(230, 170, 80)),
-                );
-                p.vline(
-                    VLine::new("", t_h)
-                        .color(CURSOR)
-                        .style(LineStyle::dashed_dense()),
-                );
-                p.response()
-                    .clicked()
-                    .then(|| p.pointer_coordinate())
-                    .flatten()
-                    .map(|c| c.x * S_PER_H)
-            });
-        clicked = clicked.or(resp.inner);
+        cell(ui, &mut |ui| {
+            let peak_m = plotted
+                .position_error_m
+                .iter()
+                .map(|v| v[1])
+                .filter(|v| v.is_finite())
+                .fold(0.0f64, f64::max);
+            let (unit, m_per_unit) = position_unit(peak_m);
+            legend_row(
+                ui,
+                &[(POSITION, Dash::Solid, format!("position error ({unit})"))],
+            );
+            let resp = plot("plot_position", width, height, false)
+                .link_axis(link, [true, false])
+                .link_cursor(link, [true, false])
+                .custom_x_axes(vec![x_axis("t (h)", false)])
+                .custom_y_axes(vec![
+                    y_axis(&format!("position error ({unit})")).placement(HPlacement::Left)
+                ])
+                .label_formatter(|hover| {
+                    let v = match hover {
+                        egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
+                        egui_plot::HoverPosition::Elsewhere { position } => position,
+                    };
+                    let m = v.y * m_per_unit;
+                    Some(format!(
+                        "t = {:.3} h\n{:.2} m = {:.4} nmi",
+                        v.x,
+                        m,
+                        m / M_PER_NMI
+                    ))
+                })
+                .include_y(0.0)
+                .include_x(0.0)
+                .include_x(duration_s / S_PER_H)
+                .show(ui, |p| {
+                    let points: PlotPoints<'static> = plotted
+                        .position_error_m
+                        .iter()
+                        .map(|v| [v[0], v[1] / m_per_unit])
+                        .collect();
+                    p.line(Line::new(format!("position error ({unit})"), points).color(POSITION));
+                    p.vline(
+                        VLine::new("", t_h)
+                            .color(CURSOR)
+                            .style(LineStyle::dashed_dense()),
+                    );
+                    p.response()
+                        .clicked()
+                        .then(|| p.pointer_coordinate())
+                        .flatten()
+                        .map(|c| c.x * S_PER_H)
+                });
+            out.clicked_s = out.clicked_s.or(resp.inner);
+        });
     });
-    clicked
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The labelled ticks egui_plot paints for `bounds` shown over `px` points with
+    /// `label_px` between labels: those inside the range whose step is far enough apart.
+    fn labelled(bounds: (f64, f64), px: f64, label_px: f64, integer: bool) -> Vec<String> {
+        let value_per_px = (bounds.1 - bounds.0) / px;
+        let input = GridInput {
+            bounds,
+            base_step_size: value_per_px * GRID_MIN_PX,
+        };
+        tick_marks(input, label_px, integer)
+            .into_iter()
+            .filter(|m| m.step_size / value_per_px >= label_px * 0.999)
+            .map(|m| tick_label(m.value, m.step_size))
+            .collect()
+    }
+
+    #[test]
+    fn every_axis_gets_at_least_two_distinct_readable_labels() {
+        // Issue 10.12's cases: the angle plot of lesson 3 (0 .. -54.6" on a short plot), the
+        // position plot, the period plot's x axis, the eps plot's time axis after 12 s, plus
+        // the tiny span of a cancelling period plot and a 720 h run in seconds.
+        let cases = [
+            ((-60.0, 3.0), 120.0, Y_LABEL_PX, false),
+            ((-54.6, 0.0), 100.0, Y_LABEL_PX, false),
+            ((0.0, 0.004), 150.0, Y_LABEL_PX, false),
+            ((-0.5, 12.0), 140.0, Y_LABEL_PX, false),
+            ((0.3, 720.7), 560.0, X_LABEL_PX, true),
+            ((0.3, 3.7), 560.0, X_LABEL_PX, true),
+            ((12.0, 192.0), 560.0, X_LABEL_PX, false),
+            ((43_190.0, 43_390.0), 300.0, X_LABEL_PX, false),
+            ((0.0, 2_592_000.0), 300.0, X_LABEL_PX, false),
+            ((-1.1e-5, 1.1e-5), 150.0, Y_LABEL_PX, false),
+            ((0.0, 72.0), 330.0, X_LABEL_PX, false),
+        ];
+        for (bounds, px, label_px, integer) in cases {
+            let labels = labelled(bounds, px, label_px, integer);
+            assert!(labels.len() >= 2, "{bounds:?} over {px} px: {labels:?}");
+            let mut unique = labels.clone();
+            unique.dedup();
+            assert_eq!(unique, labels, "{bounds:?}: labels repeat");
+            assert!(
+                labels.iter().all(|l| !l.is_empty() && l.len() <= 9),
+                "{labels:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn period_numbers_tick_on_integers() {
+        let labels = labelled((0.5, 3.5), 600.0, X_LABEL_PX, true);
+        assert_eq!(labels, ["1", "2", "3"]);
+    }
+
+    #[test]
+    fn steps_are_round_and_labels_carry_the_decimals_they_need() {
+        assert_eq!(nice_step(0.13), 0.2);
+        assert_eq!(nice_step(0.2), 0.2);
+        assert_eq!(nice_step(3.0), 5.0);
+        assert_eq!(nice_step(7.0), 10.0);
+        assert_eq!(tick_label(-40.0, 20.0), "-40");
+        assert_eq!(tick_label(0.30000000000000004, 0.1), "0.3");
+        assert_eq!(tick_label(-1e-18, 0.5), "0.0");
+        assert_eq!(tick_label(2e-6, 1e-6), "0.000002");
+        assert_eq!(tick_label(2e-8, 1e-8), "2.0e-8");
+    }
+
+    #[test]
+    fn the_position_axis_is_in_round_units() {
+        // Issue 10.14: nautical-mile ticks like 10.799 came from metre ticks.
+        assert_eq!(position_unit(900.0), ("m", 1.0));
+        assert_eq!(position_unit(5700.0), ("nmi", M_PER_NMI));
+        let labels = labelled((0.0, 5700.0 / M_PER_NMI), 150.0, Y_LABEL_PX, false);
+        assert!(labels.iter().all(|l| l.len() <= 3), "{labels:?}");
+    }
+
+    #[test]
+    fn the_dashed_companions_are_lighter_shades_of_the_same_hue() {
+        for c in 0..3 {
+            let (dark, light) = (ENU_COLORS[c], ENU_LIGHT[c]);
+            let sum = |x: Color32| u32::from(x.r()) + u32::from(x.g()) + u32::from(x.b());
+            assert!(sum(light) > sum(dark) + 100, "{c}");
+            // The dominant channel stays the dominant channel: E red, N green, U blue.
+            let dominant = |x: Color32| {
+                let v = [x.r(), x.g(), x.b()];
+                (0..3).max_by_key(|&i| v[i]).unwrap_or(0)
+            };
+            assert_eq!(dominant(dark), c);
+            assert_eq!(dominant(light), c);
+        }
+    }
 }
