@@ -118,3 +118,109 @@ fn the_wrong_dual_axis_order_is_worse() {
         "{p1:?}"
     );
 }
+
+fn text_of(file: &str) -> &'static str {
+    LESSONS
+        .iter()
+        .find(|l| l.file == file)
+        .expect("lesson exists")
+        .text
+}
+
+#[test]
+fn the_wrong_dual_axis_order_is_told_per_cycle_by_text_plot_and_readout() {
+    use rins_explorer::gui::model::{Plotted, Run};
+    // Issue 10.9: the scheme is back at its start every two periods; E and U alternate.
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.file == "dual_axis_bad_order.toml")
+        .expect("lesson");
+    let run = Run::compute(&lesson.scenario().expect("parses"), false).expect("runs");
+    assert_eq!(run.cycle_periods, Some(2));
+    let out = &run.output;
+    let p1 = out.periods.get(0).expect("period 1") * ARCSEC_PER_RAD;
+    let p2 = out.periods.get(1).expect("period 2") * ARCSEC_PER_RAD;
+    let cycle = p1 + p2;
+    let text = text_of("dual_axis_bad_order.toml");
+    for (v, quoted) in [
+        (p1.x, "−2.6"),
+        (p1.y, "−55.8"),
+        (p1.z, "−31.2"),
+        (p2.x, "+2.6"),
+        (p2.y, "−55.9"),
+        (p2.z, "+31.9"),
+        (cycle.y, "−111.7"),
+    ] {
+        let shown = format!("{v:+.1}").replace('-', "−");
+        let shown = shown.trim_start_matches('+');
+        assert!(quoted.ends_with(shown), "engine {v:.2}, text {quoted}");
+        assert!(text.contains(quoted), "the text quotes {quoted}");
+    }
+    assert!(cycle.x.abs() < 0.1 && cycle.z.abs() < 1.0, "{cycle:?}");
+    assert!(text.contains("every two"), "{text}");
+    // The period plot draws both periods: E takes both signs among the drawn periods.
+    let plotted = Plotted::from_run(&run);
+    assert!(
+        plotted.period_stride % 2 == 1,
+        "stride {}",
+        plotted.period_stride
+    );
+    let e: Vec<f64> = plotted
+        .period_accumulation_arcsec
+        .iter()
+        .map(|v| v[1])
+        .collect();
+    assert!(e.iter().any(|&v| v > 2.0) && e.iter().any(|&v| v < -2.0));
+    // 72 h are 810 whole cycles.
+    assert_eq!(run.whole_cycles.0, 1620);
+    assert!(text.contains("810 cycles"));
+    let n = run.whole_cycles.1.y * ARCSEC_PER_RAD;
+    assert!((n - -90_460.0).abs() < 5.0, "{n}");
+}
+
+#[test]
+fn the_skew_lesson_quotes_whole_period_values() {
+    use rins_explorer::gui::model::Run;
+    // Issue 10.10: 72 h ends 640 s into the 203rd period; the text says so and quotes the
+    // value at the last whole period.
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.file == "sec3_3_skew_dual_axis.toml")
+        .expect("lesson");
+    let run = Run::compute(&lesson.scenario().expect("parses"), false).expect("runs");
+    let (periods, at) = run.whole_cycles;
+    assert_eq!(periods, 202);
+    let hours = periods as f64 * run.output.period_s / 3600.0;
+    assert!((hours - 71.8).abs() < 0.05, "{hours}");
+    let a = at * ARCSEC_PER_RAD;
+    assert!(a.x.abs() < 0.05, "{a:?}");
+    assert!(
+        (a.y - -128.4).abs() < 0.05 && (a.z - -4.6).abs() < 0.05,
+        "{a:?}"
+    );
+    let into = run.input.duration_s - hours * 3600.0;
+    assert!((into - 640.0).abs() < 1.0, "{into}");
+    let text = text_of("sec3_3_skew_dual_axis.toml");
+    for quoted in [
+        "202 periods, 71.8 h",
+        "[0, −128.4, −4.6]",
+        "640 s into the 203rd",
+    ] {
+        assert!(text.contains(quoted), "the text quotes {quoted}");
+    }
+
+    let four = Run::compute(
+        &LESSONS
+            .iter()
+            .find(|l| l.file == "sec4_four_position.toml")
+            .expect("lesson")
+            .scenario()
+            .expect("parses"),
+        false,
+    )
+    .expect("runs");
+    assert_eq!(four.whole_cycles.0, 68);
+    let u = four.whole_cycles.1.z * ARCSEC_PER_RAD;
+    assert!((u - 0.63).abs() < 0.005, "{u}");
+    assert!(text_of("sec4_four_position.toml").contains("0.63\" after the last whole period"));
+}

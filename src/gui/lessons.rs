@@ -119,9 +119,12 @@ pub const LESSONS: [Lesson; 8] = [
         "ΔC = ½(ΔC − ΔC^T) + ½(ΔC + ΔC^T)   (eq. 26): only the first part cancels",
         "The same angles with the signs that make the error symmetric (skew: axes not \
          orthogonal), same attitude and scheme. No rotation relative to the local level frame \
-         cancels it: every 1280 s period leaves −0.64\" North and −0.02\" Up, and after 72 h \
-         ∫ε^n dt is about [−120, −129, −4.6]\" with a position error of about 5.7 km \
-         (0.86 km in the orthogonal case). Calibrate skew errors carefully (conclusion 3).",
+         cancels it: every 1280 s period leaves −0.64\" North and −0.02\" Up, East cancels. \
+         At the end of the last whole period (202 periods, 71.8 h) ∫ε^n dt is about \
+         [0, −128.4, −4.6]\". The 72 h value, [−120, −129, −4.6]\", falls 640 s into the \
+         203rd period: its East part is the swing inside that unfinished period, not an \
+         accumulation. The position error reaches about 5.7 km (0.86 km in the orthogonal \
+         case). Calibrate skew errors carefully (conclusion 3).",
     ),
     lesson(
         "Conclusion (4): four-position rotate-stop",
@@ -129,17 +132,21 @@ pub const LESSONS: [Lesson; 8] = [
         "WSN-7B positions 0, 180, 270, 90, 0 with stops: 270° forward, 270° back",
         "The IMU of sec. 3.1 (Δ'33 = 1e-6 rad) on the four-position rotate-stop scheme at \
          10°/s with 300 s stops (T = 1254 s). Each turn is undone within the period, so the \
-         2π sign(ω) term never accumulates: the U bar is 0.009\" per period and after 24 h \
-         ∫ε_U dt is about 0.96\", against 1867\" (0.518°) for the one-way turn.",
+         2π sign(ω) term never accumulates: the U bar is 0.009\" per period, ∫ε_U dt is about \
+         0.63\" after the last whole period (68 periods, 23.7 h) and 0.96\" at 24 h, inside \
+         the 69th, against 1867\" (0.518°) for the one-way turn.",
     ),
     lesson(
         "Dual axis in the wrong order",
         scenario_file!("dual_axis_bad_order.toml"),
         "outer +180, inner +180, repeated: sign(ω) never changes on either axis",
         "The skew IMU of sec. 3.3 on a dual-axis sequence whose gimbals always turn the same \
-         way (outer +180°, inner +180°, 160 s period). Conclusion (4)'s rule is broken on both \
-         axes and the mounting error couples with the rotation itself: each period adds about \
-         [−2.6, −55.8, −31.2]\", and after 72 h ∫ε_N dt is about −90 500\" (−25°) against \
-         −129\" for the sixteen-position sequence with the same IMU.",
+         way (outer +180°, inner +180°, 160 s period). It is back at its start only every two \
+         periods (320 s): period 1 adds about [−2.6, −55.8, −31.2]\" and period 2 \
+         [+2.6, −55.9, +31.9]\", so E and U alternate and nearly cancel over the cycle while N \
+         adds about −111.7\" per cycle. The period plot draws both periods (E and U zigzag), \
+         the readout lists period 1, period 2 and the cycle. Conclusion (4)'s rule is broken \
+         on both axes: after 72 h (810 cycles) ∫ε_N dt is about −90 460\" (−25°) against \
+         −128\" for the sixteen-position sequence with the same IMU.",
     ),
 ];
