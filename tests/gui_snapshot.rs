@@ -40,3 +40,51 @@ fn the_whole_window_matches_the_reference() {
             .max_failed_pixels(4000),
     );
 }
+
+/// Renders the window at the sizes of issue 10 into `$RINS_SHOTS_DIR` (default
+/// `target/shots`), for a person to look at: `cargo test --test gui_snapshot -- --ignored`.
+#[test]
+#[ignore = "writes screenshots for review; run with --ignored"]
+fn screenshots_at_the_sizes_of_issue_10() {
+    use rins_explorer::gui::lessons::LESSONS;
+    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
+        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
+        std::path::PathBuf::from,
+    );
+    std::fs::create_dir_all(&dir).expect("shots folder");
+    let skew = LESSONS
+        .iter()
+        .find(|l| l.id() == "sec3_3_skew_dual_axis")
+        .expect("lesson");
+    for (w, h, name) in [
+        (1600.0, 1000.0, "1600x1000"),
+        (1280.0, 720.0, "1280x720"),
+        (1024.0, 700.0, "1024x700"),
+        (800.0, 600.0, "800x600"),
+        (390.0, 844.0, "390x844"),
+    ] {
+        let scenario = skew.scenario().expect("lesson scenario");
+        let mut harness = Harness::builder()
+            .with_size(eframe::egui::vec2(w, h))
+            .with_pixels_per_point(1.0)
+            .wgpu()
+            .build_eframe(move |cc| {
+                RinsApp::new(
+                    cc,
+                    Startup {
+                        scenario: Some(scenario),
+                        lesson: Some("sec3_3_skew_dual_axis".into()),
+                        ..Default::default()
+                    },
+                )
+            });
+        harness.state_mut().set_playing(false);
+        harness.state_mut().set_synchronous(true);
+        harness.state_mut().set_time_s(1000.0);
+        harness.run();
+        let image = harness.render().expect("render");
+        image
+            .save(dir.join(format!("app-{name}.png")))
+            .expect("write png");
+    }
+}

@@ -858,9 +858,16 @@ impl RinsApp {
                 rect.top() + (1.0 - y) * 0.5 * rect.height(),
             );
             let [r, g, b, _] = label.color.map(|c| (c * 255.0).round() as u8);
+            // A gyro axis ends next to its body axis (the error is exaggerated, not large):
+            // its label goes below the tip, the body axis's above, so the two do not overlap.
+            let (anchor, offset) = if label.text.starts_with("gyro") {
+                (egui::Align2::LEFT_TOP, egui::vec2(4.0, 2.0))
+            } else {
+                (egui::Align2::LEFT_BOTTOM, egui::vec2(4.0, -2.0))
+            };
             painter.text(
-                pos,
-                egui::Align2::LEFT_BOTTOM,
+                pos + offset,
+                anchor,
                 &label.text,
                 egui::FontId::proportional(13.0),
                 Color32::from_rgb(r, g, b),

@@ -264,7 +264,7 @@ pub fn plots_ui(
                 .map(|c| (ENU_COLORS[c], Dash::Solid, format!("ε_{} (°/h)", ENU[c])))
                 .collect();
             legend_row(ui, &entries);
-            let resp = plot("plot_eps", width, height, false)
+            let resp = plot("plot_eps", width, ui.available_height().max(80.0), false)
                 .custom_x_axes(vec![x_axis("t (s)", false)])
                 .custom_y_axes(vec![y_axis("ε^n (°/h)")])
                 .show(ui, |p| {
@@ -314,7 +314,7 @@ pub fn plots_ui(
                     (
                         ENU_COLORS[c],
                         Dash::Bar,
-                        format!("∫ε_{} dt over period k", ENU[c]),
+                        format!("∫ε_{} dt per period", ENU[c]),
                     )
                 })
                 .collect();
@@ -346,11 +346,11 @@ pub fn plots_ui(
             } else {
                 "period k".to_owned()
             };
-            let resp = plot("plot_periods", width, height, true)
+            let resp = plot("plot_periods", width, ui.available_height().max(80.0), true)
                 .include_y(lo)
                 .include_y(hi)
                 .custom_x_axes(vec![x_axis(&x_label, true)])
-                .custom_y_axes(vec![y_axis("∫ε^n dt per period (arcsec)")])
+                .custom_y_axes(vec![y_axis("per period (arcsec)")])
                 .show(ui, |p| {
                     let n = plotted.period_accumulation_arcsec.len();
                     let bar_width = 0.28 * plotted.period_stride as f64;
@@ -408,11 +408,11 @@ pub fn plots_ui(
             entries
                 .extend((0..3).map(|c| (ENU_LIGHT[c], Dash::Dashed, format!("∫ε_{} dt", ENU[c]))));
             legend_row(ui, &entries);
-            let resp = plot("plot_phi", width, height, false)
+            let resp = plot("plot_phi", width, ui.available_height().max(80.0), false)
                 .link_axis(link, [true, false])
                 .link_cursor(link, [true, false])
                 .custom_x_axes(vec![x_axis("t (h)", false)])
-                .custom_y_axes(vec![y_axis("φ solid, ∫ε^n dt dashed (arcsec)")])
+                .custom_y_axes(vec![y_axis("angle (arcsec)")])
                 .include_x(0.0)
                 .include_x(duration_s / S_PER_H)
                 .show(ui, |p| {
@@ -462,47 +462,52 @@ pub fn plots_ui(
                 ui,
                 &[(POSITION, Dash::Solid, format!("position error ({unit})"))],
             );
-            let resp = plot("plot_position", width, height, false)
-                .link_axis(link, [true, false])
-                .link_cursor(link, [true, false])
-                .custom_x_axes(vec![x_axis("t (h)", false)])
-                .custom_y_axes(vec![
-                    y_axis(&format!("position error ({unit})")).placement(HPlacement::Left)
-                ])
-                .label_formatter(|hover| {
-                    let v = match hover {
-                        egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
-                        egui_plot::HoverPosition::Elsewhere { position } => position,
-                    };
-                    let m = v.y * m_per_unit;
-                    Some(format!(
-                        "t = {:.3} h\n{:.2} m = {:.4} nmi",
-                        v.x,
-                        m,
-                        m / M_PER_NMI
-                    ))
-                })
-                .include_y(0.0)
-                .include_x(0.0)
-                .include_x(duration_s / S_PER_H)
-                .show(ui, |p| {
-                    let points: PlotPoints<'static> = plotted
-                        .position_error_m
-                        .iter()
-                        .map(|v| [v[0], v[1] / m_per_unit])
-                        .collect();
-                    p.line(Line::new(format!("position error ({unit})"), points).color(POSITION));
-                    p.vline(
-                        VLine::new("", t_h)
-                            .color(CURSOR)
-                            .style(LineStyle::dashed_dense()),
-                    );
-                    p.response()
-                        .clicked()
-                        .then(|| p.pointer_coordinate())
-                        .flatten()
-                        .map(|c| c.x * S_PER_H)
-                });
+            let resp = plot(
+                "plot_position",
+                width,
+                ui.available_height().max(80.0),
+                false,
+            )
+            .link_axis(link, [true, false])
+            .link_cursor(link, [true, false])
+            .custom_x_axes(vec![x_axis("t (h)", false)])
+            .custom_y_axes(vec![
+                y_axis(&format!("position error ({unit})")).placement(HPlacement::Left)
+            ])
+            .label_formatter(|hover| {
+                let v = match hover {
+                    egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
+                    egui_plot::HoverPosition::Elsewhere { position } => position,
+                };
+                let m = v.y * m_per_unit;
+                Some(format!(
+                    "t = {:.3} h\n{:.2} m = {:.4} nmi",
+                    v.x,
+                    m,
+                    m / M_PER_NMI
+                ))
+            })
+            .include_y(0.0)
+            .include_x(0.0)
+            .include_x(duration_s / S_PER_H)
+            .show(ui, |p| {
+                let points: PlotPoints<'static> = plotted
+                    .position_error_m
+                    .iter()
+                    .map(|v| [v[0], v[1] / m_per_unit])
+                    .collect();
+                p.line(Line::new(format!("position error ({unit})"), points).color(POSITION));
+                p.vline(
+                    VLine::new("", t_h)
+                        .color(CURSOR)
+                        .style(LineStyle::dashed_dense()),
+                );
+                p.response()
+                    .clicked()
+                    .then(|| p.pointer_coordinate())
+                    .flatten()
+                    .map(|c| c.x * S_PER_H)
+            });
             out.clicked_s = out.clicked_s.or(resp.inner);
         });
     });
