@@ -614,3 +614,61 @@ fn a_phone_gets_one_column_with_the_view_and_plots_below() {
     h.run();
     assert!(on_screen(&h, "eta_xy", size));
 }
+
+#[test]
+fn a_dragged_eps_plot_says_it_is_detached_and_follows_again_on_play() {
+    // Issue 10.13: after a drag the eps plot stayed on the old window, blank, on Play.
+    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    assert!(!h.state().layout().eps_detached);
+    let plots = h.state().layout().plots;
+    // The eps plot is the top-left cell: drag across its middle.
+    let from = plots.left_top() + eframe::egui::vec2(plots.width() * 0.25, plots.height() * 0.25);
+    h.hover_at(from);
+    h.run();
+    h.drag_at(from);
+    h.run();
+    for i in 1..=5 {
+        h.hover_at(from + eframe::egui::vec2(-20.0 * i as f32, 0.0));
+        h.run();
+    }
+    h.drop_at(from + eframe::egui::vec2(-100.0, 0.0));
+    h.run();
+    h.run();
+    assert!(
+        h.state().layout().eps_detached,
+        "the drag detaches the view"
+    );
+    h.get_by_label_contains("view detached from the cursor");
+    // Paused, the view stays where the user put it; Play brings it back to the cursor.
+    h.run();
+    assert!(h.state().layout().eps_detached);
+    h.get_by_label("Play").click();
+    h.run_steps(3);
+    assert!(
+        !h.state().layout().eps_detached,
+        "Play follows the cursor again"
+    );
+
+    // The button over the plot does the same without playing.
+    h.get_by_label("Pause").click();
+    h.run_steps(2);
+    h.run();
+    h.drag_at(from);
+    h.run();
+    for i in 1..=5 {
+        h.hover_at(from + eframe::egui::vec2(-20.0 * i as f32, 0.0));
+        h.run();
+    }
+    h.drop_at(from + eframe::egui::vec2(-100.0, 0.0));
+    h.run();
+    h.run();
+    assert!(h.state().layout().eps_detached);
+    h.get_by_label_contains("view detached from the cursor")
+        .click();
+    h.run();
+    h.run();
+    assert!(
+        !h.state().layout().eps_detached,
+        "the button follows the cursor again"
+    );
+}

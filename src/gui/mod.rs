@@ -940,6 +940,11 @@ impl RinsApp {
             ui.min_rect().right_bottom(),
         );
         self.layout.eps_detached = outcome.eps_detached;
+        if outcome.follow_requested {
+            // A NaN never equals the drawn window: the next frame follows.
+            self.eps_start_drawn_s = f64::NAN;
+            ui.ctx().request_repaint();
+        }
         if let Some(t) = outcome.clicked_s {
             self.set_time_s(t);
         }

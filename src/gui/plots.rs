@@ -213,6 +213,8 @@ pub struct PlotsOutcome {
     pub clicked_s: Option<f64>,
     /// Whether the `eps^n` plot was panned or zoomed away from the cursor's window.
     pub eps_detached: bool,
+    /// The user asked the `eps^n` plot to follow the cursor again.
+    pub follow_requested: bool,
 }
 
 /// Draws the four plots in `ui`, two by two, or one per row when `one_column`.
@@ -296,14 +298,26 @@ pub fn plots_ui(
             out.clicked_s = out.clicked_s.or(resp.inner.0);
             out.eps_detached = resp.inner.1;
             if out.eps_detached {
-                // Say the view left the cursor and how to come back, over the plot's corner.
-                ui.painter().text(
-                    resp.response.rect.right_top() + egui::vec2(-6.0, 4.0),
-                    egui::Align2::RIGHT_TOP,
-                    "view detached from the cursor: Play or double-click to follow",
-                    egui::FontId::proportional(12.0),
-                    CURSOR,
+                // Say the view left the cursor, with the way back, over the plot's corner.
+                let r = resp.response.rect;
+                let size = egui::vec2(250.0f32.min(r.width() - 8.0), 18.0);
+                let at =
+                    egui::Rect::from_min_size(r.right_top() + egui::vec2(-size.x - 4.0, 4.0), size);
+                let button = egui::Button::new(
+                    egui::RichText::new("view detached from the cursor: follow")
+                        .small()
+                        .color(CURSOR),
                 );
+                if ui
+                    .put(at, button)
+                    .on_hover_text(
+                        "The plot was dragged or zoomed away from the current time. Click \
+                         (or Play, or double-click the plot) to follow the cursor again.",
+                    )
+                    .clicked()
+                {
+                    out.follow_requested = true;
+                }
             }
         });
 
