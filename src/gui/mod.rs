@@ -626,22 +626,22 @@ impl RinsApp {
                     repaint.request_repaint();
                 });
             }
-        });
-        // The notice on its own row, wrapped: a phone must read all of it.
-        if let Some(n) = &self.notice {
-            let color = if n.is_error {
-                ui.visuals().error_fg_color
-            } else {
-                Color32::from_rgb(140, 200, 140)
-            };
-            let text = n.text.clone();
-            ui.horizontal(|ui| {
+            // In the same row while it fits (the layout does not move when a notice comes),
+            // wrapped onto the next rows where it does not: a phone reads all of it.
+            if let Some(n) = &self.notice {
+                ui.separator();
+                let color = if n.is_error {
+                    ui.visuals().error_fg_color
+                } else {
+                    Color32::from_rgb(140, 200, 140)
+                };
+                let text = n.text.clone();
                 if ui.small_button("x").on_hover_text("Dismiss").clicked() {
                     self.notice = None;
                 }
                 ui.add(egui::Label::new(RichText::new(text).color(color)).wrap());
-            });
-        }
+            }
+        });
     }
 
     fn time_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {

@@ -158,8 +158,8 @@ async function save(page, name, buffer) {
  * there; requests off the test server refused; console and page errors recorded).
  * Returns { context, page, url } once the navigation has committed.
  */
-async function open(browser, name, fragment, { initScript } = {}) {
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+async function open(browser, name, fragment, { initScript, viewport = VIEWPORT } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   await context.route('**/*', (route) => {
     const url = new URL(route.request().url());
     if (url.hostname === '127.0.0.1' && url.port === BASE.port) return route.continue();
@@ -304,7 +304,7 @@ const LAYOUT = {
   // Where the mouse rests between actions: the empty lower part of the lessons panel.
   rest: { x: 1300, y: 860 },
   // The gyro mounting angle eta_xz's drag value in the controls panel: dragged right.
-  control: { x: 114, y: 142, dx: 150 },
+  control: { x: 170, y: 142, dx: 150 },
 };
 
 function px(img, x, y) {
@@ -375,7 +375,8 @@ async function pauseAtZero(page, name) {
     const buffer = await page.screenshot();
     const img = decode(buffer);
     const layout = findLayout(img);
-    const buttons = layout && findTimeButtons(img, layout.left);
+    // The time bar spans the whole window: its buttons start at its left edge.
+    const buttons = layout && findTimeButtons(img, 8);
     if (!buttons) {
       await save(page, `${name}-layout-not-found`, buffer);
       return false;
@@ -419,8 +420,8 @@ function colourful(img, r) {
 }
 
 /** Opens a page and waits for its first frame; records a failed check when it has none. */
-async function openApp(browser, name, fragment) {
-  const app = await open(browser, name, fragment);
+async function openApp(browser, name, fragment, options = {}) {
+  const app = await open(browser, name, fragment, options);
   const first = await waitForFirstFrame(app.page, name);
   if (!check(`${name}: the app draws`, first.ok, first.ok ? '' : first.why)) {
     await save(app.page, `${name}-failed`);
@@ -570,6 +571,39 @@ async function main() {
           `${fmtPct(plots)} of the plot pixels differ from the default's`);
       }
       await broken.context.close();
+    }
+
+    // 4b. An empty scenario (#s=) is a broken link too (issue 10.11): the default and a
+    // notice, not an all-zero scenario.
+    const empty = await openApp(browser, 'empty-link', 's=');
+    if (empty) {
+      const img = await pausedShot(empty, 'empty-link');
+      if (defImg) {
+        const notice = diff(defImg, img, LAYOUT.topBar);
+        check('empty link (#s=): a notice shows in the top bar', notice > 0.01,
+          `${fmtPct(notice)} of the top bar differs from the default's`);
+        const plots = diff(defImg, img, LAYOUT.plots);
+        check('empty link (#s=): the default scenario is open', plots < 0.002,
+          `${fmtPct(plots)} of the plot pixels differ from the default's`);
+      }
+      await empty.context.close();
+    }
+
+    // 4c. A phone (390x844, issue 10.5): one column that fits the screen, drawn.
+    const phone = await openApp(browser, 'phone', '', { viewport: { width: 390, height: 844 } });
+    if (phone) {
+      const shot = await settle(phone.page, { maxMs: 4000 });
+      await save(phone.page, 'phone-390x844', shot.buffer);
+      const widths = await phone.page.evaluate(() => ({
+        doc: document.documentElement.scrollWidth,
+        canvas: document.getElementById('rins-canvas').getBoundingClientRect().width,
+      }));
+      check('phone: the page does not scroll sideways', widths.doc <= 390 && widths.canvas <= 390,
+        `document ${widths.doc} px, canvas ${widths.canvas} px wide`);
+      const whole = stats(shot.img, rect(0, 0, 390, 844));
+      check('phone: the app draws its column', whole.distinct >= 16 && whole.foreground > 0.02,
+        `${whole.distinct} colours, ${fmtPct(whole.foreground)} not background`);
+      await phone.context.close();
     }
 
     // 5. A browser with neither WebGPU nor WebGL2 gets a message, not a blank page.
