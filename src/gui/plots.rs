@@ -39,6 +39,8 @@ pub const X_LABEL_PX: f64 = 90.0;
 pub const Y_LABEL_PX: f64 = 36.0;
 /// egui_plot's `grid_spacing().min`, points: its `base_step_size` is this many points of value.
 const GRID_MIN_PX: f64 = 8.0;
+/// How much closer than the preferred spacing labels may come to keep two on an axis.
+const LABEL_SQUEEZE: f64 = 0.6;
 /// Minor grid lines between two labelled ticks.
 const MINOR_PER_MAJOR: i64 = 5;
 /// Most grid marks one axis returns (a guard against a degenerate range).
@@ -69,6 +71,16 @@ pub fn tick_marks(input: GridInput, label_px: f64, integer: bool) -> Vec<GridMar
         return Vec::new();
     }
     let mut major = nice_step(value_per_px * label_px);
+    // At least two labels inside the range: a smaller step while its labels stay apart by
+    // LABEL_SQUEEZE of `label_px` (still above the axes' `label_spacing` minimum, so drawn).
+    let labels_inside = |step: f64| ((hi / step).floor() - (lo / step).ceil() + 1.0).max(0.0);
+    while labels_inside(major) < 2.0 {
+        let smaller = smaller_nice_step(major);
+        if smaller / value_per_px < label_px * LABEL_SQUEEZE || (integer && smaller < 1.0) {
+            break;
+        }
+        major = smaller;
+    }
     if integer {
         major = major.max(1.0);
     }
@@ -92,6 +104,19 @@ pub fn tick_marks(input: GridInput, label_px: f64, integer: bool) -> Vec<GridMar
             }
         })
         .collect()
+}
+
+/// The 1-2-5 step just below `step` (`step` itself one of them).
+fn smaller_nice_step(step: f64) -> f64 {
+    let power = 10f64.powf(step.log10().floor());
+    let mantissa = (step / power).round();
+    if mantissa >= 5.0 {
+        2.0 * power
+    } else if mantissa >= 2.0 {
+        power
+    } else {
+        0.5 * power
+    }
 }
 
 /// A tick's label: as many decimals as its step needs (`0.02` for a step of 0.01, `20` for a
@@ -535,6 +560,8 @@ mod tests {
     /// The labelled ticks egui_plot paints for `bounds` shown over `px` points with
     /// `label_px` between labels: those inside the range whose step is far enough apart.
     fn labelled(bounds: (f64, f64), px: f64, label_px: f64, integer: bool) -> Vec<String> {
+        // The axes' `label_spacing` minimum: egui_plot draws no label of a closer step.
+        let drawn_px = if label_px == X_LABEL_PX { 40.0 } else { 20.0 };
         let value_per_px = (bounds.1 - bounds.0) / px;
         let input = GridInput {
             bounds,
@@ -542,7 +569,9 @@ mod tests {
         };
         tick_marks(input, label_px, integer)
             .into_iter()
-            .filter(|m| m.step_size / value_per_px >= label_px * 0.999)
+            .filter(|m| m.step_size / value_per_px > drawn_px)
+            // Minor marks are a fifth of the labelled step: far below the minimum.
+            .filter(|m| m.step_size / value_per_px >= label_px * LABEL_SQUEEZE * 0.999)
             .map(|m| tick_label(m.value, m.step_size))
             .collect()
     }
@@ -554,6 +583,9 @@ mod tests {
         // the tiny span of a cancelling period plot and a 720 h run in seconds.
         let cases = [
             ((-60.0, 3.0), 120.0, Y_LABEL_PX, false),
+            // The eps plot at 1280x720: +-3.5 deg/h over 110 px showed only "0".
+            ((-3.5, 3.5), 110.0, Y_LABEL_PX, false),
+            ((-0.66, 0.02), 100.0, Y_LABEL_PX, false),
             ((-54.6, 0.0), 100.0, Y_LABEL_PX, false),
             ((0.0, 0.004), 150.0, Y_LABEL_PX, false),
             ((-0.5, 12.0), 140.0, Y_LABEL_PX, false),
