@@ -307,6 +307,22 @@ fn custom_step_errors_name_the_row_the_user_sees_and_the_last_step_stays() {
         .unwrap_or_default()
         .contains("steps[16]"));
 
+    // A refusal in row 3 shows under row 3, above row 4 (not under the last row).
+    let nodes: Vec<_> = h.query_all_by_value("10 s").collect();
+    let (row3, row4) = (nodes[2].rect(), nodes[3].rect());
+    nodes[2].set_value_accesskit(0.0);
+    h.run();
+    let message = h.get_by_label_contains("step 3, dwell_s:").rect();
+    assert!(
+        message.top() >= row3.bottom() - 1.0 && message.bottom() <= row4.bottom() + 30.0,
+        "row 3 {row3:?}, message {message:?}, row 4 before {row4:?}"
+    );
+    let row4_now = h.query_all_by_value("10 s").nth(3).expect("row 4").rect();
+    assert!(
+        message.bottom() <= row4_now.top() + 1.0,
+        "{message:?} {row4_now:?}"
+    );
+
     // One step left: its remove button is disabled and says why.
     let mut one = Scenario::default();
     one.scheme.preset = rins_explorer::scenario::SchemePreset::Custom;
