@@ -50,7 +50,9 @@ fn design(c: &mut Criterion) {
     group.bench_function("sensitivity_matrix_all_terms_6_schemes", |b| {
         b.iter(|| sensitivity_matrix(black_box(&scenario), &schemes, &UnitSizes::default()))
     });
-    group.bench_function("budget_15_terms", |b| b.iter(|| budget(black_box(&scenario))));
+    group.bench_function("budget_15_terms", |b| {
+        b.iter(|| budget(black_box(&scenario)))
+    });
     group.bench_function("monte_carlo_1000", |b| {
         b.iter(|| monte_carlo(black_box(&scenario), 1000, 7))
     });
