@@ -224,3 +224,84 @@ fn the_skew_lesson_quotes_whole_period_values() {
     assert!((u - 0.63).abs() < 0.005, "{u}");
     assert!(text_of("sec4_four_position.toml").contains("0.63\" after the last whole period"));
 }
+
+/// The auto-compensation lessons: the numbers that follow from an equation are computed here
+/// from it; the position errors are regression values of the engine (stated in the texts).
+#[test]
+fn auto_compensation_lessons_state_the_engines_numbers() {
+    use rins_explorer::engine::units::deg_h_to_rad_s;
+    let arcsec = |rad: f64| rad * ARCSEC_PER_RAD;
+    let b = deg_h_to_rad_s(0.01);
+    let still = run("intro_1_auto_compensation_static.toml");
+    let turning = run("intro_1_auto_compensation.toml");
+    assert!(still.periods.is_empty() && still.rotation_period_s.is_none());
+    let day = 86_400.0;
+    for v in still.final_sample.state.eps_integral_n.iter() {
+        assert!((arcsec(*v) - arcsec(b * day)).abs() < 1e-6, "{v}");
+    }
+    assert!((arcsec(b * day) - 864.0).abs() < 1e-9);
+    assert!((still.final_sample.position_error_m / 1000.0 - 31.7).abs() < 0.05);
+    let p1 = turning.periods.get(0).expect("period");
+    assert!(
+        arcsec(p1.x).abs() < 1e-9 && arcsec(p1.y).abs() < 1e-9,
+        "{p1:?}"
+    );
+    assert!((arcsec(p1.z) - arcsec(b * 60.0)).abs() < 1e-9, "{p1:?}");
+    assert!((arcsec(b * 60.0) - 0.6).abs() < 1e-12);
+    assert!((turning.final_sample.position_error_m / 1000.0 - 11.5).abs() < 0.05);
+
+    let axis = run("intro_2_rotation_axis_bias.toml");
+    assert!((arcsec(axis.periods.get(0).unwrap().z) - 0.6).abs() < 1e-9);
+    assert!((axis.final_sample.position_error_m / 1000.0 - 11.5).abs() < 0.05);
+    // Tilted by 30 deg: b_z cos(30 deg) per turn; dual-axis-16: nothing.
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.file == "intro_2_rotation_axis_bias.toml")
+        .unwrap();
+    let mut tilted = lesson.scenario().unwrap();
+    tilted.imu.tilt_deg = 30.0;
+    let t = simulate(&tilted.to_input().unwrap(), 2);
+    let want = arcsec(b * 60.0 * 30f64.to_radians().cos());
+    assert!((arcsec(t.periods.get(0).unwrap().z) - want).abs() < 1e-9);
+    assert!((want - 0.52).abs() < 0.005);
+    let mut dual = lesson.scenario().unwrap();
+    dual.scheme.preset = rins_explorer::scenario::SchemePreset::DualAxis16;
+    let d = simulate(&dual.to_input().unwrap(), 2);
+    assert!(arcsec(d.final_sample.state.eps_integral_n.norm()) < 1e-6);
+    assert!((d.final_sample.position_error_m - 0.2).abs() < 0.05);
+}
+
+#[test]
+fn scale_factor_and_asymmetry_lessons_state_the_engines_numbers() {
+    use rins_explorer::engine::units::rad_s_to_deg_h;
+    use std::f64::consts::TAU;
+    let arcsec = |rad: f64| rad * ARCSEC_PER_RAD;
+    let k = 10e-6;
+    let sf = run("intro_3_scale_factor.toml");
+    let p1 = sf.periods.get(0).unwrap();
+    let w_u = 7.292_115_146_7e-5 * 30f64.to_radians().sin();
+    assert!((p1.z - k * (TAU + w_u * 60.0)).abs() < 1e-12 * p1.z);
+    assert!((arcsec(k * TAU) - 12.96).abs() < 0.005);
+    assert!((rad_s_to_deg_h(k * TAU / 60.0) - 0.216).abs() < 0.0005);
+    assert!((arcsec(sf.final_sample.state.eps_integral_n.z) - 18669.0).abs() < 1.0);
+    assert!((sf.final_sample.position_error_m / 1000.0 - 249.0).abs() < 0.5);
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.file == "intro_3_scale_factor.toml")
+        .unwrap();
+    let mut rev = lesson.scenario().unwrap();
+    rev.scheme.preset = rins_explorer::scenario::SchemePreset::Reversing;
+    let r = simulate(&rev.to_input().unwrap(), 2);
+    // Two turns' Earth-rate parts: dK_z w_ieU 120 s.
+    assert!((r.periods.get(0).unwrap().z - k * w_u * 120.0).abs() < 1e-9 * k * w_u * 120.0);
+    assert!((arcsec(k * w_u * 120.0) - 0.009).abs() < 0.0005);
+    assert!((r.final_sample.position_error_m - 88.0).abs() < 1.0);
+
+    let asym = run("intro_4_asymmetry.toml");
+    let p = asym.periods.get(0).unwrap();
+    assert!((p.z - 2.0 * k * TAU).abs() < 1e-9 * p.z);
+    assert!((arcsec(2.0 * k * TAU) - 25.92).abs() < 0.005);
+    assert!((arcsec(asym.final_sample.state.eps_integral_n.z) - 18662.0).abs() < 1.0);
+    assert!((asym.final_sample.position_error_m / 1000.0 - 249.0).abs() < 0.5);
+    assert!(asym.closed_form_period_rad.is_none());
+}

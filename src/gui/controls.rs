@@ -10,8 +10,8 @@ use crate::engine::earth::EarthModel;
 use crate::engine::mounting::{split_orthogonal_skew, ARCSEC_PER_RAD};
 use crate::engine::scheme::{GimbalAxis, Step};
 use crate::scenario::{
-    MountingArcsec, Scenario, SchemePreset, StepSpec, MAX_DURATION_H, MAX_DWELL_S,
-    MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
+    ErrorTable, ErrorTerm, MountingArcsec, Scenario, SchemePreset, StepSpec, MAX_DURATION_H,
+    MAX_DWELL_S, MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
 };
 use eframe::egui;
 use std::cell::RefCell;
@@ -372,6 +372,92 @@ impl NumberField<'_> {
     }
 }
 
+/// The error tables beside mounting, in panel order, each with its group title and what its
+/// terms mean (the tooltips say the symbol, the unit, the range and the model's term).
+const SENSOR_ERROR_GROUPS: [(ErrorTable, &str, &str); 5] = [
+    (
+        ErrorTable::GyroBias,
+        "Gyro bias  b_g",
+        "constant gyro bias on body axis {k}, deg/h: dω^b = b_g + …, modulated by the rotation \
+         when it is across the rotation axis",
+    ),
+    (
+        ErrorTable::GyroScaleFactor,
+        "Gyro scale factor  δK_g",
+        "gyro scale-factor error on body axis {k}, ppm: dω^b = … + δK_g·ω; along the rotation \
+         axis it turns the rotation itself into a drift (2π·δK per turn)",
+    ),
+    (
+        ErrorTable::GyroScaleAsymmetry,
+        "Gyro scale-factor asymmetry  δKa_g",
+        "gyro scale-factor asymmetry on body axis {k}, ppm: the error is δKa·|ω|, the same sign \
+         for either direction, so reversing does not cancel it",
+    ),
+    (
+        ErrorTable::AccelBias,
+        "Accelerometer bias  b_a",
+        "accelerometer bias on body axis {k}, µg (1 µg = 9.80665e-6 m/s²): df^b = b_a + …; a \
+         static IMU tilts by b_a/g",
+    ),
+    (
+        ErrorTable::AccelScaleFactor,
+        "Accelerometer scale factor  δK_a",
+        "accelerometer scale-factor error on body axis {k}, ppm: df^b = … + δK_a·f",
+    ),
+];
+
+/// The groups of the bias, scale-factor and asymmetry terms; a group with a nonzero term opens.
+fn sensor_error_groups(
+    ui: &mut egui::Ui,
+    scenario: &mut Scenario,
+    errors: &mut FieldErrors,
+) -> bool {
+    let mut changed = false;
+    for (table, title, meaning) in SENSOR_ERROR_GROUPS {
+        let terms: Vec<ErrorTerm> = (0..table.components().len())
+            .map(|component| ErrorTerm { table, component })
+            .collect();
+        let any_on = terms.iter().any(|&t| scenario.value(t) != 0.0);
+        let header = if any_on {
+            format!("{title}  (on)")
+        } else {
+            title.to_owned()
+        };
+        egui::CollapsingHeader::new(header)
+            .id_salt(table.key())
+            .default_open(any_on)
+            .show(ui, |ui| {
+                for term in terms {
+                    let k = table.components()[term.component];
+                    let key = term.name();
+                    let symbol = format!("{}_{k}", table.symbol());
+                    let tooltip = format!(
+                        "{symbol}: {} (within ±{} {}).",
+                        meaning.replace("{k}", k),
+                        table.max_abs(),
+                        table.unit()
+                    );
+                    changed |= NumberField {
+                        key: &key,
+                        symbol: &symbol,
+                        tooltip: &tooltip,
+                        unit: table.unit(),
+                        speed: table.unit_size() / 10.0,
+                        limit: Limit::Within(table.max_abs()),
+                    }
+                    .show(
+                        ui,
+                        scenario,
+                        errors,
+                        |s| s.value(term),
+                        |s, v| *s.value_mut(term) = v,
+                    );
+                }
+            });
+    }
+    changed
+}
+
 /// Draws the controls; returns whether the scenario changed.
 pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsState) -> bool {
     let mut changed = false;
@@ -454,6 +540,8 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
                 );
             }
         });
+
+    changed |= sensor_error_groups(ui, scenario, errors);
 
     egui::CollapsingHeader::new("IMU attitude  M = Rz(θ0)·Rot(a, θ) (eq. 9, 19)")
         .default_open(true)

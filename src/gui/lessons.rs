@@ -62,8 +62,61 @@ pub fn index_of(id: &str) -> Option<usize> {
     LESSONS.iter().position(|l| l.id() == id)
 }
 
-/// The lessons, in the paper's order.
-pub const LESSONS: [Lesson; 8] = [
+/// The lessons: first the auto-compensation the paper builds on (its introduction), then the
+/// paper's sections in order.
+pub const LESSONS: [Lesson; 13] = [
+    lesson(
+        "A. Auto-compensation (1/2): a static IMU",
+        scenario_file!("intro_1_auto_compensation_static.toml"),
+        "ε^n = C_b^n b_g, constant: ∫ε^n dt = b t",
+        "A constant gyro bias of 0.01°/h on each body axis, the IMU not turning (body x, y, z \
+         along E, N, U). Nothing modulates the drift: after 24 h ∫ε^n dt is 864\" on every \
+         axis, and the longitude error grows at ε_N cos L + ε_U sin L, beside the 84-minute \
+         Schuler and 24-hour swings: the position error reaches about 31.7 km (17.1 nmi). \
+         The next lesson turns the same IMU.",
+    ),
+    lesson(
+        "A. Auto-compensation (2/2): turning about U",
+        scenario_file!("intro_1_auto_compensation.toml"),
+        "∫₀^T C_b^n b_g dt = [0, 0, (M b_g)_U T]",
+        "The same bias, the IMU turning about U at 6°/s. The horizontal part of the bias turns \
+         with the IMU: over each 60 s turn it cancels (the E and N period bars are zero), while \
+         the part along the rotation axis adds b_z T = 0.6\" every turn (864\" after 24 h, as \
+         before). The 24 h position error drops from 31.7 km to about 11.5 km (6.2 nmi): what \
+         is left is the vertical bias, which rotation about U cannot touch.",
+    ),
+    lesson(
+        "B. What rotation cannot cancel",
+        scenario_file!("intro_2_rotation_axis_bias.toml"),
+        "∫₀^T ε_U dt = b_z cos θ · T",
+        "Only a 0.01°/h bias on body z, the rotation axis: each turn adds 0.6\" about U, exactly \
+         as if the IMU stood still, and the position error reaches about 11.5 km in 24 h. \
+         Tilt the IMU by θ = 30° (IMU attitude) and only b_z cos θ = 0.52\" per turn stays along \
+         U. Choose the dual-axis-16 scheme and body z is turned over: the period bars and the \
+         24 h accumulation drop to zero and the position error to about 0.2 m.",
+    ),
+    lesson(
+        "C. Scale factor × rotation rate",
+        scenario_file!("intro_3_scale_factor.toml"),
+        "∫₀^T ε_U dt = δK_z (2π sign(ω) + ω_ieU T)   (eq. 17 with Δ' = M(δK + ΔC)M^T)",
+        "A 10 ppm scale-factor error on the z gyro, turning one way at 6°/s. The z gyro measures \
+         the turn itself, 360° a turn, 10 ppm too much: 2π × 10 ppm = 12.96\" each turn, a \
+         drift of 0.216°/h, 20 times the bias of lesson A. After 24 h ∫ε_U dt is about 18669\" \
+         (5.2°), and through the longitude error (ε_U sin L) the position error reaches about \
+         249 km. Choose reversing: the ±2π terms cancel, 0.009\" per 120 s period remains and \
+         the position error drops to about 88 m.",
+    ),
+    lesson(
+        "D. Asymmetry survives reversing",
+        scenario_file!("intro_4_asymmetry.toml"),
+        "δKa_z |ω_z|: the same sign for +ω and −ω",
+        "A 10 ppm scale-factor asymmetry on the z gyro (the scale factor is 1 + δKa for \
+         positive and 1 − δKa for negative rates), turning forward and back at 6°/s. The \
+         error δKa·|ω| does not change sign with the direction, so each 120 s period adds \
+         2 × 12.96\" = 25.92\", as much as one-way rotation would: after 24 h ∫ε_U dt is \
+         about 18662\" and the position error about 249 km. No closed form is shown (the \
+         readout says so): |ω| has kinks where a body rate changes sign.",
+    ),
     lesson(
         "3.1 One direction: the rate term",
         scenario_file!("sec3_1_one_direction.toml"),

@@ -1214,11 +1214,15 @@ impl eframe::App for RinsApp {
                     .default_size(CONTROLS_WIDTH_PX)
                     .min_size(280.0)
                     .show(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| {
-                            ui.add_space(4.0);
-                            ui.heading("Scenario");
-                            self.controls_ui(ui);
-                        });
+                        // Full width, not the content's: the panel keeps its width whatever
+                        // the scenario shows (issue 10.5).
+                        egui::ScrollArea::vertical()
+                            .auto_shrink([false, true])
+                            .show(ui, |ui| {
+                                ui.add_space(4.0);
+                                ui.heading("Scenario");
+                                self.controls_ui(ui);
+                            });
                     });
                 self.layout.controls_width = left.response.rect.width();
                 let right = egui::Panel::right("lessons")
