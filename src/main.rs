@@ -8,7 +8,7 @@ use rins_explorer::design::sensitivity::{sensitivity_matrix, UnitSizes};
 use rins_explorer::design::SchemeChoice;
 use rins_explorer::engine::simulation::{simulate_with, PropagationOptions};
 use rins_explorer::report::design::{
-    budget_json, compare_json, write_budget_csv, write_compare_csv, write_value,
+    budget_json, compare_json, monte_carlo_json, write_budget_csv, write_compare_csv, write_value,
 };
 use rins_explorer::report::{write_csv, write_json, write_summary};
 use rins_explorer::scenario::{FieldError, Scenario};
@@ -67,6 +67,12 @@ enum Command {
         /// Write the per-term table and the sensitivity matrix as CSV.
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
+        /// Also run N Monte Carlo draws through the full engine, a check of the analytic sigma.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
+        monte_carlo: Option<u32>,
+        /// Seed of the Monte Carlo draws.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
     },
 }
 
@@ -86,7 +92,18 @@ fn main() -> ExitCode {
             json,
             csv,
         }) => run_compare(&file, schemes.as_deref(), json, csv.as_deref()),
-        Some(Command::Budget { file, json, csv }) => run_budget(&file, json, csv.as_deref()),
+        Some(Command::Budget {
+            file,
+            json,
+            csv,
+            monte_carlo,
+            seed,
+        }) => run_budget(
+            &file,
+            json,
+            csv.as_deref(),
+            monte_carlo.map(|n| (n as usize, seed)),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -253,8 +270,20 @@ fn run_compare(
     })
 }
 
-fn run_budget(file: &Path, json: bool, csv: Option<&Path>) -> Result<(), Failure> {
+fn run_budget(
+    file: &Path,
+    json: bool,
+    csv: Option<&Path>,
+    monte_carlo: Option<(usize, u64)>,
+) -> Result<(), Failure> {
     let scenario = load(file)?;
+    let draws = match monte_carlo {
+        Some((n, seed)) => Some(
+            rins_explorer::design::monte_carlo::monte_carlo(&scenario, n, seed)
+                .map_err(|e| invalid(file, e))?,
+        ),
+        None => None,
+    };
     let result = budget(&scenario).map_err(|e| invalid(file, e))?;
     let choices = SchemeChoice::defaults_for(&scenario);
     let matrix = sensitivity_matrix(&scenario, &choices, &UnitSizes::default())
@@ -264,7 +293,11 @@ fn run_budget(file: &Path, json: bool, csv: Option<&Path>) -> Result<(), Failure
     }
     write_stdout(|mut w| {
         if json {
-            write_value(&mut w, &budget_json(&scenario.name, &result, &matrix))
+            let mut v = budget_json(&scenario.name, &result, &matrix);
+            if let Some(mc) = &draws {
+                v["monte_carlo"] = monte_carlo_json(mc);
+            }
+            write_value(&mut w, &v)
         } else {
             let last = result.final_sample();
             writeln!(w, "scenario: {}", scenario.name)?;
@@ -279,6 +312,15 @@ fn run_budget(file: &Path, json: bool, csv: Option<&Path>) -> Result<(), Failure
                 writeln!(
                     w,
                     "no term has a sigma: add <table>_sigma tables to the file"
+                )?;
+            }
+            if let Some(mc) = &draws {
+                let n = mc.position_errors_m.len() as f64;
+                let rms = (mc.position_errors_m.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
+                writeln!(
+                    w,
+                    "Monte Carlo, {} draws: rms position error {rms:.1} m",
+                    mc.position_errors_m.len()
                 )?;
             }
             for t in &result.terms {

@@ -688,3 +688,17 @@ fn a_dragged_eps_plot_says_it_is_detached_and_follows_again_on_play() {
         "the button follows the cursor again"
     );
 }
+
+#[test]
+fn a_static_imu_says_it_has_no_period_and_shows_its_bias() {
+    let mut s = lesson_scenario("intro_1_auto_compensation_static.toml");
+    s.name = "static".into();
+    let mut h = harness(s);
+    h.run();
+    assert!(h.query_by_label("none: static IMU").is_some());
+    assert!(h
+        .query_by_label("static IMU: no rotation period, nothing accumulates per period")
+        .is_some());
+    // The bias group is open with its three values.
+    assert!(h.query_by_label("b_g_x").is_some());
+}

@@ -76,3 +76,28 @@ fn the_orbit_camera_stays_in_range() {
     assert!(c.distance <= 40.0);
     assert!(c.view_proj(1.5).iter().all(|v| v.is_finite()));
 }
+
+#[test]
+fn a_gyro_bias_is_drawn_along_its_body_direction_with_its_value() {
+    use rins_explorer::gui::scene::{bias_glyph_length, build_scene, OrbitCamera};
+    let mut input = rins_explorer::scenario::Scenario::default()
+        .to_input()
+        .unwrap();
+    let none = build_scene(&input, 0.0, 1.0, &OrbitCamera::default(), 1.5);
+    assert!(none.labels.iter().all(|l| !l.text.starts_with("b_g")));
+    input.gyro.bias_rad_s =
+        nalgebra::Vector3::new(0.0, 0.0, rins_explorer::engine::units::deg_h_to_rad_s(0.02));
+    let snap = build_scene(&input, 0.0, 1.0, &OrbitCamera::default(), 1.5);
+    let label = snap
+        .labels
+        .iter()
+        .find(|l| l.text.starts_with("b_g"))
+        .expect("bias label");
+    assert_eq!(label.text, "b_g 0.020 °/h");
+    // At t = 0 and no tilt body z is up: the glyph points up.
+    assert!(
+        label.position.x.abs() < 1e-6 && label.position.y.abs() < 1e-6 && label.position.z > 0.0
+    );
+    assert!(bias_glyph_length(10.0, 1.0) > bias_glyph_length(1.0, 1.0));
+    assert!(bias_glyph_length(1e-9, 1.0) >= 0.25 && bias_glyph_length(1e9, 1.0) <= 1.3);
+}

@@ -824,7 +824,20 @@ fn scheme_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsSta
     if scenario.scheme.preset == SchemePreset::Custom {
         changed |= steps_ui(ui, scenario, &mut state.errors);
     }
-    if let Ok(scheme) = scenario.build_scheme() {
+    if let Ok(scheme) = scenario.build_scheme().map(|s| s.turns().then_some(s)) {
+        let Some(scheme) = scheme else {
+            ui.add(
+                egui::Label::new(
+                    egui::RichText::new(
+                        "static: the IMU does not turn, so nothing is modulated and there is no \
+                         period (the baseline of every scheme)",
+                    )
+                    .weak(),
+                )
+                .wrap(),
+            );
+            return changed;
+        };
         let net = scheme.net_angles();
         ui.add(
             egui::Label::new(

@@ -1032,11 +1032,12 @@ impl RinsApp {
         // scheme adds rows with longer names or values.
         ui.vertical(|ui| {
             ui.label("period T");
-            ui.monospace(format!(
-                "{:.1} s ({} whole)",
-                out.period_s,
-                out.periods.len()
-            ));
+            match out.rotation_period_s {
+                Some(period_s) => {
+                    ui.monospace(format!("{:.1} s ({} whole)", period_s, out.periods.len()))
+                }
+                None => ui.monospace("none: static IMU"),
+            };
             ui.add_space(3.0);
             if let Some(p) = out.periods.get(0) {
                 ui.label("∫ε^n dt, period 1")

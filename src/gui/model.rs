@@ -71,6 +71,8 @@ fn short_cycle_s(input: &SimulationInput) -> Option<f64> {
 pub struct Plotted {
     /// The scheme period, s.
     pub period_s: f64,
+    /// Whether the scheme turns at all (a static IMU has no period to accumulate over).
+    pub rotates: bool,
     /// `eps^n` (deg/h) over the window `[t_s, E, N, U]`.
     pub eps_n_deg_h: Vec<[f64; 4]>,
     /// `int eps^n dt` over period k (arcsec) as `[k, E, N, U]`, every `period_stride`-th period.
@@ -101,6 +103,7 @@ impl Plotted {
         let xyz = |t: f64, v: nalgebra::Vector3<f64>| [t / S_PER_H, v.x, v.y, v.z];
         Self {
             period_s: out.period_s,
+            rotates: out.rotation_period_s.is_some(),
             eps_n_deg_h: Vec::new(),
             period_accumulation_arcsec,
             period_stride: stride,

@@ -291,7 +291,17 @@ pub fn plots_ui(
                 .map(|c| (ENU_COLORS[c], Dash::Solid, format!("ε_{} (°/h)", ENU[c])))
                 .collect();
             legend_row(ui, &entries);
+            // Zero and the data's extremes in view: a constant drift (a bias on a static IMU)
+            // must read as its value, not as a line in a range egui picks for a flat series.
+            let (eps_lo, eps_hi) = plotted
+                .eps_n_deg_h
+                .iter()
+                .flat_map(|v| v[1..].iter().copied())
+                .filter(|v| v.is_finite())
+                .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
             let resp = plot("plot_eps", width, ui.available_height().max(80.0), false)
+                .include_y(eps_lo * 1.1)
+                .include_y(eps_hi * 1.1)
                 .custom_x_axes(vec![x_axis("t (s)", false)])
                 .custom_y_axes(vec![y_axis("ε^n (°/h)")])
                 .show(ui, |p| {
@@ -363,6 +373,14 @@ pub fn plots_ui(
                     Dash::Dashed,
                     "eq. (17), light shades".to_owned(),
                 ));
+            }
+            if !plotted.rotates {
+                // A static IMU has no period: say so where the bars would be.
+                entries = vec![(
+                    Color32::GRAY,
+                    Dash::Bar,
+                    "static IMU: no rotation period, nothing accumulates per period".to_owned(),
+                )];
             }
             legend_row(ui, &entries);
             let (lo, hi) = plotted

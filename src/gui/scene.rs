@@ -4,7 +4,6 @@
 
 use super::render::{LineVertex, MeshInstance, MeshKind, SceneFrame};
 use crate::engine::attitude::{rot_x, rot_z};
-use crate::engine::earth::EARTH_RATE_RAD_S;
 use crate::engine::simulation::SimulationInput;
 use nalgebra::{Matrix3, Matrix4, Point3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -110,6 +109,14 @@ mod palette {
         [0.55, 0.65, 0.90, 1.0],
     ];
     pub const EARTH_RATE: [f32; 4] = [0.25, 0.90, 0.92, 1.0];
+    pub const GYRO_BIAS: [f32; 4] = [1.0, 0.35, 0.75, 1.0];
+    pub const ACCEL_BIAS: [f32; 4] = [0.95, 0.85, 0.30, 1.0];
+}
+
+/// Length of a bias glyph: grows with the decade of the bias over `unit` (a bias of `unit` is
+/// 0.6 long, ten times it 0.9), within the IMU's reach; the label carries the value.
+pub fn bias_glyph_length(magnitude: f64, unit: f64) -> f32 {
+    (0.6 + 0.3 * (magnitude / unit).log10()).clamp(0.25, 1.3) as f32
 }
 
 fn m3_to_m4(m: &Matrix3<f64>) -> Matrix4<f32> {
@@ -313,6 +320,42 @@ pub fn build_scene(
         b.label(sensing_n * 1.55, names_gyro[i], palette::GYRO[i]);
     }
 
+    // The biases, when on: a vector on the IMU along the body-frame bias, its length by decade.
+    let biases = [
+        (
+            input.gyro.bias_rad_s,
+            crate::engine::units::deg_h_to_rad_s(0.01),
+            "b_g",
+            palette::GYRO_BIAS,
+        ),
+        (
+            input.accel.bias_mps2,
+            crate::engine::units::ug_to_mps2(10.0),
+            "b_a",
+            palette::ACCEL_BIAS,
+        ),
+    ];
+    for (bias_b, unit, name, color) in biases {
+        let magnitude = bias_b.norm();
+        if magnitude > 0.0 {
+            let dir_n = (c_b_n * (bias_b / magnitude)).cast::<f32>();
+            let length = bias_glyph_length(magnitude, unit);
+            b.arrow(Vector3::zeros(), dir_n, length, 0.022, color);
+            let text = if name == "b_g" {
+                format!(
+                    "{name} {:.3} °/h",
+                    crate::engine::units::rad_s_to_deg_h(magnitude)
+                )
+            } else {
+                format!(
+                    "{name} {:.0} µg",
+                    magnitude / crate::engine::units::MPS2_PER_UG
+                )
+            };
+            b.label(dir_n * (length + 0.12), &text, color);
+        }
+    }
+
     // ENU frame and Earth rate on the floor, off to one side so they stay readable.
     let corner = Vector3::new(-2.4f32, -2.4, floor);
     let enu = ["E", "N", "U"];
@@ -321,15 +364,15 @@ pub fn build_scene(
         b.arrow(corner, axis, 0.9, 0.025, palette::ENU[i]);
         b.label(corner + axis * 1.02, name, palette::ENU[i]);
     }
-    let lat = input.latitude_rad;
-    let w_ie_dir = Vector3::new(0.0, lat.cos(), lat.sin()).cast::<f32>();
+    let w_ie_n = input.earth().w_ie_n();
+    let w_ie_dir = w_ie_n.normalize().cast::<f32>();
     b.arrow(corner, w_ie_dir, 1.2, 0.03, palette::EARTH_RATE);
     b.label(
         corner + w_ie_dir * 1.35,
         &format!(
             "ω_ie^n = [0, {:.2}, {:.2}] °/h",
-            EARTH_RATE_RAD_S.to_degrees() * 3600.0 * lat.cos(),
-            EARTH_RATE_RAD_S.to_degrees() * 3600.0 * lat.sin()
+            crate::engine::units::rad_s_to_deg_h(w_ie_n.y),
+            crate::engine::units::rad_s_to_deg_h(w_ie_n.z)
         ),
         palette::EARTH_RATE,
     );

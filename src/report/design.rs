@@ -3,8 +3,9 @@
 
 use crate::design::budget::Budget;
 use crate::design::compare::SchemeRun;
+use crate::design::monte_carlo::MonteCarlo;
 use crate::design::sensitivity::SensitivityMatrix;
-use crate::engine::navigation::NavErrorState;
+use crate::engine::navigation::{NavErrorState, StateVector};
 use crate::engine::simulation::NavSample;
 use serde_json::{json, Value};
 use std::io::{self, Write};
@@ -93,6 +94,27 @@ pub fn budget_json(name: &str, budget: &Budget, matrix: &SensitivityMatrix) -> V
             "schemes": matrix.schemes.iter().map(|s| s.name()).collect::<Vec<_>>(),
             "rows": rows,
         },
+    })
+}
+
+/// The Monte Carlo check: the draws' count, the sample mean and standard deviation of each final
+/// state component, and the rms position error, to set beside the analytic `final_sigma`.
+pub fn monte_carlo_json(mc: &MonteCarlo) -> Value {
+    let n = mc.finals.len().max(1) as f64;
+    let vectors: Vec<_> = mc.finals.iter().map(NavErrorState::to_vector).collect();
+    let mean = vectors.iter().sum::<StateVector>() / n;
+    let var = vectors
+        .iter()
+        .map(|x| (x - mean).component_mul(&(x - mean)))
+        .sum::<StateVector>()
+        / (n - 1.0).max(1.0);
+    let rms = (mc.position_errors_m.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
+    let mut sigma = state_json(&NavErrorState::from_vector(&var.map(f64::sqrt)));
+    sigma["position_error_m_rms"] = json!(rms);
+    json!({
+        "draws": mc.finals.len(),
+        "mean": state_json(&NavErrorState::from_vector(&mean)),
+        "sigma": sigma,
     })
 }
 
