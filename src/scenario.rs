@@ -25,6 +25,15 @@ pub const MAX_RATE_DEG_S: f64 = 1000.0;
 pub const MAX_DURATION_H: f64 = 720.0;
 /// Longest dwell accepted, s (one day: a longer stop is not a rotation scheme).
 pub const MAX_DWELL_S: f64 = 86_400.0;
+/// Slowest rotation rate accepted, deg/s (a turn in 100 h; slower is a static IMU, and a
+/// subnormal rate would make a period no float can hold).
+pub const MIN_RATE_DEG_S: f64 = 1e-3;
+/// Smallest rotation-step angle and shortest dwell accepted, deg and s.
+pub const MIN_STEP: f64 = 1e-3;
+/// Shortest scheme period accepted, s: the engine walks at least a step per period, so a
+/// 720 h run of shorter periods would take longer than anyone waits (a 1000 deg/s turn is
+/// 0.36 s).
+pub const MIN_PERIOD_S: f64 = 0.1;
 /// Largest gyro bias accepted, deg/h.
 pub const MAX_GYRO_BIAS_DEG_H: f64 = 100.0;
 /// Largest accelerometer bias accepted, micro-g.
@@ -606,13 +615,17 @@ impl Scenario {
                 line,
                 key,
                 // Multi-line parser messages read better on one line of standard error.
-                message: inner
-                    .message()
-                    .lines()
-                    .map(str::trim)
-                    .filter(|l| !l.is_empty())
-                    .collect::<Vec<_>>()
-                    .join(": "),
+                message: Some(
+                    inner
+                        .message()
+                        .lines()
+                        .map(str::trim)
+                        .filter(|l| !l.is_empty())
+                        .collect::<Vec<_>>()
+                        .join(": "),
+                )
+                .filter(|m| !m.is_empty())
+                .unwrap_or_else(|| "not valid TOML".to_owned()),
             }
         })?;
         scenario
@@ -682,6 +695,14 @@ impl Scenario {
                                 "a rotation step must turn (nonzero angle)".into(),
                             );
                         }
+                        if angle_deg.abs() < MIN_STEP {
+                            return fail(
+                                key("angle_deg"),
+                                format!(
+                                    "{angle_deg} deg is too small a turn: at least {MIN_STEP} deg"
+                                ),
+                            );
+                        }
                         check_rate(&key("rate_deg_s"), rate_deg_s)?;
                         if rate_deg_s < 0.0 {
                             return fail(
@@ -698,8 +719,34 @@ impl Scenario {
                                 "a dwell step must last (dwell_s > 0)".into(),
                             );
                         }
+                        if dwell_s < MIN_STEP {
+                            return fail(
+                                key("dwell_s"),
+                                format!("{dwell_s} s is too short a dwell: at least {MIN_STEP} s"),
+                            );
+                        }
                     }
                 }
+            }
+            let period_s: f64 = s
+                .steps
+                .iter()
+                .map(|st| match *st {
+                    StepSpec::Rotate {
+                        angle_deg,
+                        rate_deg_s,
+                        ..
+                    } => angle_deg.abs() / rate_deg_s,
+                    StepSpec::Dwell { dwell_s } => dwell_s,
+                })
+                .sum();
+            if period_s < MIN_PERIOD_S {
+                return fail(
+                    "scheme.steps".into(),
+                    format!(
+                        "the steps last {period_s:.3e} s in all: a scheme period of at least {MIN_PERIOD_S} s"
+                    ),
+                );
             }
         } else {
             if s.preset.has_rate() {
@@ -910,6 +957,12 @@ fn check_rate(key: &str, v: f64) -> Result<(), FieldError> {
         return Err(FieldError {
             key: key.to_owned(),
             message: "the rate must be nonzero".to_owned(),
+        });
+    }
+    if v.abs() < MIN_RATE_DEG_S {
+        return Err(FieldError {
+            key: key.to_owned(),
+            message: format!("{v} deg/s is too slow: at least {MIN_RATE_DEG_S} deg/s (use the static preset for no rotation)"),
         });
     }
     Ok(())

@@ -182,6 +182,13 @@ fn every_kind_of_bad_input_exits_2_naming_what_was_wrong() {
         ("syntax.toml", b"name = \"x\"\n[scheme\nrate_deg_s = 6\n", &[":2:"]),
         ("junk.toml", &[0x00, 0xff, 0xfe, 0x89, 0x50, 0x4e, 0x47, 0x0d], &["not a text file"]),
         ("steps_not_custom.toml", b"[scheme]\nsteps = [{ dwell_s = 5.0 }]\n", &["scheme.steps", "custom"]),
+        ("slow.toml", b"[scheme]\nrate_deg_s = 1e-308\n", &["scheme.rate_deg_s", "too slow", ":2:"]),
+        (
+            "tiny_period.toml",
+            b"[scheme]\npreset = \"custom\"\nsteps = [{ axis = \"outer\", angle_deg = 0.01, rate_deg_s = 1000.0 }]\n",
+            &["scheme.steps", "period"],
+        ),
+        ("crlf.toml", b"\r", &[":1:", "TOML"]),
         ("big_bias.toml", b"name = \"b\"\n[gyro_bias_deg_h]\nz = 100.5\n", &["gyro_bias_deg_h.z", "range", ":3:"]),
         ("nan_bias.toml", b"[accel_bias_ug]\ny = nan\n", &["accel_bias_ug.y", "finite", ":2:"]),
         ("big_accel_bias.toml", b"[accel_bias_ug]\nx = -10001\n", &["accel_bias_ug.x", ":2:"]),

@@ -63,13 +63,13 @@ impl SchemeChoice {
     }
 
     /// The scenario under this scheme. A preset that turns takes the scenario's rate, or the
-    /// default 6 deg/s when the scenario's (a `static` one's) rate is zero.
+    /// default 6 deg/s when the scenario's (a `static` one's) rate is zero or too slow.
     pub fn apply(self, scenario: &Scenario) -> Scenario {
         let mut s = scenario.clone();
         if let SchemeChoice::Preset(p) = self {
             s.scheme.preset = p;
             s.scheme.steps.clear();
-            if p.has_rate() && s.scheme.rate_deg_s == 0.0 {
+            if p.has_rate() && s.scheme.rate_deg_s.abs() < crate::scenario::MIN_RATE_DEG_S {
                 s.scheme.rate_deg_s = crate::scenario::SchemeSpec::default().rate_deg_s;
             }
         }
