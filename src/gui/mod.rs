@@ -1095,7 +1095,10 @@ impl RinsApp {
                 ui.add_space(3.0);
             }
             let (whole, at_whole) = run.whole_cycles;
-            if whole > 0 && out.period_s > 0.0 {
+            // Only where the run ends inside a period: otherwise it is the end value.
+            let whole_end_s = whole as f64 * out.period_s;
+            let inside = run.input.duration_s - whole_end_s > 1e-9 * run.input.duration_s;
+            if whole > 0 && out.period_s > 0.0 && inside {
                 let v = at_whole * a;
                 ui.label(format!(
                     "∫ε^n dt, {:.1} h",
