@@ -256,7 +256,14 @@ impl ErrorTable {
 
     /// The keys inside the table, in file order.
     pub fn components(self) -> &'static [&'static str] {
-        const SIX: [&str; 6] = ["xy", "xz", "yx", "yz", "zx", "zy"];
+        const SIX: [&str; 6] = [
+            MountingAngle::ALL[0].key(),
+            MountingAngle::ALL[1].key(),
+            MountingAngle::ALL[2].key(),
+            MountingAngle::ALL[3].key(),
+            MountingAngle::ALL[4].key(),
+            MountingAngle::ALL[5].key(),
+        ];
         match self {
             ErrorTable::GyroMounting | ErrorTable::AccelMounting => &SIX,
             _ => &AxesSpec::KEYS,

@@ -39,7 +39,7 @@ impl MountingAngle {
     ];
 
     /// The two-letter key of the scenario files (`"xy"`, ...).
-    pub fn key(self) -> &'static str {
+    pub const fn key(self) -> &'static str {
         match self {
             MountingAngle::Xy => "xy",
             MountingAngle::Xz => "xz",
@@ -50,13 +50,21 @@ impl MountingAngle {
         }
     }
 
-    /// What the angle means, in words, for tooltips (`sensor` is e.g. "gyro").
-    pub fn describe(self, sensor: &str) -> String {
-        let k = self.key().as_bytes();
-        format!(
-            "{sensor} on body {} tilted toward body {}",
-            k[0] as char, k[1] as char
-        )
+    /// What the angle means, in words, for tooltips ("on body x tilted toward body y").
+    pub fn meaning(self) -> &'static str {
+        match self {
+            MountingAngle::Xy => "on body x tilted toward body y",
+            MountingAngle::Xz => "on body x tilted toward body z",
+            MountingAngle::Yx => "on body y tilted toward body x",
+            MountingAngle::Yz => "on body y tilted toward body z",
+            MountingAngle::Zx => "on body z tilted toward body x",
+            MountingAngle::Zy => "on body z tilted toward body y",
+        }
+    }
+
+    /// The row of `dC` in eq. (8) the angle sits in: the sensor's axis (`"x"`, `"y"`, `"z"`).
+    pub fn row(self) -> &'static str {
+        &self.key()[..1]
     }
 }
 

@@ -7,11 +7,11 @@
 //! and shows, under it, a message naming the text that was typed.
 
 use crate::engine::earth::EarthModel;
-use crate::engine::mounting::{split_orthogonal_skew, ARCSEC_PER_RAD};
+use crate::engine::mounting::{split_orthogonal_skew, MountingAngle, ARCSEC_PER_RAD};
 use crate::engine::scheme::{GimbalAxis, Step};
 use crate::scenario::{
-    ErrorTable, ErrorTerm, MountingArcsec, Scenario, SchemePreset, StepSpec, MAX_DURATION_H,
-    MAX_DWELL_S, MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
+    ErrorTable, ErrorTerm, Scenario, SchemePreset, StepSpec, MAX_DURATION_H, MAX_DWELL_S,
+    MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
 };
 use eframe::egui;
 use std::cell::RefCell;
@@ -27,90 +27,6 @@ pub struct ControlsState {
     pub errors: FieldErrors,
     /// The custom steps kept while another preset is chosen (a preset must have no steps).
     pub stashed_steps: Vec<StepSpec>,
-}
-
-/// The six mounting angles of eq. (8), `eta_ij`: the gyro (or accelerometer) on body axis i
-/// tilted toward body axis j.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MountingAngle {
-    /// `eta_xy`.
-    Xy,
-    /// `eta_xz`.
-    Xz,
-    /// `eta_yx`.
-    Yx,
-    /// `eta_yz`.
-    Yz,
-    /// `eta_zx`.
-    Zx,
-    /// `eta_zy`.
-    Zy,
-}
-
-impl MountingAngle {
-    /// All six, in the file's order.
-    pub const ALL: [MountingAngle; 6] = [
-        MountingAngle::Xy,
-        MountingAngle::Xz,
-        MountingAngle::Yx,
-        MountingAngle::Yz,
-        MountingAngle::Zx,
-        MountingAngle::Zy,
-    ];
-
-    /// The subscript, also the key in the scenario file (`xy`, ...).
-    pub fn name(self) -> &'static str {
-        match self {
-            MountingAngle::Xy => "xy",
-            MountingAngle::Xz => "xz",
-            MountingAngle::Yx => "yx",
-            MountingAngle::Yz => "yz",
-            MountingAngle::Zx => "zx",
-            MountingAngle::Zy => "zy",
-        }
-    }
-
-    /// What the angle means, for the tooltip.
-    fn meaning(self) -> &'static str {
-        match self {
-            MountingAngle::Xy => "on body x tilted toward body y",
-            MountingAngle::Xz => "on body x tilted toward body z",
-            MountingAngle::Yx => "on body y tilted toward body x",
-            MountingAngle::Yz => "on body y tilted toward body z",
-            MountingAngle::Zx => "on body z tilted toward body x",
-            MountingAngle::Zy => "on body z tilted toward body y",
-        }
-    }
-
-    /// The row of `dC` in eq. (8) the angle sits in.
-    fn row(self) -> &'static str {
-        &self.name()[..1]
-    }
-
-    /// The angle's value, arcsec.
-    pub fn get(self, m: &MountingArcsec) -> f64 {
-        match self {
-            MountingAngle::Xy => m.xy,
-            MountingAngle::Xz => m.xz,
-            MountingAngle::Yx => m.yx,
-            MountingAngle::Yz => m.yz,
-            MountingAngle::Zx => m.zx,
-            MountingAngle::Zy => m.zy,
-        }
-    }
-
-    /// Sets the angle, arcsec.
-    pub fn set(self, m: &mut MountingArcsec, arcsec: f64) {
-        let slot = match self {
-            MountingAngle::Xy => &mut m.xy,
-            MountingAngle::Xz => &mut m.xz,
-            MountingAngle::Yx => &mut m.yx,
-            MountingAngle::Yz => &mut m.yz,
-            MountingAngle::Zx => &mut m.zx,
-            MountingAngle::Zy => &mut m.zy,
-        };
-        *slot = arcsec;
-    }
 }
 
 /// The values a field accepts, said in words in its refusal message (the validator's
@@ -483,7 +399,7 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
         .default_open(true)
         .show(ui, |ui| {
             for angle in MountingAngle::ALL {
-                let k = angle.name();
+                let k = angle.key();
                 let key = format!("gyro_mounting_arcsec.{k}");
                 let symbol = format!("eta_{k}");
                 let tooltip = format!(
@@ -504,8 +420,8 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
                     ui,
                     scenario,
                     errors,
-                    |s| angle.get(&s.gyro_mounting_arcsec),
-                    |s, v| angle.set(&mut s.gyro_mounting_arcsec, v),
+                    |s| s.gyro_mounting_arcsec.get(angle),
+                    |s, v| *s.gyro_mounting_arcsec.get_mut(angle) = v,
                 );
             }
             mounting_split_ui(ui, scenario);
@@ -515,7 +431,7 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
         .default_open(false)
         .show(ui, |ui| {
             for angle in MountingAngle::ALL {
-                let k = angle.name();
+                let k = angle.key();
                 let key = format!("accel_mounting_arcsec.{k}");
                 let symbol = format!("accel eta_{k}");
                 let tooltip = format!(
@@ -535,8 +451,8 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
                     ui,
                     scenario,
                     errors,
-                    |s| angle.get(&s.accel_mounting_arcsec),
-                    |s, v| angle.set(&mut s.accel_mounting_arcsec, v),
+                    |s| s.accel_mounting_arcsec.get(angle),
+                    |s, v| *s.accel_mounting_arcsec.get_mut(angle) = v,
                 );
             }
         });
