@@ -62,6 +62,12 @@ impl MountingAngle {
         }
     }
 
+    /// The angle's place in [`MountingAngle::ALL`] (and in the scenario file's table).
+    pub fn index(self) -> usize {
+        // The declaration order is the order of ALL.
+        self as usize
+    }
+
     /// The row of `dC` in eq. (8) the angle sits in: the sensor's axis (`"x"`, `"y"`, `"z"`).
     pub fn row(self) -> &'static str {
         &self.key()[..1]
@@ -225,6 +231,15 @@ mod tests {
         assert_relative_eq!(split.skew[(0, 2)], (eta.xy - eta.zy) / 2.0);
         assert_relative_eq!(split.skew[(1, 2)], (eta.zx - eta.yx) / 2.0);
         assert_eq!(split.skew.diagonal(), Vector3::zeros());
+    }
+
+    #[test]
+    fn the_six_angles_are_listed_in_their_index_order() {
+        for (i, a) in MountingAngle::ALL.iter().enumerate() {
+            assert_eq!(a.index(), i);
+        }
+        assert_eq!(MountingAngle::Zx.key(), "zx");
+        assert_eq!(MountingAngle::Zx.row(), "z");
     }
 
     #[test]

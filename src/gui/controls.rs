@@ -322,6 +322,33 @@ const SENSOR_ERROR_GROUPS: [(ErrorTable, &str, &str); 5] = [
     ),
 ];
 
+/// One error term's row: its value in its table's unit, within its table's range.
+fn error_term_row(
+    ui: &mut egui::Ui,
+    scenario: &mut Scenario,
+    errors: &mut FieldErrors,
+    term: ErrorTerm,
+    symbol: &str,
+    tooltip: &str,
+) -> bool {
+    let table = term.table;
+    NumberField {
+        key: &term.name(),
+        symbol,
+        tooltip,
+        unit: table.unit(),
+        speed: table.unit_size() / 10.0,
+        limit: Limit::Within(table.max_abs()),
+    }
+    .show(
+        ui,
+        scenario,
+        errors,
+        |s| s.value(term),
+        |s, v| *s.value_mut(term) = v,
+    )
+}
+
 /// The groups of the bias, scale-factor and asymmetry terms; a group with a nonzero term opens.
 fn sensor_error_groups(
     ui: &mut egui::Ui,
@@ -345,7 +372,6 @@ fn sensor_error_groups(
             .show(ui, |ui| {
                 for term in terms {
                     let k = table.components()[term.component];
-                    let key = term.name();
                     let symbol = format!("{}_{k}", table.symbol());
                     let tooltip = format!(
                         "{symbol}: {} (within ±{} {}).",
@@ -353,21 +379,7 @@ fn sensor_error_groups(
                         table.max_abs(),
                         table.unit()
                     );
-                    changed |= NumberField {
-                        key: &key,
-                        symbol: &symbol,
-                        tooltip: &tooltip,
-                        unit: table.unit(),
-                        speed: table.unit_size() / 10.0,
-                        limit: Limit::Within(table.max_abs()),
-                    }
-                    .show(
-                        ui,
-                        scenario,
-                        errors,
-                        |s| s.value(term),
-                        |s, v| *s.value_mut(term) = v,
-                    );
+                    changed |= error_term_row(ui, scenario, errors, term, &symbol, &tooltip);
                 }
             });
     }
@@ -400,7 +412,6 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
         .show(ui, |ui| {
             for angle in MountingAngle::ALL {
                 let k = angle.key();
-                let key = format!("gyro_mounting_arcsec.{k}");
                 let symbol = format!("eta_{k}");
                 let tooltip = format!(
                     "η_{k}: gyro {}, arcsec (within ±{MAX_MOUNTING_ARCSEC}). Row {} of ΔC in \
@@ -408,21 +419,11 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
                     angle.meaning(),
                     angle.row()
                 );
-                changed |= NumberField {
-                    key: &key,
-                    symbol: &symbol,
-                    tooltip: &tooltip,
-                    unit: "arcsec",
-                    speed: 0.1,
-                    limit: Limit::Within(MAX_MOUNTING_ARCSEC),
-                }
-                .show(
-                    ui,
-                    scenario,
-                    errors,
-                    |s| s.gyro_mounting_arcsec.get(angle),
-                    |s, v| *s.gyro_mounting_arcsec.get_mut(angle) = v,
-                );
+                let term = ErrorTerm {
+                    table: ErrorTable::GyroMounting,
+                    component: angle.index(),
+                };
+                changed |= error_term_row(ui, scenario, errors, term, &symbol, &tooltip);
             }
             mounting_split_ui(ui, scenario);
         });
@@ -432,28 +433,17 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
         .show(ui, |ui| {
             for angle in MountingAngle::ALL {
                 let k = angle.key();
-                let key = format!("accel_mounting_arcsec.{k}");
                 let symbol = format!("accel eta_{k}");
                 let tooltip = format!(
                     "The accelerometers' η_{k}: accelerometer {}, arcsec (within \
                      ±{MAX_MOUNTING_ARCSEC}). Same layout as eq. (8); the force error is ΔA·f^b.",
                     angle.meaning()
                 );
-                changed |= NumberField {
-                    key: &key,
-                    symbol: &symbol,
-                    tooltip: &tooltip,
-                    unit: "arcsec",
-                    speed: 0.1,
-                    limit: Limit::Within(MAX_MOUNTING_ARCSEC),
-                }
-                .show(
-                    ui,
-                    scenario,
-                    errors,
-                    |s| s.accel_mounting_arcsec.get(angle),
-                    |s, v| *s.accel_mounting_arcsec.get_mut(angle) = v,
-                );
+                let term = ErrorTerm {
+                    table: ErrorTable::AccelMounting,
+                    component: angle.index(),
+                };
+                changed |= error_term_row(ui, scenario, errors, term, &symbol, &tooltip);
             }
         });
 
