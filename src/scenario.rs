@@ -50,6 +50,7 @@ pub struct Scenario {
     /// Latitude, deg, within +-89.9.
     pub latitude_deg: f64,
     /// Earth model.
+    #[serde(with = "EarthModelSpelling")]
     pub earth: EarthModel,
     /// Gyro mounting angles `eta_ij` of eq. (8), arcsec.
     pub gyro_mounting_arcsec: MountingArcsec,
@@ -123,6 +124,64 @@ impl Default for Scenario {
             scheme: SchemeSpec::default(),
             run: RunSpec::default(),
         }
+    }
+}
+
+/// How the file format spells the engine's enums: the file's words live here, not in the
+/// physics.
+pub trait Spelling: Sized + Copy + 'static {
+    /// Every value, in menu order.
+    const ALL: &'static [Self];
+    /// The word in scenario files.
+    fn name(self) -> &'static str;
+}
+
+impl Spelling for EarthModel {
+    const ALL: &'static [Self] = &[EarthModel::Wgs84, EarthModel::Sphere];
+    fn name(self) -> &'static str {
+        match self {
+            EarthModel::Sphere => "sphere",
+            EarthModel::Wgs84 => "wgs84",
+        }
+    }
+}
+
+impl Spelling for GimbalAxis {
+    const ALL: &'static [Self] = &[GimbalAxis::Outer, GimbalAxis::Inner];
+    fn name(self) -> &'static str {
+        match self {
+            GimbalAxis::Outer => "outer",
+            GimbalAxis::Inner => "inner",
+        }
+    }
+}
+
+/// The file's spelling of [`EarthModel`] for serde.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "EarthModel", rename_all = "lowercase")]
+enum EarthModelSpelling {
+    Sphere,
+    Wgs84,
+}
+
+/// The file's spelling of [`GimbalAxis`] for serde.
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "GimbalAxis", rename_all = "lowercase")]
+enum GimbalAxisSpelling {
+    Outer,
+    Inner,
+}
+
+/// An optional gimbal axis in the file's spelling (serde's `remote` does not reach into `Option`).
+mod optional_axis {
+    use super::{GimbalAxis, GimbalAxisSpelling};
+    use serde::{Deserialize, Deserializer};
+
+    #[derive(Deserialize)]
+    struct Wrapped(#[serde(with = "GimbalAxisSpelling")] GimbalAxis);
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<GimbalAxis>, D::Error> {
+        Ok(Option::<Wrapped>::deserialize(d)?.map(|Wrapped(a)| a))
     }
 }
 
@@ -441,6 +500,7 @@ pub enum StepSpec {
     /// Turn a gimbal.
     Rotate {
         /// `"outer"` or `"inner"`.
+        #[serde(with = "GimbalAxisSpelling")]
         axis: GimbalAxis,
         /// Signed angle, deg: the sign is the direction.
         angle_deg: f64,
@@ -457,6 +517,7 @@ pub enum StepSpec {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawStep {
+    #[serde(default, with = "optional_axis")]
     axis: Option<GimbalAxis>,
     angle_deg: Option<f64>,
     rate_deg_s: Option<f64>,

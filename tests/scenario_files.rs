@@ -2,7 +2,7 @@
 
 use proptest::prelude::*;
 use rins_explorer::engine::scheme::GimbalAxis;
-use rins_explorer::scenario::{Scenario, SchemePreset, StepSpec};
+use rins_explorer::scenario::{Scenario, SchemePreset, Spelling, StepSpec};
 
 #[test]
 fn an_empty_file_gives_the_contract_defaults() {

@@ -16,8 +16,7 @@ const WGS84_GAMMA_E_MPS2: f64 = 9.780_325_335_9;
 const WGS84_SOMIGLIANA_K: f64 = 0.001_931_852_652_41;
 
 /// Which Earth the navigation error model uses.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum EarthModel {
     /// The textbook sphere: `R_M = R_N = 6378137 m`, `g = 9.80665 m/s^2`.
     Sphere,
@@ -27,14 +26,6 @@ pub enum EarthModel {
 }
 
 impl EarthModel {
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            EarthModel::Sphere => "sphere",
-            EarthModel::Wgs84 => "wgs84",
-        }
-    }
-
     /// The Earth's quantities at `latitude_rad`.
     pub fn at_latitude(self, latitude_rad: f64) -> EarthAtLatitude {
         let sin_l = latitude_rad.sin();

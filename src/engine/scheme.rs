@@ -9,23 +9,12 @@ use super::attitude::{GimbalAngles, GimbalState};
 use std::f64::consts::{PI, TAU};
 
 /// Which gimbal a step turns.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum GimbalAxis {
     /// The outer gimbal, about U (the single axis of a single-axis system).
     Outer,
     /// The inner gimbal, about the outer gimbal's x axis.
     Inner,
-}
-
-impl GimbalAxis {
-    /// The name used in scenario files.
-    pub fn name(self) -> &'static str {
-        match self {
-            GimbalAxis::Outer => "outer",
-            GimbalAxis::Inner => "inner",
-        }
-    }
 }
 
 /// One step of a scheme.

@@ -10,7 +10,7 @@ use crate::engine::earth::EarthModel;
 use crate::engine::mounting::{split_orthogonal_skew, MountingAngle, ARCSEC_PER_RAD};
 use crate::engine::scheme::{GimbalAxis, Step};
 use crate::scenario::{
-    ErrorTable, ErrorTerm, Scenario, SchemePreset, StepSpec, MAX_DURATION_H, MAX_DWELL_S,
+    ErrorTable, ErrorTerm, Scenario, SchemePreset, Spelling, StepSpec, MAX_DURATION_H, MAX_DWELL_S,
     MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
 };
 use eframe::egui;
@@ -552,7 +552,7 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
                 egui::ComboBox::from_id_salt("earth_model")
                     .selected_text(earth.name())
                     .show_ui(ui, |ui| {
-                        for m in [EarthModel::Wgs84, EarthModel::Sphere] {
+                        for &m in EarthModel::ALL {
                             ui.selectable_value(&mut earth, m, m.name());
                         }
                     })
