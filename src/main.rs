@@ -192,6 +192,7 @@ fn run_simulate(
         exact_sample_times: csv.is_some(),
         ..Default::default()
     };
+    warn_if_long(&input);
     let output = simulate_with(&input, samples, options);
     if let Some(path) = csv {
         write_file(path, "CSV", |w| write_csv(w, &input, &output))?;
@@ -203,6 +204,20 @@ fn run_simulate(
             write_summary(&mut w, &scenario.name, &output)
         }
     })
+}
+
+/// Says on standard error when a run will take long: a scheme that never returns to its start is
+/// walked piece by piece (about a microsecond a piece), and its JSON holds every period.
+fn warn_if_long(input: &rins_explorer::engine::simulation::SimulationInput) {
+    if let Some(pieces) = rins_explorer::engine::simulation::general_path_pieces(input) {
+        if pieces > 2e6 {
+            let periods = (input.duration_s / input.scheme.period_s()).ceil();
+            eprintln!(
+                "note: this scheme never returns to its start, so the run walks {periods:.0} periods ({pieces:.2e} pieces) one by one: expect about {:.0} s and {periods:.0} entries in \"periods\"",
+                pieces * 1e-6
+            );
+        }
+    }
 }
 
 fn parse_schemes(

@@ -208,6 +208,30 @@ impl Default for PropagationOptions {
     }
 }
 
+/// How many quadrature pieces a run walks one by one when the scheme never returns to its
+/// start (the general path), `None` when it returns and the run jumps whole cycles. The cost of
+/// a run is about a microsecond a piece: callers warn when this is large.
+pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
+    if cycle_periods(&input.scheme).is_some() {
+        return None;
+    }
+    let per_period: f64 = input
+        .scheme
+        .steps()
+        .iter()
+        .map(|step| {
+            let by_angle = match *step {
+                Step::Rotate { angle_rad, .. } => (angle_rad.abs() / MAX_PIECE_ANGLE_RAD).ceil(),
+                Step::Dwell { .. } => 1.0,
+            };
+            by_angle
+                .max((step.duration_s() / MAX_PIECE_S).ceil())
+                .max(1.0)
+        })
+        .sum();
+    Some(per_period * (input.duration_s / input.scheme.period_s()).ceil())
+}
+
 /// Runs the pipeline with about `max_samples` navigation samples (at least 2).
 pub fn simulate(input: &SimulationInput, max_samples: usize) -> SimulationOutput {
     simulate_with(input, max_samples, PropagationOptions::default())
