@@ -76,7 +76,15 @@ impl Budget {
             return None;
         }
         let norm = 1.0 / (TAU * det.sqrt());
-        let n = 256;
+        // The integrand around the circle is a bump of angular width about sigma_min / r: with
+        // the terms all along one direction (a near-singular covariance) it is narrow, and a
+        // fixed 256 points would step over it. Enough points to resolve it, within a cap.
+        let sigma_min = cov.symmetric_eigen().eigenvalues.min().max(0.0).sqrt();
+        let n = if sigma_min > 0.0 && r_m.is_finite() {
+            ((8.0 * TAU * r_m.abs() / sigma_min).ceil() as usize).clamp(256, 1 << 16)
+        } else {
+            256
+        };
         let mut sum = 0.0;
         for i in 0..n {
             let theta = TAU * (i as f64 + 0.5) / n as f64;

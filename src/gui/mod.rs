@@ -6,6 +6,7 @@
 //! and the UI shows that it is computing instead of freezing.
 
 pub mod controls;
+pub mod design;
 pub mod files;
 pub mod lessons;
 pub mod model;
@@ -89,6 +90,7 @@ pub struct RinsApp {
     playing: bool,
     has_wgpu: bool,
     files: Files,
+    design: design::DesignViews,
     screenshot_tx: mpsc::Sender<Arc<egui::ColorImage>>,
     screenshot_rx: mpsc::Receiver<Arc<egui::ColorImage>>,
     #[cfg(not(target_arch = "wasm32"))]
@@ -148,6 +150,7 @@ impl RinsApp {
             playing: true,
             has_wgpu,
             files: Files::default(),
+            design: design::DesignViews::default(),
             screenshot_tx,
             screenshot_rx,
             #[cfg(not(target_arch = "wasm32"))]
@@ -840,6 +843,9 @@ impl eframe::App for RinsApp {
             ui.add_space(3.0);
         });
         egui::CentralPanel::default_margins().show(ui, |ui| {
+            if self.design_ui(ui) {
+                return;
+            }
             let height = (ui.available_height() * 0.44).max(200.0);
             self.view3d(ui, height);
             ui.add_space(4.0);

@@ -1,0 +1,614 @@
+//! The error budget under calibration uncertainty: each term's 1-sigma (editable, the
+//! scenario's `<table>_sigma` fields), the mean with 1-sigma and 95 % bands on the angle and
+//! position errors over the run (exact, from one run per term: the error model is linear), each
+//! term's share of the final position variance ("what to calibrate first"), and a Monte Carlo of
+//! the full engine as a check: the histogram of the final position error with the budget's
+//! density over it.
+
+use super::jobs::{BudgetList, Job, MonteCarloList};
+use super::{format_m, heading, DesignAction, MAX_DRAWS};
+use crate::design::budget::Budget;
+use crate::engine::earth::EarthAtLatitude;
+use crate::engine::mounting::ARCSEC_PER_RAD;
+use crate::gui::model::S_PER_H;
+use crate::gui::plots::ENU_COLORS;
+use crate::scenario::{ErrorTable, ErrorTerm, Scenario};
+use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Vec2};
+use egui_plot::{AxisHints, Bar, BarChart, Corner, FilledArea, Legend, Line, Plot, PlotPoints};
+
+/// 95 % of a normal variable lies within this many sigma.
+pub const SIGMA_95: f64 = 1.96;
+/// Bins of the Monte Carlo histogram.
+pub const HISTOGRAM_BINS: usize = 40;
+/// Terms listed by name in the share chart; the rest are summed.
+const SHARE_ROWS: usize = 12;
+const ENU: [&str; 3] = ["E", "N", "U"];
+
+/// The view's own settings.
+#[derive(Clone, Debug)]
+pub struct BudgetUi {
+    /// Which `phi` component the angle plot shows (0 E, 1 N, 2 U).
+    pub angle_component: usize,
+    /// The message of a refused sigma.
+    pub sigma_error: Option<String>,
+    /// The budget's density of the final position error over the histogram's range, with the
+    /// covariance, mean and range it is for (a near-singular covariance takes many points).
+    pdf_cache: Option<PdfCache>,
+}
+
+#[derive(Clone, Debug)]
+struct PdfCache {
+    key: (nalgebra::Matrix2<f64>, nalgebra::Vector2<f64>, f64),
+    points: Option<Vec<[f64; 2]>>,
+}
+
+/// Points of the density curve.
+const PDF_POINTS: usize = 200;
+
+/// The budget's density of the final position error at [`PDF_POINTS`] radii over `0 ..= max_m`,
+/// `[r_m, density_per_m]`, recomputed only when the budget or the range changes; `None` when
+/// the covariance is singular (one term, or all along one line).
+fn cached_pdf<'a>(
+    cache: &'a mut Option<PdfCache>,
+    budget: &Budget,
+    max_m: f64,
+) -> Option<&'a Vec<[f64; 2]>> {
+    let key = (
+        budget.final_position_covariance_m2,
+        budget.final_position_mean_m,
+        max_m,
+    );
+    if cache.as_ref().is_none_or(|c| c.key != key) {
+        let points = (0..=PDF_POINTS)
+            .map(|i| {
+                let r = max_m * i as f64 / PDF_POINTS as f64;
+                budget.position_error_pdf(r).map(|p| [r, p])
+            })
+            .collect();
+        *cache = Some(PdfCache { key, points });
+    }
+    cache.as_ref().and_then(|c| c.points.as_ref())
+}
+
+impl Default for BudgetUi {
+    fn default() -> Self {
+        Self {
+            angle_component: 2,
+            sigma_error: None,
+            pdf_cache: None,
+        }
+    }
+}
+
+/// A mean and its bands over the run, `t` in hours.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Bands {
+    /// Times, h.
+    pub t_h: Vec<f64>,
+    /// The mean.
+    pub mean: Vec<f64>,
+    /// One sigma.
+    pub sigma: Vec<f64>,
+}
+
+impl Bands {
+    /// `mean + k sigma` at each time.
+    pub fn offset(&self, k: f64) -> Vec<f64> {
+        self.mean
+            .iter()
+            .zip(&self.sigma)
+            .map(|(m, s)| m + k * s)
+            .collect()
+    }
+}
+
+/// `phi` component `c` (arcsec) of the budget's series.
+pub fn angle_bands(budget: &Budget, c: usize) -> Bands {
+    let c = c.min(2);
+    Bands {
+        t_h: budget.series.iter().map(|s| s.t_s / S_PER_H).collect(),
+        mean: budget
+            .series
+            .iter()
+            .map(|s| s.mean.phi_n[c] * ARCSEC_PER_RAD)
+            .collect(),
+        sigma: budget
+            .series
+            .iter()
+            .map(|s| s.sigma.phi_n[c] * ARCSEC_PER_RAD)
+            .collect(),
+    }
+}
+
+/// The North (`north = true`) or East position error (m) of the budget's series.
+pub fn position_bands(budget: &Budget, earth: &EarthAtLatitude, north: bool) -> Bands {
+    let scale = if north {
+        earth.r_m_m
+    } else {
+        earth.r_n_m * earth.latitude_rad.cos()
+    };
+    let pick = |x: &crate::engine::navigation::NavErrorState| {
+        if north {
+            x.dlat_rad
+        } else {
+            x.dlon_rad
+        }
+    };
+    Bands {
+        t_h: budget.series.iter().map(|s| s.t_s / S_PER_H).collect(),
+        mean: budget
+            .series
+            .iter()
+            .map(|s| scale * pick(&s.mean))
+            .collect(),
+        sigma: budget
+            .series
+            .iter()
+            .map(|s| scale * pick(&s.sigma))
+            .collect(),
+    }
+}
+
+/// A histogram over `0 ..= max` as a density: `(bin centre, width, density)`, with
+/// `sum density * width` the fraction of the values inside the range.
+pub fn histogram(values: &[f64], bins: usize, max: f64) -> Vec<(f64, f64, f64)> {
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    if finite.is_empty() || bins == 0 || !(max.is_finite() && max > 0.0) {
+        return Vec::new();
+    }
+    let width = max / bins as f64;
+    let mut counts = vec![0usize; bins];
+    // Values past `max` are left out of the bins but kept in `n`: the bars stay a density of
+    // the whole sample.
+    for v in &finite {
+        let i = (v / width).floor().max(0.0) as usize;
+        if let Some(c) = counts.get_mut(i) {
+            *c += 1;
+        }
+    }
+    let n = finite.len() as f64;
+    counts
+        .into_iter()
+        .enumerate()
+        .map(|(i, c)| ((i as f64 + 0.5) * width, width, c as f64 / (n * width)))
+        .collect()
+}
+
+/// Draws the view; an accepted sigma edit asks to make the edited scenario current.
+pub fn budget_ui(
+    ui: &mut egui::Ui,
+    state: &mut BudgetUi,
+    budget: Option<&Job<BudgetList>>,
+    monte_carlo: Option<&Job<MonteCarloList>>,
+    draws: &mut usize,
+    scenario: &Scenario,
+) -> Option<DesignAction> {
+    heading(
+        ui,
+        "Error budget",
+        "Each term known to within its 1-sigma. The model is linear, so one run per term gives \
+         the mean and covariance of the whole error exactly; the Monte Carlo draws every term at \
+         random and runs the full engine, as a check.",
+    );
+    let mut action = None;
+    let height = ui.available_height();
+    ui.horizontal_top(|ui| {
+        ui.vertical(|ui| {
+            ui.set_width(290.0);
+            ui.set_height(height);
+            egui::ScrollArea::vertical()
+                .id_salt("sigma_editor")
+                .auto_shrink([false, false])
+                .show(ui, |ui| {
+                    action = sigma_editor(ui, state, scenario);
+                });
+        });
+        ui.separator();
+        ui.vertical(|ui| {
+            results_ui(ui, state, budget, monte_carlo, draws);
+        });
+    });
+    action
+}
+
+fn sigma_editor(
+    ui: &mut egui::Ui,
+    state: &mut BudgetUi,
+    scenario: &Scenario,
+) -> Option<DesignAction> {
+    let mut edited: Option<Scenario> = None;
+    ui.label(RichText::new("1-sigma of each term").strong())
+        .on_hover_text("The scenario's [<table>_sigma] tables; zero: the term is known exactly.");
+    ui.horizontal(|ui| {
+        if ui
+            .small_button("all at unit size")
+            .on_hover_text("Every sigma at the matrix's unit size: 1\", 0.01 °/h, 10 ppm, 10 µg.")
+            .clicked()
+        {
+            let mut s = scenario.clone();
+            for t in ErrorTerm::all() {
+                *s.sigma_mut(t) = t.table.unit_size();
+            }
+            edited = Some(s);
+        }
+        if ui
+            .small_button("clear")
+            .on_hover_text("Every sigma zero.")
+            .clicked()
+        {
+            let mut s = scenario.clone();
+            for t in ErrorTerm::all() {
+                *s.sigma_mut(t) = 0.0;
+            }
+            edited = Some(s);
+        }
+    });
+    if let Some(e) = &state.sigma_error {
+        ui.colored_label(ui.visuals().error_fg_color, format!("refused: {e}"));
+    }
+    for table in ErrorTable::ALL {
+        ui.add_space(3.0);
+        ui.label(RichText::new(format!("{}  ({})", table.key(), table.unit())).strong());
+        egui::Grid::new(("sigma_grid", table.key()))
+            .num_columns(3)
+            .spacing([8.0, 2.0])
+            .show(ui, |ui| {
+                for (component, key) in table.components().iter().enumerate() {
+                    let term = ErrorTerm { table, component };
+                    let label = ui.label(super::matrix_view::term_label(term));
+                    let mut sigma = scenario.sigma(term);
+                    let r = ui
+                        .add(
+                            egui::DragValue::new(&mut sigma)
+                                .range(0.0..=table.max_abs())
+                                .speed(table.unit_size() * 0.05)
+                                .prefix("σ "),
+                        )
+                        .labelled_by(label.id)
+                        .on_hover_text(term.sigma_name());
+                    ui.weak(format!("value {:+}", scenario.value(term)))
+                        .on_hover_text(format!("{}.{key}: the nominal value", table.key()));
+                    ui.end_row();
+                    if r.changed() {
+                        let mut s = scenario.clone();
+                        *s.sigma_mut(term) = sigma;
+                        edited = Some(s);
+                    }
+                }
+            });
+    }
+    let s = edited?;
+    match s.validate() {
+        Ok(()) => {
+            state.sigma_error = None;
+            Some(DesignAction::Load {
+                scenario: s,
+                notice: None,
+                show_run: false,
+            })
+        }
+        Err(e) => {
+            state.sigma_error = Some(e.to_string());
+            None
+        }
+    }
+}
+
+fn legend() -> Legend {
+    Legend::default()
+        .position(Corner::LeftTop)
+        .background_alpha(0.6)
+}
+
+fn bands_into(p: &mut egui_plot::PlotUi<'_>, name: &str, bands: &Bands, color: Color32) {
+    let lo95 = bands.offset(-SIGMA_95);
+    let hi95 = bands.offset(SIGMA_95);
+    let lo1 = bands.offset(-1.0);
+    let hi1 = bands.offset(1.0);
+    p.add(
+        FilledArea::new(format!("{name} 95 %"), &bands.t_h, &lo95, &hi95)
+            .fill_color(color.gamma_multiply(0.18)),
+    );
+    p.add(
+        FilledArea::new(format!("{name} 1σ"), &bands.t_h, &lo1, &hi1)
+            .fill_color(color.gamma_multiply(0.35)),
+    );
+    let mean: PlotPoints<'static> = bands
+        .t_h
+        .iter()
+        .zip(&bands.mean)
+        .map(|(&t, &m)| [t, m])
+        .collect();
+    p.line(
+        Line::new(format!("{name} mean"), mean)
+            .color(color)
+            .width(1.8),
+    );
+}
+
+fn results_ui(
+    ui: &mut egui::Ui,
+    state: &mut BudgetUi,
+    budget_job: Option<&Job<BudgetList>>,
+    mc_job: Option<&Job<MonteCarloList>>,
+    draws: &mut usize,
+) {
+    let Some(job) = budget_job else {
+        return;
+    };
+    if let Some(e) = job.error() {
+        ui.colored_label(ui.visuals().error_fg_color, e.to_string());
+        return;
+    }
+    let Some(budget) = job.result() else {
+        ui.horizontal(|ui| {
+            ui.spinner();
+            ui.label(job.progress_text());
+        });
+        return;
+    };
+    if budget.terms.is_empty() {
+        ui.colored_label(
+            Color32::from_rgb(230, 190, 120),
+            "No term has a sigma yet: set some on the left (or \"all at unit size\"). The plots \
+             show the nominal run alone.",
+        );
+    }
+    let Ok(earth) = job.list().scenario.to_input().map(|i| i.earth()) else {
+        return;
+    };
+    let spacing = ui.spacing().item_spacing;
+    let width = ((ui.available_width() - spacing.x) / 2.0).max(200.0);
+    let height = ((ui.available_height() - spacing.y - 30.0) / 2.0).max(160.0);
+    let duration_h = job.list().scenario.run.duration_h;
+    let link = egui::Id::unique("budget_time_axis");
+    let hours = || vec![AxisHints::new_x().label("t (h)").label_spacing(28.0..=40.0)];
+    ui.horizontal(|ui| {
+        ui.label("angle:");
+        for (c, name) in ENU.iter().enumerate() {
+            ui.selectable_value(&mut state.angle_component, c, format!("φ_{name}"));
+        }
+        ui.separator();
+        let f = budget.final_sample();
+        ui.label(format!(
+            "at the end: rms position error {} (mean {}), σ φ_U {:.2}\"",
+            format_m(f.position_error_m_rms),
+            format_m(budget.final_position_mean_m.norm()),
+            f.sigma.phi_n.z * ARCSEC_PER_RAD
+        ));
+    });
+    ui.horizontal(|ui| {
+        let c = state.angle_component.min(2);
+        let bands = angle_bands(budget, c);
+        Plot::new("budget_angle")
+            .width(width)
+            .height(height)
+            .legend(legend())
+            .link_axis(link, [true, false])
+            .custom_x_axes(hours())
+            .y_axis_label(format!("φ_{} (arcsec)", ENU[c]))
+            .include_x(0.0)
+            .include_x(duration_h)
+            .allow_scroll(false)
+            .show(ui, |p| {
+                bands_into(p, &format!("φ_{}", ENU[c]), &bands, ENU_COLORS[c])
+            });
+        let north = position_bands(budget, &earth, true);
+        let east = position_bands(budget, &earth, false);
+        let rms: PlotPoints<'static> = budget
+            .series
+            .iter()
+            .map(|s| [s.t_s / S_PER_H, s.position_error_m_rms])
+            .collect();
+        Plot::new("budget_position")
+            .width(width)
+            .height(height)
+            .legend(legend())
+            .link_axis(link, [true, false])
+            .custom_x_axes(hours())
+            .y_axis_label("position error (m)")
+            .include_x(0.0)
+            .include_x(duration_h)
+            .allow_scroll(false)
+            .show(ui, |p| {
+                bands_into(p, "north", &north, ENU_COLORS[1]);
+                bands_into(p, "east", &east, ENU_COLORS[0]);
+                p.line(
+                    Line::new("rms |position error|", rms)
+                        .color(Color32::from_rgb(230, 170, 80))
+                        .style(egui_plot::LineStyle::dashed_loose()),
+                );
+            });
+    });
+    ui.horizontal_top(|ui| {
+        ui.vertical(|ui| {
+            ui.set_width(width);
+            shares_ui(ui, budget);
+        });
+        ui.vertical(|ui| {
+            monte_carlo_ui(ui, state, budget, mc_job, draws, width, height);
+        });
+    });
+}
+
+/// The sorted share chart: "what to calibrate first".
+fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
+    ui.label(RichText::new("What to calibrate first").strong())
+        .on_hover_text(
+            "Each term's share of the variance of the final position error (the shares sum to \
+             100 %): the top term is the one whose sigma a better calibration pays back most.",
+        );
+    if budget.terms.is_empty() {
+        ui.weak("no term has a sigma");
+        return;
+    }
+    let text = ui.visuals().text_color();
+    let label_w = 130.0;
+    let value_w = 60.0;
+    let bar_w = (ui.available_width() - label_w - value_w - 10.0).max(60.0);
+    let row_h = 17.0;
+    let top = budget.terms.iter().take(SHARE_ROWS);
+    let rest: f64 = budget
+        .terms
+        .iter()
+        .skip(SHARE_ROWS)
+        .map(|t| t.position_variance_share)
+        .sum();
+    let max = budget
+        .terms
+        .first()
+        .map_or(1.0, |t| t.position_variance_share)
+        .max(1e-12);
+    let mut rows: Vec<(String, String, f64)> = top
+        .map(|t| {
+            (
+                super::matrix_view::term_label(t.term),
+                format!(
+                    "{} = σ {} {}",
+                    t.term.sigma_name(),
+                    t.sigma,
+                    t.term.table.unit()
+                ),
+                t.position_variance_share,
+            )
+        })
+        .collect();
+    if budget.terms.len() > SHARE_ROWS {
+        rows.push((
+            format!("{} others", budget.terms.len() - SHARE_ROWS),
+            "the rest together".to_owned(),
+            rest,
+        ));
+    }
+    for (label, hover, share) in rows {
+        let (rect, response) =
+            ui.allocate_exact_size(Vec2::new(label_w + bar_w + value_w, row_h), Sense::hover());
+        let painter = ui.painter_at(rect);
+        painter.text(
+            Pos2::new(rect.left(), rect.center().y),
+            egui::Align2::LEFT_CENTER,
+            label,
+            egui::FontId::proportional(12.0),
+            text,
+        );
+        let w = (share / max).clamp(0.0, 1.0) as f32 * bar_w;
+        let bar = Rect::from_min_size(
+            Pos2::new(rect.left() + label_w, rect.top() + 2.0),
+            Vec2::new(w.max(1.0), row_h - 4.0),
+        );
+        painter.rect_filled(bar, 2.0, Color32::from_rgb(230, 170, 80));
+        painter.text(
+            Pos2::new(rect.left() + label_w + bar_w + 6.0, rect.center().y),
+            egui::Align2::LEFT_CENTER,
+            format!("{:.1} %", share * 100.0),
+            egui::FontId::monospace(12.0),
+            text,
+        );
+        response.on_hover_text(hover);
+    }
+}
+
+fn monte_carlo_ui(
+    ui: &mut egui::Ui,
+    state: &mut BudgetUi,
+    budget: &Budget,
+    job: Option<&Job<MonteCarloList>>,
+    draws: &mut usize,
+    width: f32,
+    height: f32,
+) {
+    ui.horizontal(|ui| {
+        ui.label(RichText::new("Monte Carlo check").strong())
+            .on_hover_text(
+                "Random draws of every term (value + sigma × a standard normal), each through the \
+             full engine, not through the budget's responses.",
+            );
+        let label = ui.label("N");
+        let mut n = *draws;
+        let r = ui
+            .add(
+                egui::DragValue::new(&mut n)
+                    .range(1..=MAX_DRAWS)
+                    .speed(10.0),
+            )
+            .labelled_by(label.id)
+            .on_hover_text("Number of draws (restarts the check).");
+        if r.changed() {
+            *draws = n.clamp(1, MAX_DRAWS);
+        }
+        if let Some(job) = job {
+            if job.is_finished() {
+                ui.weak(format!("{} draws", job.done()));
+            } else {
+                ui.spinner();
+                ui.weak(job.progress_text());
+            }
+        }
+    });
+    let Some(job) = job else {
+        return;
+    };
+    let values: Vec<f64> = job.outputs().iter().map(|(_, r)| *r).collect();
+    if values.is_empty() {
+        ui.weak("no draws (no term has a sigma)");
+        return;
+    }
+    let analytic_rms = budget.final_sample().position_error_m_rms;
+    let n = values.len() as f64;
+    let mc_rms = (values.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
+    // Four times the budget's rms: past it lies 6e-5 of a one-dimensional normal and less of
+    // anything rounder, and a range that does not move with each draw keeps the density's
+    // points cached.
+    let max = (4.0 * analytic_rms).max(1e-9);
+    let bins = histogram(&values, HISTOGRAM_BINS, max);
+    ui.label(format!(
+        "rms: Monte Carlo {} ({} draws) vs budget {} ({:+.1} %)",
+        format_m(mc_rms),
+        values.len(),
+        format_m(analytic_rms),
+        if analytic_rms > 0.0 {
+            (mc_rms / analytic_rms - 1.0) * 100.0
+        } else {
+            0.0
+        }
+    ))
+    .on_hover_text(
+        "The sample rms scatters by about 1/sqrt(2N) relative (2 % at N = 1000) around the \
+         budget's exact value.",
+    );
+    // Kilometres past 10 km: the axis labels of metres would not fit.
+    let (unit_m, unit) = if max >= 1e4 { (1e3, "km") } else { (1.0, "m") };
+    let pdf = cached_pdf(&mut state.pdf_cache, budget, max).map(|points| -> Vec<[f64; 2]> {
+        points
+            .iter()
+            .map(|&[r, p]| [r / unit_m, p * unit_m])
+            .collect()
+    });
+    Plot::new("budget_monte_carlo")
+        .width(width)
+        .height((height - 24.0).max(120.0))
+        .legend(legend())
+        .custom_x_axes(vec![AxisHints::new_x()
+            .label(format!("final position error ({unit})"))
+            .label_spacing(28.0..=40.0)])
+        .y_axis_label(format!("density (1/{unit})"))
+        .include_y(0.0)
+        .allow_scroll(false)
+        .show(ui, |p| {
+            let bars: Vec<Bar> = bins
+                .iter()
+                .map(|&(c, w, d)| Bar::new(c / unit_m, d * unit_m).width(w / unit_m * 0.95))
+                .collect();
+            p.bar_chart(
+                BarChart::new("Monte Carlo draws", bars).color(Color32::from_rgb(95, 150, 245)),
+            );
+            if let Some(pdf) = pdf {
+                let points: PlotPoints<'static> = pdf.into_iter().collect();
+                p.line(
+                    Line::new("budget density", points)
+                        .color(Color32::from_rgb(230, 170, 80))
+                        .width(2.0),
+                );
+            }
+        });
+}

@@ -1,0 +1,473 @@
+//! The sensitivity matrix: one row per error term, one column per scheme, each cell the
+//! run-length position error of that term alone at its unit size, as a heatmap on a log colour
+//! scale. The picture of the paper's conclusions at once: a row that goes dark under a scheme
+//! is an error the scheme removes (reversing and the `dK_z` row, conclusion 4), a row that stays
+//! bright is one that survives it (the skew mounting terms under dual-axis with a tilted IMU,
+//! eq. 26).
+//!
+//! The colours come from [`LogColorScale`], plain data a test checks without a GPU; the cells are
+//! rects of egui's painter.
+
+use super::jobs::{Job, SensitivityList};
+use super::{format_m, heading, scheme_label, DesignAction};
+use crate::design::sensitivity::{Cell, UnitSizes};
+use crate::engine::mounting::ARCSEC_PER_RAD;
+use crate::scenario::{ErrorTable, ErrorTerm, Scenario};
+use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Stroke, StrokeKind, Vec2};
+
+/// A log colour scale over `[lo, hi]` (m): `lo` maps to the first colour of [`colormap`], `hi`
+/// to the last, values in between by their decade, values outside to the ends.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LogColorScale {
+    /// The value at the dark end, > 0.
+    pub lo: f64,
+    /// The value at the bright end, > `lo`.
+    pub hi: f64,
+}
+
+impl LogColorScale {
+    /// Most decades the scale spans: a term a scheme removes leaves rounding, 1e-10 of what
+    /// it leaves under another scheme, and a scale down to there would crush every real
+    /// difference into the top few colours. Smaller values show at the dark end.
+    pub const MAX_DECADES: f64 = 6.0;
+
+    /// The scale of a set of values: the largest finite positive one at the bright end, the
+    /// smallest at the dark end but at most [`Self::MAX_DECADES`] below. `None` when there is
+    /// no finite positive value.
+    pub fn from_values(values: impl IntoIterator<Item = f64>) -> Option<Self> {
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for v in values.into_iter().filter(|v| v.is_finite() && *v > 0.0) {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+        if hi <= 0.0 || !lo.is_finite() {
+            return None;
+        }
+        lo = lo.max(hi * 10f64.powf(-Self::MAX_DECADES));
+        // One value (or all equal): a decade below it, so it reads as the bright end.
+        if lo >= hi {
+            lo = hi / 10.0;
+        }
+        Some(Self { lo, hi })
+    }
+
+    /// Where `value` falls, 0 (at or below `lo`, zero, not finite) ..= 1 (at or above `hi`).
+    pub fn position(&self, value: f64) -> f64 {
+        if !(value.is_finite() && value > 0.0) {
+            return 0.0;
+        }
+        let span = (self.hi / self.lo).log10();
+        if !(span.is_finite() && span > 0.0) {
+            return 1.0;
+        }
+        ((value / self.lo).log10() / span).clamp(0.0, 1.0)
+    }
+
+    /// The colour of `value`.
+    pub fn color(&self, value: f64) -> Color32 {
+        colormap(self.position(value))
+    }
+
+    /// The legend's ticks: `(value, position)` at each whole decade inside the scale, and the
+    /// two ends.
+    pub fn ticks(&self) -> Vec<(f64, f64)> {
+        let mut ticks = vec![(self.lo, 0.0)];
+        let first = self.lo.log10().ceil() as i32;
+        let last = self.hi.log10().floor() as i32;
+        for k in first..=last {
+            let v = 10f64.powi(k);
+            let p = self.position(v);
+            // Not on top of an end's label.
+            if p > 0.06 && p < 0.94 {
+                ticks.push((v, p));
+            }
+        }
+        ticks.push((self.hi, 1.0));
+        ticks
+    }
+}
+
+/// The colour map, `t` in 0 ..= 1: dark blue through teal and green to yellow (after viridis:
+/// brightness rises monotonically, so the order reads in grey too and for colour-blind eyes).
+pub fn colormap(t: f64) -> Color32 {
+    const STOPS: [[f64; 3]; 6] = [
+        [30.0, 20.0, 60.0],
+        [59.0, 82.0, 139.0],
+        [33.0, 145.0, 140.0],
+        [94.0, 201.0, 98.0],
+        [190.0, 225.0, 60.0],
+        [253.0, 231.0, 37.0],
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (STOPS.len() - 1) as f64;
+    let i = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - i as f64;
+    let c = |k: usize| (STOPS[i][k] + f * (STOPS[i + 1][k] - STOPS[i][k])).round() as u8;
+    Color32::from_rgb(c(0), c(1), c(2))
+}
+
+/// Black or white, whichever reads on `background`.
+pub fn text_color_on(background: Color32) -> Color32 {
+    let [r, g, b, _] = background.to_array();
+    let luma = 0.299 * f64::from(r) + 0.587 * f64::from(g) + 0.114 * f64::from(b);
+    if luma > 140.0 {
+        Color32::BLACK
+    } else {
+        Color32::WHITE
+    }
+}
+
+/// A row's label: the table's symbol and the key, e.g. `dK_g z`, `accel η xy`.
+pub fn term_label(term: ErrorTerm) -> String {
+    let key = term
+        .table
+        .components()
+        .get(term.component)
+        .copied()
+        .unwrap_or("?");
+    format!("{} {key}", term.table.symbol())
+}
+
+/// A unit size for the editor: `1 arcsec`, `0.01 deg/h`.
+fn unit_text(table: ErrorTable, size: f64) -> String {
+    format!("{size} {}", table.unit())
+}
+
+/// Draws the view; a click on a cell asks to load its one-term scenario.
+pub fn matrix_ui(
+    ui: &mut egui::Ui,
+    job: Option<&Job<SensitivityList>>,
+    sizes: &mut UnitSizes,
+    scenario: &Scenario,
+) -> Option<DesignAction> {
+    heading(
+        ui,
+        "Which error survives which scheme",
+        "Each cell: the position error at the end of the run from that one term alone, at the \
+         unit size below, under that scheme (the current IMU attitude, latitude and run). Dark: \
+         the scheme removes it; bright: it survives. Hover for numbers, click to load the cell.",
+    );
+    sizes_ui(ui, sizes);
+    let Some(job) = job else {
+        return None;
+    };
+    if let Some(e) = job.error() {
+        ui.colored_label(ui.visuals().error_fg_color, e.to_string());
+        return None;
+    }
+    let list = job.list();
+    let ncols = list.choices.len();
+    if ncols == 0 {
+        return None;
+    }
+    let cells = job.outputs();
+    let scale = LogColorScale::from_values(cells.iter().map(|c| c.position_error_m));
+    let mut action = None;
+    egui::ScrollArea::both()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            legend_ui(ui, scale);
+            ui.add_space(4.0);
+            action = heatmap_ui(ui, job, scale, scenario);
+        });
+    action
+}
+
+fn sizes_ui(ui: &mut egui::Ui, sizes: &mut UnitSizes) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label("unit sizes:")
+            .on_hover_text("The size each term of a table is set to in its cells.");
+        for table in ErrorTable::ALL {
+            let v = sizes.get_mut(table);
+            let mut x = *v;
+            let speed = x.abs().max(1e-6) * 0.02;
+            let label = ui.label(table.symbol());
+            let r = ui
+                .add(
+                    egui::DragValue::new(&mut x)
+                        .range(table.max_abs() * 1e-6..=table.max_abs())
+                        .speed(speed)
+                        .suffix(format!(" {}", table.unit())),
+                )
+                .labelled_by(label.id)
+                .on_hover_text(format!(
+                    "{}: each term set to {} in its cells",
+                    table.key(),
+                    unit_text(table, x)
+                ));
+            // Only a positive size means anything; the range already keeps it there.
+            if r.changed() && x.is_finite() && x > 0.0 {
+                *v = x;
+            }
+        }
+        if ui
+            .small_button("defaults")
+            .on_hover_text("1 arcsec, 0.01 deg/h, 10 ppm, 10 ug")
+            .clicked()
+        {
+            *sizes = UnitSizes::default();
+        }
+    });
+}
+
+/// The colour legend: the gradient with decade ticks, and its two ends labelled.
+fn legend_ui(ui: &mut egui::Ui, scale: Option<LogColorScale>) {
+    let Some(scale) = scale else {
+        ui.weak("no cell computed yet");
+        return;
+    };
+    ui.horizontal(|ui| {
+        ui.label("position error at the end of the run (log scale):");
+        let width = (ui.available_width() - 20.0).clamp(160.0, 420.0);
+        let (rect, _) = ui.allocate_exact_size(Vec2::new(width, 34.0), Sense::hover());
+        let painter = ui.painter_at(rect.expand(2.0));
+        let bar = Rect::from_min_size(rect.min, Vec2::new(width, 14.0));
+        let n = 64;
+        for i in 0..n {
+            let t0 = i as f32 / n as f32;
+            let t1 = (i + 1) as f32 / n as f32;
+            let r = Rect::from_min_max(
+                Pos2::new(bar.left() + t0 * width, bar.top()),
+                Pos2::new(bar.left() + t1 * width + 0.5, bar.bottom()),
+            );
+            painter.rect_filled(r, 0.0, colormap(f64::from(t0 + t1) * 0.5));
+        }
+        let text = ui.visuals().text_color();
+        let font = egui::FontId::proportional(11.0);
+        let ticks = scale.ticks();
+        let last = ticks.len().saturating_sub(1);
+        // The ends first: a decade label that would touch one is left out.
+        let mut taken: Vec<Rect> = Vec::new();
+        for (i, &(v, p)) in ticks.iter().enumerate() {
+            let x = bar.left() + p as f32 * width;
+            painter.line_segment(
+                [Pos2::new(x, bar.bottom()), Pos2::new(x, bar.bottom() + 4.0)],
+                Stroke::new(1.0, text),
+            );
+            if i != 0 && i != last {
+                continue;
+            }
+            let align = if i == 0 {
+                egui::Align2::LEFT_TOP
+            } else {
+                egui::Align2::RIGHT_TOP
+            };
+            taken.push(painter.text(
+                Pos2::new(x, bar.bottom() + 5.0),
+                align,
+                format_m(v),
+                font.clone(),
+                text,
+            ));
+        }
+        for &(v, p) in ticks.iter().take(last).skip(1) {
+            let x = bar.left() + p as f32 * width;
+            let galley = painter.layout_no_wrap(format_m(v), font.clone(), text);
+            let r = egui::Align2::CENTER_TOP
+                .anchor_size(Pos2::new(x, bar.bottom() + 5.0), galley.size());
+            if taken
+                .iter()
+                .any(|t| t.expand2(Vec2::new(4.0, 0.0)).intersects(r))
+            {
+                continue;
+            }
+            painter.galley(r.min, galley, text);
+            taken.push(r);
+        }
+    });
+}
+
+/// The heatmap; returns the action of a clicked cell.
+fn heatmap_ui(
+    ui: &mut egui::Ui,
+    job: &Job<SensitivityList>,
+    scale: Option<LogColorScale>,
+    scenario: &Scenario,
+) -> Option<DesignAction> {
+    let list = job.list();
+    let ncols = list.choices.len();
+    let terms = ErrorTerm::all();
+    let nrows = terms.len();
+    let label_w = 110.0;
+    let header_h = 22.0;
+    let cell_w = ((ui.available_width() - label_w - 8.0) / ncols as f32).clamp(56.0, 120.0);
+    let cell_h = 19.0;
+    let size = Vec2::new(
+        label_w + cell_w * ncols as f32,
+        header_h + cell_h * nrows as f32,
+    );
+    let (rect, response) = ui.allocate_exact_size(size, Sense::click());
+    let painter = ui.painter_at(rect);
+    let text = ui.visuals().text_color();
+    let weak = ui.visuals().weak_text_color();
+    let font = egui::FontId::proportional(12.0);
+    let small = egui::FontId::proportional(11.0);
+    let origin = rect.min + Vec2::new(label_w, header_h);
+    let cell_rect = |i: usize, j: usize| {
+        Rect::from_min_size(
+            origin + Vec2::new(j as f32 * cell_w, i as f32 * cell_h),
+            Vec2::new(cell_w, cell_h),
+        )
+    };
+    for (j, &choice) in list.choices.iter().enumerate() {
+        let x = origin.x + (j as f32 + 0.5) * cell_w;
+        let current = super::is_current(choice, scenario);
+        painter.text(
+            Pos2::new(x, rect.top() + header_h * 0.5),
+            egui::Align2::CENTER_CENTER,
+            scheme_label(choice),
+            font.clone(),
+            if current {
+                super::scheme_color(choice)
+            } else {
+                text
+            },
+        );
+    }
+    let mut previous_table = None;
+    for (i, term) in terms.iter().enumerate() {
+        let y = origin.y + (i as f32 + 0.5) * cell_h;
+        painter.text(
+            Pos2::new(rect.left() + 4.0, y),
+            egui::Align2::LEFT_CENTER,
+            term_label(*term),
+            font.clone(),
+            text,
+        );
+        if previous_table.is_some_and(|t| t != term.table) {
+            let y0 = origin.y + i as f32 * cell_h;
+            painter.line_segment(
+                [Pos2::new(rect.left(), y0), Pos2::new(rect.right(), y0)],
+                Stroke::new(1.5, ui.visuals().window_fill()),
+            );
+        }
+        previous_table = Some(term.table);
+        for j in 0..ncols {
+            let r = cell_rect(i, j).shrink(0.5);
+            match (job.outputs().get(i * ncols + j), scale) {
+                (Some(cell), Some(scale)) => {
+                    let fill = scale.color(cell.position_error_m);
+                    painter.rect_filled(r, 1.0, fill);
+                    if cell_w >= 56.0 {
+                        painter.text(
+                            r.center(),
+                            egui::Align2::CENTER_CENTER,
+                            format_m(cell.position_error_m),
+                            small.clone(),
+                            text_color_on(fill),
+                        );
+                    }
+                }
+                _ => {
+                    painter.rect_filled(r, 1.0, ui.visuals().faint_bg_color);
+                    painter.text(
+                        r.center(),
+                        egui::Align2::CENTER_CENTER,
+                        "…",
+                        small.clone(),
+                        weak,
+                    );
+                }
+            }
+        }
+    }
+    // The row and column under the pointer.
+    let hovered = response.hover_pos().and_then(|p| {
+        let d = p - origin;
+        (d.x >= 0.0 && d.y >= 0.0).then(|| ((d.y / cell_h) as usize, (d.x / cell_w) as usize))
+    });
+    let hovered = hovered.filter(|&(i, j)| i < nrows && j < ncols);
+    if let Some((i, j)) = hovered {
+        painter.rect_stroke(
+            cell_rect(i, j),
+            1.0,
+            Stroke::new(2.0, Color32::WHITE),
+            StrokeKind::Inside,
+        );
+    }
+    let mut action = None;
+    if let Some((i, j)) = hovered {
+        let index = i * ncols + j;
+        let (Some(term), Some(&choice), Some(spec)) =
+            (terms.get(i), list.choices.get(j), list.specs.get(index))
+        else {
+            return None;
+        };
+        let size = list.sizes.get(term.table);
+        let cell = job.outputs().get(index).copied();
+        let response = response.on_hover_ui_at_pointer(|ui| {
+            cell_tooltip(ui, *term, size, choice, cell);
+        });
+        if response.clicked() {
+            let mut scenario = spec.scenario.clone();
+            scenario.name = format!(
+                "{} = {} alone, {}",
+                term.name(),
+                unit_text(term.table, size),
+                scheme_label(choice)
+            );
+            action = Some(DesignAction::Load {
+                scenario,
+                notice: Some(format!(
+                    "loaded {} = {} alone under {}; the Sensitivity matrix tab goes back",
+                    term.name(),
+                    unit_text(term.table, size),
+                    scheme_label(choice)
+                )),
+                show_run: true,
+            });
+        }
+    }
+    action
+}
+
+fn cell_tooltip(
+    ui: &mut egui::Ui,
+    term: ErrorTerm,
+    size: f64,
+    choice: crate::design::SchemeChoice,
+    cell: Option<Cell>,
+) {
+    ui.label(
+        RichText::new(format!(
+            "{} = {} under {}",
+            term.name(),
+            unit_text(term.table, size),
+            scheme_label(choice)
+        ))
+        .strong(),
+    );
+    let Some(cell) = cell else {
+        ui.weak("not computed yet");
+        return;
+    };
+    egui::Grid::new("cell_tooltip")
+        .num_columns(2)
+        .show(ui, |ui| {
+            ui.label("position error, end");
+            ui.monospace(format!(
+                "{} ({:.4} nmi)",
+                format_m(cell.position_error_m),
+                cell.position_error_m / super::super::model::M_PER_NMI
+            ));
+            ui.end_row();
+            ui.label("largest over the run");
+            ui.monospace(format_m(cell.max_position_error_m));
+            ui.end_row();
+            ui.label("residual drift E N U");
+            match cell.residual_drift_deg_h {
+                Some(d) => ui.monospace(format!("{} °/h", super::format_drift3(d))),
+                None => ui.weak("no rotation: none"),
+            };
+            ui.end_row();
+            let phi = cell.final_phi_rad * ARCSEC_PER_RAD;
+            ui.label("final φ E N U");
+            ui.monospace(format!("{:+.3} {:+.3} {:+.3} \"", phi.x, phi.y, phi.z));
+            ui.end_row();
+        });
+    ui.weak("click: load this cell's scenario into the main view");
+}
