@@ -827,11 +827,13 @@ impl eframe::App for RinsApp {
                     }
                 });
             });
+        // The design views need the width: the lessons step aside while one is open.
+        let mut lessons_shown = self.design.tab() == design::DesignTab::Run;
         egui::Panel::right("lessons")
             .resizable(true)
             .default_size(330.0)
             .min_size(240.0)
-            .show(ui, |ui| {
+            .show_collapsible(ui, &mut lessons_shown, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.add_space(4.0);
                     self.lesson_panel(ui);

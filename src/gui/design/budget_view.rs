@@ -38,30 +38,31 @@ pub struct BudgetUi {
 
 #[derive(Clone, Debug)]
 struct PdfCache {
-    key: (nalgebra::Matrix2<f64>, nalgebra::Vector2<f64>, f64),
+    key: (nalgebra::Matrix2<f64>, nalgebra::Vector2<f64>, [f64; 2]),
     points: Option<Vec<[f64; 2]>>,
 }
 
 /// Points of the density curve.
 const PDF_POINTS: usize = 200;
 
-/// The budget's density of the final position error at [`PDF_POINTS`] radii over `0 ..= max_m`,
+/// The budget's density of the final position error at [`PDF_POINTS`] radii over `min_m ..= max_m`,
 /// `[r_m, density_per_m]`, recomputed only when the budget or the range changes; `None` when
 /// the covariance is singular (one term, or all along one line).
 fn cached_pdf<'a>(
     cache: &'a mut Option<PdfCache>,
     budget: &Budget,
+    min_m: f64,
     max_m: f64,
 ) -> Option<&'a Vec<[f64; 2]>> {
     let key = (
         budget.final_position_covariance_m2,
         budget.final_position_mean_m,
-        max_m,
+        [min_m, max_m],
     );
     if cache.as_ref().is_none_or(|c| c.key != key) {
         let points = (0..=PDF_POINTS)
             .map(|i| {
-                let r = max_m * i as f64 / PDF_POINTS as f64;
+                let r = min_m + (max_m - min_m) * i as f64 / PDF_POINTS as f64;
                 budget.position_error_pdf(r).map(|p| [r, p])
             })
             .collect();
@@ -149,20 +150,22 @@ pub fn position_bands(budget: &Budget, earth: &EarthAtLatitude, north: bool) -> 
     }
 }
 
-/// A histogram over `0 ..= max` as a density: `(bin centre, width, density)`, with
+/// A histogram over `min ..= max` as a density: `(bin centre, width, density)`, with
 /// `sum density * width` the fraction of the values inside the range.
-pub fn histogram(values: &[f64], bins: usize, max: f64) -> Vec<(f64, f64, f64)> {
+pub fn histogram(values: &[f64], bins: usize, min: f64, max: f64) -> Vec<(f64, f64, f64)> {
     let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
-    if finite.is_empty() || bins == 0 || !(max.is_finite() && max > 0.0) {
+    if finite.is_empty() || bins == 0 || !(min.is_finite() && max.is_finite() && max > min) {
         return Vec::new();
     }
-    let width = max / bins as f64;
+    let width = (max - min) / bins as f64;
     let mut counts = vec![0usize; bins];
     // Values past `max` are left out of the bins but kept in `n`: the bars stay a density of
     // the whole sample.
     for v in &finite {
-        let i = (v / width).floor().max(0.0) as usize;
-        if let Some(c) = counts.get_mut(i) {
+        if *v < min {
+            continue;
+        }
+        if let Some(c) = counts.get_mut(((v - min) / width).floor() as usize) {
             *c += 1;
         }
     }
@@ -170,7 +173,13 @@ pub fn histogram(values: &[f64], bins: usize, max: f64) -> Vec<(f64, f64, f64)> 
     counts
         .into_iter()
         .enumerate()
-        .map(|(i, c)| ((i as f64 + 0.5) * width, width, c as f64 / (n * width)))
+        .map(|(i, c)| {
+            (
+                min + (i as f64 + 0.5) * width,
+                width,
+                c as f64 / (n * width),
+            )
+        })
         .collect()
 }
 
@@ -193,8 +202,13 @@ pub fn budget_ui(
     let mut action = None;
     let height = ui.available_height();
     ui.horizontal_top(|ui| {
+        let editor_w = if ui.available_width() < 1000.0 {
+            220.0
+        } else {
+            290.0
+        };
         ui.vertical(|ui| {
-            ui.set_width(290.0);
+            ui.set_width(editor_w);
             ui.set_height(height);
             egui::ScrollArea::vertical()
                 .id_salt("sigma_editor")
@@ -556,11 +570,14 @@ fn monte_carlo_ui(
     let analytic_rms = budget.final_sample().position_error_m_rms;
     let n = values.len() as f64;
     let mc_rms = (values.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
-    // Four times the budget's rms: past it lies 6e-5 of a one-dimensional normal and less of
-    // anything rounder, and a range that does not move with each draw keeps the density's
-    // points cached.
-    let max = (4.0 * analytic_rms).max(1e-9);
-    let bins = histogram(&values, HISTOGRAM_BINS, max);
+    // Five sigma (the whole spread, sqrt of the covariance's trace) either side of the mean
+    // distance: past it lies less than 1e-6 of the draws, and a range that does not move with
+    // each draw keeps the density's points cached.
+    let spread_m = budget.final_position_covariance_m2.trace().max(0.0).sqrt();
+    let mean_m = budget.final_position_mean_m.norm();
+    let min = (mean_m - 5.0 * spread_m).max(0.0);
+    let max = (mean_m + 5.0 * spread_m).max(min + 1e-9);
+    let bins = histogram(&values, HISTOGRAM_BINS, min, max);
     ui.label(format!(
         "rms: Monte Carlo {} ({} draws) vs budget {} ({:+.1} %)",
         format_m(mc_rms),
@@ -578,7 +595,7 @@ fn monte_carlo_ui(
     );
     // Kilometres past 10 km: the axis labels of metres would not fit.
     let (unit_m, unit) = if max >= 1e4 { (1e3, "km") } else { (1.0, "m") };
-    let pdf = cached_pdf(&mut state.pdf_cache, budget, max).map(|points| -> Vec<[f64; 2]> {
+    let pdf = cached_pdf(&mut state.pdf_cache, budget, min, max).map(|points| -> Vec<[f64; 2]> {
         points
             .iter()
             .map(|&[r, p]| [r / unit_m, p * unit_m])
@@ -586,7 +603,7 @@ fn monte_carlo_ui(
     });
     Plot::new("budget_monte_carlo")
         .width(width)
-        .height((height - 24.0).max(120.0))
+        .height((height - 52.0).max(120.0))
         .legend(legend())
         .custom_x_axes(vec![AxisHints::new_x()
             .label(format!("final position error ({unit})"))

@@ -90,7 +90,11 @@ pub fn compare_ui(
         None => job.outputs().to_vec(),
     };
     crate::design::compare::rank(&mut runs);
-    let action = table_ui(ui, &runs, scenario);
+    // A narrow window scrolls the table sideways rather than squeezing its numbers.
+    let action = egui::ScrollArea::horizontal()
+        .id_salt("compare_table_scroll")
+        .show(ui, |ui| table_ui(ui, &runs, scenario))
+        .inner;
     ui.add_space(6.0);
     plots_ui(ui, state, &runs, scenario);
     action

@@ -62,6 +62,10 @@ pub trait RunList: Sync {
     const LABEL: &'static str;
     /// Number of runs.
     fn len(&self) -> usize;
+    /// Whether there is nothing to run.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
     /// Runs entry `index` (< [`RunList::len`]).
     fn run(&self, index: usize) -> Result<Self::Output, FieldError>;
     /// Assembles the results of every run, in list order.

@@ -152,9 +152,7 @@ pub fn matrix_ui(
          the scheme removes it; bright: it survives. Hover for numbers, click to load the cell.",
     );
     sizes_ui(ui, sizes);
-    let Some(job) = job else {
-        return None;
-    };
+    let job = job?;
     if let Some(e) = job.error() {
         ui.colored_label(ui.visuals().error_fg_color, e.to_string());
         return None;
