@@ -6,6 +6,7 @@
 //! and the UI shows that it is computing instead of freezing.
 
 pub mod controls;
+pub mod design;
 pub mod files;
 pub mod lessons;
 pub mod model;
@@ -214,6 +215,7 @@ pub struct RinsApp {
     playing: bool,
     has_wgpu: bool,
     files: Files,
+    design: design::DesignViews,
     screenshot_tx: mpsc::Sender<Arc<egui::ColorImage>>,
     screenshot_rx: mpsc::Receiver<Arc<egui::ColorImage>>,
     #[cfg(not(target_arch = "wasm32"))]
@@ -300,6 +302,7 @@ impl RinsApp {
             playing: true,
             has_wgpu,
             files: Files::default(),
+            design: design::DesignViews::default(),
             screenshot_tx,
             screenshot_rx,
             #[cfg(not(target_arch = "wasm32"))]
@@ -914,6 +917,9 @@ impl RinsApp {
 
     /// The 3D view and the plots; `one_column` for a phone (fixed heights, scrolled).
     fn center(&mut self, ui: &mut egui::Ui, one_column: bool) {
+        if self.design_ui(ui) {
+            return;
+        }
         let height = if one_column {
             260.0
         } else {
@@ -1229,17 +1235,21 @@ impl eframe::App for RinsApp {
                             });
                     });
                 self.layout.controls_width = left.response.rect.width();
+                // The design views need the width: the lessons step aside while one is open.
+                let mut lessons_shown = self.design.tab() == design::DesignTab::Run;
                 let right = egui::Panel::right("lessons")
                     .resizable(true)
                     .default_size(LESSONS_WIDTH_PX)
                     .min_size(240.0)
-                    .show(ui, |ui| {
+                    .show_collapsible(ui, &mut lessons_shown, |ui| {
                         egui::ScrollArea::vertical().show(ui, |ui| {
                             ui.add_space(4.0);
                             self.lesson_panel(ui, true);
                         });
                     });
-                self.layout.lessons_width = right.response.rect.width();
+                if let Some(right) = right {
+                    self.layout.lessons_width = right.response.rect.width();
+                }
                 egui::CentralPanel::default_margins().show(ui, |ui| self.center(ui, false));
             }
             LayoutMode::Medium => {
