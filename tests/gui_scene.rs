@@ -101,3 +101,27 @@ fn a_gyro_bias_is_drawn_along_its_body_direction_with_its_value() {
     assert!(bias_glyph_length(10.0, 1.0) > bias_glyph_length(1.0, 1.0));
     assert!(bias_glyph_length(1e-9, 1.0) >= 0.25 && bias_glyph_length(1e9, 1.0) <= 1.3);
 }
+
+/// Every label of the default view, at the 3D view's usual shapes (wide 1600x1000 window, 1024
+/// px, phone), lands inside the viewport: nothing the lesson points at is cut off (issue 10.14,
+/// the E arrow of the ENU triad).
+#[test]
+fn every_label_is_inside_the_default_view() {
+    use rins_explorer::gui::scene::{build_scene, OrbitCamera};
+    let input = rins_explorer::scenario::Scenario::default()
+        .to_input()
+        .unwrap();
+    for aspect in [744.0f32 / 333.0, 650.0 / 300.0, 370.0 / 260.0] {
+        let camera = OrbitCamera::default();
+        let snap = build_scene(&input, 0.0, 5000.0, &camera, aspect);
+        for label in &snap.labels {
+            let p = snap.frame.view_proj * label.position.push(1.0);
+            let (x, y) = (p.x / p.w, p.y / p.w);
+            assert!(
+                x.abs() < 0.97 && y.abs() < 0.97,
+                "{} at ({x}, {y}), aspect {aspect}",
+                label.text
+            );
+        }
+    }
+}

@@ -357,7 +357,8 @@ pub fn build_scene(
     }
 
     // ENU frame and Earth rate on the floor, off to one side so they stay readable.
-    let corner = Vector3::new(-2.4f32, -2.4, floor);
+    // Placed so that every label of the default view is inside it (tests/gui_scene.rs).
+    let corner = Vector3::new(-2.8f32, -1.7, floor);
     let enu = ["E", "N", "U"];
     for (i, name) in enu.iter().enumerate() {
         let axis = Vector3::ith(i, 1.0f32);
