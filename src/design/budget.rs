@@ -7,7 +7,7 @@
 
 use super::{par_map, run};
 use crate::engine::earth::EarthAtLatitude;
-use crate::engine::navigation::{NavErrorState, StateVector, STATE_DIM};
+use crate::engine::navigation::{NavErrorState, StateVector};
 use crate::engine::simulation::SimulationOutput;
 use crate::scenario::{ErrorTerm, FieldError, Scenario};
 use nalgebra::{Matrix2, Vector2};
@@ -207,6 +207,3 @@ pub fn assemble(
         final_position_covariance_m2: cov,
     }
 }
-
-/// Number of state components, for callers that walk [`BudgetSample::sigma`] as a vector.
-pub const BUDGET_STATE_DIM: usize = STATE_DIM;
