@@ -1,6 +1,6 @@
 //! Lessons that walk through the paper: each a scenario from `assets/scenarios/` (embedded, so
 //! the web build has them) and a short text with its equation and the number the screen shows.
-//! The numbers are the engine's (`rins-explorer simulate FILE --json`); `tests/gui_lessons.rs`
+//! The numbers are the engine's (`rins-explorer simulate FILE --json`); `tests/gui/lessons.rs`
 //! checks them.
 
 use crate::scenario::{Scenario, ScenarioError};

@@ -357,7 +357,7 @@ pub fn build_scene(
     }
 
     // ENU frame and Earth rate on the floor, off to one side so they stay readable.
-    // Placed so that every label of the default view is inside it (tests/gui_scene.rs).
+    // Placed so that every label of the default view is inside it (tests/gui/scene.rs).
     let corner = Vector3::new(-2.8f32, -1.7, floor);
     let enu = ["E", "N", "U"];
     for (i, name) in enu.iter().enumerate() {

@@ -1,10 +1,10 @@
 //! The stationary navigation error model: textbook behaviour, and the fast periodic propagation
 //! against an independent fine-step integration of the equations of `docs/model.md`.
 
-mod common;
+
 
 use approx::assert_relative_eq;
-use common::gyro_input;
+use crate::common::gyro_input;
 use nalgebra::{Matrix3, Vector2, Vector3};
 use rins_explorer::engine::attitude::{GimbalState, ImuMounting};
 use rins_explorer::engine::earth::{EarthModel, EARTH_RATE_RAD_S};

@@ -1,5 +1,5 @@
 //! Helpers shared by the integration tests.
-#![allow(dead_code)]
+
 
 use rins_explorer::engine::attitude::ImuMounting;
 use rins_explorer::engine::earth::EarthModel;

@@ -42,7 +42,7 @@ fn the_whole_window_matches_the_reference() {
 }
 
 /// Renders the window at the sizes of issue 10 into `$RINS_SHOTS_DIR` (default
-/// `target/shots`), for a person to look at: `cargo test --test gui_snapshot -- --ignored`.
+/// `target/shots`), for a person to look at: `cargo test --test gui snapshot:: -- --ignored`.
 #[test]
 #[ignore = "writes screenshots for review; run with --ignored"]
 fn screenshots_at_the_sizes_of_issue_10() {

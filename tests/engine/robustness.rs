@@ -2,7 +2,7 @@
 //! toolchain), round trips of files and links, and the whole input space of the engine.
 //!
 //! `RINS_FUZZ_CASES` sets the cases per fuzz target (default 20000, about a second each here);
-//! `RINS_FUZZ_CASES=1000000 cargo test --release --test robustness` is the soak.
+//! `RINS_FUZZ_CASES=1000000 cargo test --release --test engine robustness::` is the soak.
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
@@ -289,7 +289,7 @@ proptest! {
     /// The whole input space of the engine: every output finite. A run costs its number of
     /// cycles (a cycle jump each, or the pieces of every period for a scheme that never
     /// returns), so the run length is kept to 1000 cycles or 100 periods of the general path:
-    /// up to 720 h for slow schemes, less for fast ones (`tests/navigation_model.rs` checks the
+    /// up to 720 h for slow schemes, less for fast ones (`tests/engine/navigation_model.rs` checks the
     /// long runs' values; here every field is at or between its limits).
     #[test]
     fn every_accepted_scenario_gives_finite_outputs(mut s in arb_scenario()) {

@@ -2,10 +2,10 @@
 //! turn against the numerical period integral, the facts the auto-compensation lessons show,
 //! linearity, and the textbook responses of a static IMU.
 
-mod common;
+
 
 use approx::assert_relative_eq;
-use common::gyro_input;
+use crate::common::gyro_input;
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use rins_explorer::engine::attitude::ImuMounting;

@@ -1,0 +1,15 @@
+//! The engine, the scenario files and the design computations, without the GUI: one test binary
+//! (one link of the crate) for all of them. Each module is one subject.
+//!
+//! Run one subject with a filter: `cargo test --test engine paper_facts::`.
+
+// Helpers not every module uses.
+#[allow(dead_code)]
+mod common;
+
+mod design;
+mod navigation_model;
+mod paper_facts;
+mod robustness;
+mod scenario_files;
+mod sensor_errors;

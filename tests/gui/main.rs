@@ -1,0 +1,11 @@
+//! The desktop and web app's tests (egui_kittest, the scene as plain data, the shaders through
+//! naga, a wgpu snapshot): one test binary, so the GUI stack is linked once.
+//!
+//! Run one subject with a filter: `cargo test --test gui lessons::`.
+
+mod app;
+mod design;
+mod lessons;
+mod scene;
+mod shaders;
+mod snapshot;
