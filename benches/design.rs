@@ -1,6 +1,10 @@
 //! The design views' targets: the sensitivity matrix of every term under six schemes (72 h
 //! each) in at most 0.5 s, the analytic budget in at most 50 ms, and 1000 Monte Carlo runs of
 //! 72 h in at most 2 s on the 2-core machine.
+// A failed unwrap is the test's report, in helpers as in `#[test]` functions.
+#![allow(clippy::unwrap_used)]
+// criterion's macros write `pub fn`s without docs.
+#![allow(missing_docs)]
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rins_explorer::design::budget::budget;

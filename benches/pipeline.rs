@@ -1,5 +1,9 @@
 //! The pipeline the app runs on every slider move: a 72 h run with the per-period
 //! accumulations and a navigation error series of 2000 samples. Target: at most 10 ms a run.
+// A failed unwrap is the test's report, in helpers as in `#[test]` functions.
+#![allow(clippy::unwrap_used)]
+// criterion's macros write `pub fn`s without docs.
+#![allow(missing_docs)]
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;

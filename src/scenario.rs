@@ -40,6 +40,13 @@ pub const MAX_GYRO_BIAS_DEG_H: f64 = 100.0;
 pub const MAX_ACCEL_BIAS_UG: f64 = 10_000.0;
 /// Largest scale-factor error (and asymmetry) accepted, ppm.
 pub const MAX_SCALE_FACTOR_PPM: f64 = 10_000.0;
+/// Most steps a custom scheme may have: the engine walks every step of every cycle, and a
+/// sequence longer than this is a trajectory, not a rotation scheme.
+pub const MAX_CUSTOM_STEPS: usize = 10_000;
+/// Largest scenario file read, bytes (1 MiB). A scenario with every table and
+/// [`MAX_CUSTOM_STEPS`] steps as the app writes it fits (a test checks); anything larger is not
+/// a scenario, and is refused before it is read into memory.
+pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
 
 /// A scenario, as in `docs/scenario-format.md`. Angles in the file's units (deg, arcsec).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -614,6 +621,14 @@ pub enum ScenarioError {
         /// The operating system's reason.
         reason: String,
     },
+    /// The file is larger than [`MAX_SCENARIO_BYTES`].
+    #[error("{source_name}: {bytes} bytes is too large for a scenario (at most {MAX_SCENARIO_BYTES} bytes)")]
+    TooLarge {
+        /// File name or other label.
+        source_name: String,
+        /// Its size (or a lower bound of it), bytes.
+        bytes: u64,
+    },
     /// The file is not UTF-8 text.
     #[error("{source_name}: not a text file (invalid UTF-8 at byte {byte})")]
     NotText {
@@ -646,19 +661,47 @@ pub enum ScenarioError {
     },
 }
 
+/// The bytes of a scenario file, refusing one larger than [`MAX_SCENARIO_BYTES`] before
+/// reading it (a path to a disk image or `/dev/zero` must not fill memory).
+pub fn read_scenario_bytes(path: &std::path::Path) -> Result<Vec<u8>, ScenarioError> {
+    use std::io::Read;
+    let name = path.display().to_string();
+    let io = |e: std::io::Error| ScenarioError::Io {
+        path: name.clone(),
+        reason: e.to_string(),
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    // One byte more than the limit tells "too large" from "exactly the limit" (metadata's
+    // length is not enough: devices and pipes report 0).
+    file.take(MAX_SCENARIO_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_SCENARIO_BYTES {
+        let on_disk = std::fs::metadata(path).map_or(0, |m| m.len());
+        return Err(ScenarioError::TooLarge {
+            source_name: name,
+            bytes: on_disk.max(bytes.len() as u64),
+        });
+    }
+    Ok(bytes)
+}
+
 impl Scenario {
     /// Reads and validates a scenario file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, ScenarioError> {
-        let name = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| ScenarioError::Io {
-            path: name.clone(),
-            reason: e.to_string(),
-        })?;
-        Self::from_bytes(&bytes, &name)
+        let bytes = read_scenario_bytes(path)?;
+        Self::from_bytes(&bytes, &path.display().to_string())
     }
 
     /// Parses and validates scenario bytes; `source_name` labels the messages.
     pub fn from_bytes(bytes: &[u8], source_name: &str) -> Result<Self, ScenarioError> {
+        if bytes.len() as u64 > MAX_SCENARIO_BYTES {
+            return Err(ScenarioError::TooLarge {
+                source_name: source_name.to_owned(),
+                bytes: bytes.len() as u64,
+            });
+        }
         let text = std::str::from_utf8(bytes).map_err(|e| ScenarioError::NotText {
             source_name: source_name.to_owned(),
             byte: e.valid_up_to(),
@@ -746,6 +789,15 @@ impl Scenario {
                 return fail(
                     "scheme.steps".into(),
                     "preset \"custom\" needs at least one step".into(),
+                );
+            }
+            if s.steps.len() > MAX_CUSTOM_STEPS {
+                return fail(
+                    "scheme.steps".into(),
+                    format!(
+                        "{} steps is too many: at most {MAX_CUSTOM_STEPS}",
+                        s.steps.len()
+                    ),
                 );
             }
             for (i, step) in s.steps.iter().enumerate() {

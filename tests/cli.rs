@@ -1,5 +1,7 @@
 //! The command line as the contract fixes it: JSON for every shipped scenario, exit 2 with a
 //! message naming what was wrong for every kind of bad input.
+// A failed unwrap is the test's report, in helpers as in `#[test]` functions.
+#![allow(clippy::unwrap_used)]
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};

@@ -943,16 +943,20 @@ fn steps_ui(ui: &mut egui::Ui, scenario: &mut Scenario, errors: &mut FieldErrors
     if let Some(message) = errors.get("scheme.steps") {
         error_label(ui, message);
     }
-    ui.horizontal_wrapped(|ui| {
-        if ui.button("+ outer turn").clicked() {
-            action = Some(StepAction::Add(StepKind::Outer));
-        }
-        if ui.button("+ inner turn").clicked() {
-            action = Some(StepAction::Add(StepKind::Inner));
-        }
-        if ui.button("+ dwell").clicked() {
-            action = Some(StepAction::Add(StepKind::Dwell));
-        }
+    let room = scenario.scheme.steps.len() < crate::scenario::MAX_CUSTOM_STEPS;
+    // At the file format's limit the buttons are off (the limit's message says why).
+    ui.add_enabled_ui(room, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("+ outer turn").clicked() {
+                action = Some(StepAction::Add(StepKind::Outer));
+            }
+            if ui.button("+ inner turn").clicked() {
+                action = Some(StepAction::Add(StepKind::Inner));
+            }
+            if ui.button("+ dwell").clicked() {
+                action = Some(StepAction::Add(StepKind::Dwell));
+            }
+        });
     });
     if let Some(action) = action {
         let steps = &mut scenario.scheme.steps;

@@ -94,6 +94,43 @@ fn list_folder(dir: &std::path::Path, extensions: &[&str]) -> Result<Vec<Entry>,
     Ok(entries)
 }
 
+/// Writes `bytes` to `path` so that the file is either the old one or the whole new one, never
+/// half of it: a temporary file beside the target, flushed to disk, then renamed over it (a
+/// rename within a folder is atomic on the platforms the app runs on). On failure the target is
+/// untouched and the temporary file is removed; the message names the path and the reason.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<(), String> {
+    use std::io::Write;
+    let shown = path.display();
+    let Some(name) = path.file_name() else {
+        return Err(format!("{shown}: cannot write: not a file name"));
+    };
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    if !folder.is_dir() {
+        return Err(format!(
+            "{shown}: cannot write: the folder {} does not exist",
+            folder.display()
+        ));
+    }
+    let mut temp_name = std::ffi::OsString::from(".");
+    temp_name.push(name);
+    temp_name.push(format!(".{}.tmp", std::process::id()));
+    let temp = folder.join(temp_name);
+    let result = (|| {
+        let mut file = std::fs::File::create(&temp)?;
+        file.write_all(bytes)?;
+        file.sync_all()?;
+        std::fs::rename(&temp, path)
+    })();
+    result.map_err(|e| {
+        let _ = std::fs::remove_file(&temp);
+        format!("{shown}: cannot write: {e}")
+    })
+}
+
 /// File operations and their results.
 pub struct Files {
     tx: mpsc::Sender<FileEvent>,
@@ -163,14 +200,6 @@ impl Files {
             };
             let _ = self.tx.send(FileEvent::Notice(notice));
         }
-    }
-
-    /// Whether a path window is open (native).
-    pub fn is_busy(&self) -> bool {
-        #[cfg(not(target_arch = "wasm32"))]
-        return self.window.is_some();
-        #[cfg(target_arch = "wasm32")]
-        false
     }
 
     /// Draws the path window, if one is open (native only; the web uses the browser's).
@@ -298,7 +327,7 @@ impl Files {
                     window.path = format!("{}/", path.display().to_string().trim_end_matches('/'));
                     window.error = None;
                 }
-                Purpose::Open => match std::fs::read(&path) {
+                Purpose::Open => match crate::scenario::read_scenario_bytes(&path) {
                     Ok(bytes) => {
                         let _ = self.tx.send(FileEvent::Opened {
                             name: path.display().to_string(),
@@ -306,10 +335,7 @@ impl Files {
                         });
                         self.window = None;
                     }
-                    Err(e) => {
-                        window.error =
-                            Some(format!("{}: cannot read the file: {e}", path.display()))
-                    }
+                    Err(e) => window.error = Some(e.to_string()),
                 },
                 Purpose::Save { .. }
                     if path.exists() && window.confirm_overwrite.as_ref() != Some(&path) =>
@@ -321,7 +347,7 @@ impl Files {
                     ));
                     window.confirm_overwrite = Some(path);
                 }
-                Purpose::Save { bytes, what } => match std::fs::write(&path, bytes) {
+                Purpose::Save { bytes, what } => match write_atomically(&path, bytes) {
                     Ok(()) => {
                         let shown = std::fs::canonicalize(&path).unwrap_or(path);
                         let _ = self.tx.send(FileEvent::Notice(format!(
@@ -330,7 +356,7 @@ impl Files {
                         )));
                         self.window = None;
                     }
-                    Err(e) => window.error = Some(format!("{}: cannot write: {e}", path.display())),
+                    Err(e) => window.error = Some(e),
                 },
             }
         } else if !open {
@@ -376,11 +402,24 @@ mod web {
                     return;
                 };
                 let name = file.name();
+                // Refused before it is read, as natively (`read_scenario_bytes`).
+                if file.size() > crate::scenario::MAX_SCENARIO_BYTES as f64 {
+                    let error = crate::scenario::ScenarioError::TooLarge {
+                        source_name: name,
+                        bytes: file.size() as u64,
+                    };
+                    let _ = tx.send(FileEvent::Notice(error.to_string()));
+                    ctx.request_repaint();
+                    return;
+                }
                 wasm_bindgen_futures::spawn_local(async move {
-                    let event = match wasm_bindgen_futures::JsFuture::from(file.text()).await {
-                        Ok(text) => FileEvent::Opened {
+                    // The bytes, not `text()`: the browser would decode a file that is not
+                    // UTF-8 with replacement characters instead of refusing it.
+                    let read = wasm_bindgen_futures::JsFuture::from(file.array_buffer()).await;
+                    let event = match read {
+                        Ok(buffer) => FileEvent::Opened {
                             name,
-                            bytes: text.as_string().unwrap_or_default().into_bytes(),
+                            bytes: js_sys::Uint8Array::new(&buffer).to_vec(),
                         },
                         Err(e) => FileEvent::Notice(format!(
                             "{name}: cannot read the file: {}",
@@ -421,5 +460,66 @@ mod web {
             Ok(())
         })()
         .map_err(describe)
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    // A failed unwrap is the test's report (helpers included, which clippy.toml's
+    // allow-unwrap-in-tests does not cover).
+    #![allow(clippy::unwrap_used)]
+    use super::write_atomically;
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("rins-files-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn an_atomic_write_replaces_the_whole_file_and_leaves_no_temporary() {
+        let dir = scratch("replace");
+        let path = dir.join("scenario.toml");
+        std::fs::write(&path, "old contents, longer than the new ones").unwrap();
+        write_atomically(&path, b"new").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"new");
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, vec![std::ffi::OsString::from("scenario.toml")]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_write_that_cannot_happen_names_the_path_and_keeps_the_old_file() {
+        let dir = scratch("refuse");
+        // A missing folder, and a "folder" that is a file (root may write anywhere, so a
+        // read-only folder would not fail under CI's root).
+        let missing = dir.join("no-such-folder/scenario.toml");
+        let e = write_atomically(&missing, b"x").unwrap_err();
+        assert!(
+            e.contains("no-such-folder") && e.contains("does not exist"),
+            "{e}"
+        );
+        let file = dir.join("plain-file");
+        std::fs::write(&file, "keep me").unwrap();
+        let under_file = file.join("scenario.toml");
+        let e = write_atomically(&under_file, b"x").unwrap_err();
+        assert!(e.contains("cannot write"), "{e}");
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+        // Replacing a folder with a file is refused, and the folder stays.
+        let folder = dir.join("a-folder");
+        std::fs::create_dir(&folder).unwrap();
+        let e = write_atomically(&folder, b"x").unwrap_err();
+        assert!(e.contains("cannot write"), "{e}");
+        assert!(folder.is_dir());
+        assert_eq!(
+            std::fs::read_dir(&dir).unwrap().count(),
+            2,
+            "no temporary left"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

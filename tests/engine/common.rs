@@ -1,6 +1,5 @@
 //! Helpers shared by the integration tests.
 
-
 use rins_explorer::engine::attitude::ImuMounting;
 use rins_explorer::engine::earth::EarthModel;
 use rins_explorer::engine::mounting::MountingAngles;

@@ -2,6 +2,8 @@
 //! (one link of the crate) for all of them. Each module is one subject.
 //!
 //! Run one subject with a filter: `cargo test --test engine paper_facts::`.
+// A failed unwrap is the test's report, in helpers as in `#[test]` functions.
+#![allow(clippy::unwrap_used)]
 
 // Helpers not every module uses.
 #[allow(dead_code)]

@@ -1,10 +1,8 @@
 //! The stationary navigation error model: textbook behaviour, and the fast periodic propagation
 //! against an independent fine-step integration of the equations of `docs/model.md`.
 
-
-
-use approx::assert_relative_eq;
 use crate::common::gyro_input;
+use approx::assert_relative_eq;
 use nalgebra::{Matrix3, Vector2, Vector3};
 use rins_explorer::engine::attitude::{GimbalState, ImuMounting};
 use rins_explorer::engine::earth::{EarthModel, EARTH_RATE_RAD_S};

@@ -1,10 +1,8 @@
 //! The paper's equations and statements, each by its own name, checked against the engine's
 //! numerical integration of `eps^n(t)`.
 
-
-
-use approx::assert_relative_eq;
 use crate::common::{close_rel, gyro_input};
+use approx::assert_relative_eq;
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use rins_explorer::engine::attitude::ImuMounting;

@@ -53,7 +53,9 @@ fn check(result: Result<Scenario, ScenarioError>) -> Result<(), TestCaseError> {
             let located = match &e {
                 ScenarioError::Parse { line, key, .. } => *line > 0 || !key.is_empty(),
                 ScenarioError::Invalid { field, .. } => !field.key.is_empty(),
-                ScenarioError::NotText { .. } | ScenarioError::Io { .. } => true,
+                ScenarioError::NotText { .. }
+                | ScenarioError::TooLarge { .. }
+                | ScenarioError::Io { .. } => true,
             };
             prop_assert!(located, "a refusal that names no key or line: {message}");
             prop_assert!(message.len() > 10, "too short a message: {message}");

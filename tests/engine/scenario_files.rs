@@ -201,3 +201,80 @@ fn a_file_with_every_new_table_round_trips() {
     assert!(!old.to_toml_string().contains("gyro_bias_deg_h"));
     assert_eq!(old.gyro_errors().bias_rad_s, nalgebra::Vector3::zeros());
 }
+
+/// A scenario with every table set and the most custom steps, with long irrational angles, as
+/// the app writes it.
+fn largest_scenario(steps: usize) -> Scenario {
+    let mut s = Scenario::default();
+    for term in rins_explorer::scenario::ErrorTerm::all() {
+        *s.value_mut(term) = -std::f64::consts::SQRT_2 * 0.87;
+        *s.sigma_mut(term) = std::f64::consts::LN_10 / 19.0;
+    }
+    s.scheme.preset = SchemePreset::Custom;
+    s.scheme.steps = (0..steps)
+        .map(|i| {
+            if i % 2 == 0 {
+                StepSpec::Rotate {
+                    axis: GimbalAxis::Inner,
+                    angle_deg: -std::f64::consts::PI * 39.0,
+                    rate_deg_s: 999.0 + std::f64::consts::E.fract(),
+                }
+            } else {
+                StepSpec::Dwell {
+                    dwell_s: 86_399.0 + std::f64::consts::LN_2,
+                }
+            }
+        })
+        .collect();
+    s
+}
+
+#[test]
+fn the_largest_scenario_the_limits_allow_fits_the_file_size_limit() {
+    use rins_explorer::scenario::{MAX_CUSTOM_STEPS, MAX_SCENARIO_BYTES};
+    let s = largest_scenario(MAX_CUSTOM_STEPS);
+    let text = s.to_toml_string();
+    assert!(
+        (text.len() as u64) < MAX_SCENARIO_BYTES,
+        "{} bytes for {MAX_CUSTOM_STEPS} steps",
+        text.len()
+    );
+    assert_eq!(Scenario::from_toml_str(&text, "largest").unwrap(), s);
+    // One step more is refused, naming the key.
+    let too_many = largest_scenario(MAX_CUSTOM_STEPS + 1).to_toml_string();
+    let e = Scenario::from_toml_str(&too_many, "too-many")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("scheme.steps") && e.contains("too many"), "{e}");
+}
+
+#[test]
+fn files_too_large_or_not_text_are_refused_with_their_name() {
+    use rins_explorer::scenario::MAX_SCENARIO_BYTES;
+    let dir = std::env::temp_dir().join(format!("rins-open-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A comment-only file one byte over the limit: valid TOML, but too large to be a scenario.
+    let big = dir.join("big.toml");
+    std::fs::write(&big, "#".repeat(MAX_SCENARIO_BYTES as usize + 1)).unwrap();
+    let e = Scenario::from_file(&big).unwrap_err().to_string();
+    assert!(e.contains("big.toml") && e.contains("too large"), "{e}");
+    // Exactly at the limit is read.
+    std::fs::write(&big, "#".repeat(MAX_SCENARIO_BYTES as usize)).unwrap();
+    assert_eq!(Scenario::from_file(&big).unwrap(), Scenario::default());
+    let binary = dir.join("binary.toml");
+    std::fs::write(&binary, b"name = \"ok\"\n\xff\xfe").unwrap();
+    let e = Scenario::from_file(&binary).unwrap_err().to_string();
+    assert!(
+        e.contains("binary.toml") && e.contains("not a text file") && e.contains("byte 12"),
+        "{e}"
+    );
+    // A device that never ends is refused after the limit, not read until memory runs out.
+    #[cfg(target_os = "linux")]
+    {
+        let e = Scenario::from_file(std::path::Path::new("/dev/zero"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("/dev/zero") && e.contains("too large"), "{e}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -2,10 +2,8 @@
 //! turn against the numerical period integral, the facts the auto-compensation lessons show,
 //! linearity, and the textbook responses of a static IMU.
 
-
-
-use approx::assert_relative_eq;
 use crate::common::gyro_input;
+use approx::assert_relative_eq;
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use rins_explorer::engine::attitude::ImuMounting;

@@ -2,6 +2,8 @@
 //! naga, a wgpu snapshot): one test binary, so the GUI stack is linked once.
 //!
 //! Run one subject with a filter: `cargo test --test gui lessons::`.
+// A failed unwrap is the test's report, in helpers as in `#[test]` functions.
+#![allow(clippy::unwrap_used)]
 
 mod app;
 mod design;
