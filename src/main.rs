@@ -6,11 +6,11 @@ use rins_explorer::design::budget::budget;
 use rins_explorer::design::compare::compare;
 use rins_explorer::design::sensitivity::{sensitivity_matrix, UnitSizes};
 use rins_explorer::design::SchemeChoice;
-use rins_explorer::engine::simulation::{simulate_with, PropagationOptions};
+use rins_explorer::engine::simulation::{simulate_streaming, PropagationOptions};
 use rins_explorer::report::design::{
     budget_json, compare_json, monte_carlo_json, write_budget_csv, write_compare_csv, write_value,
 };
-use rins_explorer::report::{write_csv, write_json, write_summary};
+use rins_explorer::report::{run_and_write_json, write_csv_samples, write_summary, FirstPeriod};
 use rins_explorer::scenario::{FieldError, Scenario};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -193,17 +193,28 @@ fn run_simulate(
         ..Default::default()
     };
     warn_if_long(&input);
-    let output = simulate_with(&input, samples, options);
-    if let Some(path) = csv {
-        write_file(path, "CSV", |w| write_csv(w, &input, &output))?;
-    }
+    // The periods are written as the engine completes them (JSON) or not kept at all (the
+    // summary shows the first): memory stays flat however many periods the run holds.
+    let mut run = None;
     write_stdout(|mut w| {
-        if json {
-            write_json(&mut w, &scenario.name, &output)
+        run = Some(if json {
+            run_and_write_json(&mut w, &scenario.name, &input, samples, options)?
         } else {
-            write_summary(&mut w, &scenario.name, &output)
-        }
-    })
+            let mut first = FirstPeriod::default();
+            let run = simulate_streaming(&input, samples, options, &mut first);
+            write_summary(&mut w, &scenario.name, &run, first.0)?;
+            run
+        });
+        Ok(())
+    })?;
+    if let Some(path) = csv {
+        // A reader that closed standard output early (`| head`) still gets its CSV.
+        let run = run.unwrap_or_else(|| {
+            simulate_streaming(&input, samples, options, &mut FirstPeriod::default())
+        });
+        write_file(path, "CSV", |w| write_csv_samples(w, &input, &run.samples))?;
+    }
+    Ok(())
 }
 
 /// Says on standard error when a run will take long: a scheme that never returns to its start is

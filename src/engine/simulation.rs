@@ -131,12 +131,45 @@ impl NavSample {
     }
 }
 
+/// Where a run's per-period accumulations go, in order, as they become known. A scheme that
+/// never returns to its start completes them one by one as the walk goes ([`Self::period`]); one
+/// that returns gives its cycle's pattern once, with how many periods the run holds
+/// ([`Self::repeating`]). [`PeriodAccumulations`] keeps them; the command line writes them out
+/// as they come, so its memory does not grow with the number of periods.
+pub trait PeriodSink {
+    /// `int eps^n dt` over the next whole period, rad.
+    fn period(&mut self, eps_integral_rad: Vector3<f64>);
+
+    /// The run's periods are `pattern` repeated, `count` periods in all (by default passed on
+    /// one by one).
+    fn repeating(&mut self, pattern: &[Vector3<f64>], count: usize) {
+        if pattern.is_empty() {
+            return;
+        }
+        for k in 0..count {
+            self.period(pattern[k % pattern.len()]);
+        }
+    }
+}
+
 /// `int eps^n dt` over each whole period of the run, stored as one cycle repeated when the
 /// scheme returns to its start (a 720 h run at 1000 deg/s has millions of identical periods).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct PeriodAccumulations {
     pattern: Vec<Vector3<f64>>,
     count: usize,
+}
+
+impl PeriodSink for PeriodAccumulations {
+    fn period(&mut self, eps_integral_rad: Vector3<f64>) {
+        self.pattern.push(eps_integral_rad);
+        self.count += 1;
+    }
+
+    fn repeating(&mut self, pattern: &[Vector3<f64>], count: usize) {
+        self.pattern = pattern.to_vec();
+        self.count = count;
+    }
 }
 
 impl PeriodAccumulations {
@@ -159,6 +192,24 @@ impl PeriodAccumulations {
     pub fn iter(&self) -> impl Iterator<Item = Vector3<f64>> + '_ {
         (0..self.count).map(|k| self.pattern[k % self.pattern.len()])
     }
+}
+
+/// What a run produces besides its per-period accumulations, which went to a [`PeriodSink`]
+/// ([`simulate_streaming`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StreamedOutput {
+    /// The scheme's repeat period, s (for a static IMU, the dwell the engine walks by).
+    pub period_s: f64,
+    /// The rotation period as a user means it, s: `None` when the scheme never turns a gimbal.
+    pub rotation_period_s: Option<f64>,
+    /// How many whole periods went to the sink.
+    pub period_count: usize,
+    /// The closed form where it applies, rad ([`SimulationInput::closed_form_period_integral`]).
+    pub closed_form_period_rad: Option<Vector3<f64>>,
+    /// The navigation error at about the resolution asked for, from `t = 0` to the end.
+    pub samples: Vec<NavSample>,
+    /// The navigation error at the end of the run.
+    pub final_sample: NavSample,
 }
 
 /// What a run produces.
@@ -243,6 +294,26 @@ pub fn simulate_with(
     max_samples: usize,
     options: PropagationOptions,
 ) -> SimulationOutput {
+    let mut periods = PeriodAccumulations::default();
+    let run = simulate_streaming(input, max_samples, options, &mut periods);
+    SimulationOutput {
+        period_s: run.period_s,
+        rotation_period_s: run.rotation_period_s,
+        periods,
+        closed_form_period_rad: run.closed_form_period_rad,
+        samples: run.samples,
+        final_sample: run.final_sample,
+    }
+}
+
+/// Runs the pipeline, handing each whole period's `int eps^n dt` to `sink` in order instead of
+/// keeping them (see [`PeriodSink`]); everything else is returned as by [`simulate_with`].
+pub fn simulate_streaming(
+    input: &SimulationInput,
+    max_samples: usize,
+    options: PropagationOptions,
+    sink: &mut dyn PeriodSink,
+) -> StreamedOutput {
     let earth = input.earth();
     let quadrature = Quadrature {
         scheme: &input.scheme,
@@ -255,7 +326,19 @@ pub fn simulate_with(
     let cycle = Cycle::new(&quadrature, &options);
     let strobe = options.samples_at_cycle_ends && cycle.repeat.is_some();
     let mut sampler = Sampler::new(duration_s, max_samples, tolerance_s);
-    let mut recorder = PeriodRecorder::default();
+    let rotates = input.scheme.turns();
+    let whole_periods = if rotates {
+        // A run of exactly n periods holds n, whatever the rounding of n * period.
+        ((duration_s / period_s) * (1.0 + 1e-12)).floor() as usize
+    } else {
+        0
+    };
+    let mut recorder = PeriodRecorder {
+        sink,
+        open: Vector3::zeros(),
+        recorded: 0,
+        wanted: whole_periods,
+    };
     let mut x = input.initial_state.to_vector();
     sampler.offer(0.0, &x, &earth);
 
@@ -315,24 +398,19 @@ pub fn simulate_with(
 
     let final_sample = NavSample::new(duration_s, &x, &earth);
     let samples = sampler.finish(final_sample);
-    let rotates = input.scheme.turns();
-    let whole_periods = if rotates {
-        // A run of exactly n periods holds n, whatever the rounding of n * period.
-        ((duration_s / period_s) * (1.0 + 1e-12)).floor() as usize
-    } else {
-        0
+    let period_count = match &cycle.repeat {
+        Some(repeat) => {
+            recorder
+                .sink
+                .repeating(&repeat.period_integrals, whole_periods);
+            whole_periods
+        }
+        None => recorder.recorded,
     };
-    let periods = match cycle.repeat {
-        Some(repeat) => PeriodAccumulations {
-            pattern: repeat.period_integrals,
-            count: whole_periods,
-        },
-        None => recorder.finish(whole_periods),
-    };
-    SimulationOutput {
+    StreamedOutput {
         period_s,
         rotation_period_s: rotates.then_some(period_s),
-        periods,
+        period_count,
         closed_form_period_rad: input.closed_form_period_integral(),
         samples,
         final_sample,
@@ -615,27 +693,25 @@ impl Cycle {
     }
 }
 
-/// The per-period accumulations of a scheme that never returns, gathered piece by piece.
-#[derive(Default)]
-struct PeriodRecorder {
-    done: Vec<Vector3<f64>>,
+/// The per-period accumulations of a scheme that never returns, gathered piece by piece and
+/// handed on as each period completes (never more than the run's whole periods: the last
+/// piece can end a rounding past the run's end).
+struct PeriodRecorder<'s> {
+    sink: &'s mut dyn PeriodSink,
     open: Vector3<f64>,
+    recorded: usize,
+    wanted: usize,
 }
 
-impl PeriodRecorder {
+impl PeriodRecorder<'_> {
     fn add(&mut self, eps_integral: Vector3<f64>, ends_period: bool) {
         self.open += eps_integral;
         if ends_period {
-            self.done.push(self.open);
+            if self.recorded < self.wanted {
+                self.sink.period(self.open);
+                self.recorded += 1;
+            }
             self.open = Vector3::zeros();
-        }
-    }
-
-    fn finish(mut self, whole_periods: usize) -> PeriodAccumulations {
-        self.done.truncate(whole_periods);
-        PeriodAccumulations {
-            count: self.done.len(),
-            pattern: self.done,
         }
     }
 }

@@ -1,11 +1,16 @@
 //! What the command line prints: the JSON object of `docs/scenario-format.md`, a CSV of the
 //! time series and a plain-text summary.
 
-use crate::engine::simulation::{SimulationInput, SimulationOutput};
+use crate::engine::simulation::{
+    simulate_streaming, NavSample, PeriodSink, PropagationOptions, SimulationInput,
+    SimulationOutput, StreamedOutput,
+};
 use crate::engine::units::{rad_to_arcsec, M_PER_NMI, S_PER_H};
+use nalgebra::Vector3;
 
 pub mod design;
-use serde::ser::{Serialize, SerializeMap, Serializer};
+use serde::ser::{Error as _, Serialize, SerializeMap, SerializeSeq, Serializer};
+use std::cell::RefCell;
 use std::io::{self, Write};
 
 /// The JSON object of one run (`docs/scenario-format.md`), SI units, angles in rad.
@@ -24,11 +29,11 @@ impl Serialize for Periods<'_> {
     }
 }
 
-struct Final<'a>(&'a SimulationOutput);
+struct Final<'a>(&'a NavSample);
 
 impl Serialize for Final<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let f = &self.0.final_sample;
+        let f = self.0;
         let st = &f.state;
         let mut m = s.serialize_map(Some(7))?;
         m.serialize_entry("t_s", &f.t_s)?;
@@ -61,7 +66,7 @@ impl Serialize for JsonReport<'_> {
             "closed_form_period_rad",
             &o.closed_form_period_rad.map(|v| [v.x, v.y, v.z]),
         )?;
-        m.serialize_entry("final", &Final(o))?;
+        m.serialize_entry("final", &Final(&o.final_sample))?;
         m.end()
     }
 }
@@ -70,6 +75,105 @@ impl Serialize for JsonReport<'_> {
 pub fn write_json(w: &mut impl Write, name: &str, output: &SimulationOutput) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *w, &JsonReport { name, output })?;
     writeln!(w)
+}
+
+/// The `periods` array of [`run_and_write_json`]: serialising it runs the engine, each period
+/// written as the engine completes it; the rest of the run is left in `run` for the keys after.
+struct StreamedPeriods<'a> {
+    input: &'a SimulationInput,
+    max_samples: usize,
+    options: PropagationOptions,
+    run: RefCell<Option<StreamedOutput>>,
+}
+
+/// Writes each period into a JSON array; keeps the first error (the run goes on, unwritten).
+struct SeqSink<'a, T: SerializeSeq> {
+    seq: &'a mut T,
+    error: Option<T::Error>,
+}
+
+impl<T: SerializeSeq> PeriodSink for SeqSink<'_, T> {
+    fn period(&mut self, v: Vector3<f64>) {
+        if self.error.is_none() {
+            if let Err(e) = self.seq.serialize_element(&[v.x, v.y, v.z]) {
+                self.error = Some(e);
+            }
+        }
+    }
+}
+
+impl Serialize for StreamedPeriods<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(None)?;
+        let mut sink = SeqSink {
+            seq: &mut seq,
+            error: None,
+        };
+        let run = simulate_streaming(self.input, self.max_samples, self.options, &mut sink);
+        if let Some(e) = sink.error {
+            return Err(e);
+        }
+        *self.run.borrow_mut() = Some(run);
+        seq.end()
+    }
+}
+
+/// Runs `input` and writes its JSON object as the run goes (the same bytes as [`write_json`] of
+/// the same run): the periods are written as the engine completes them, so memory does not grow
+/// with their number (a scheme that never returns, at 1000 deg/s for 720 h, has millions).
+/// Returns the rest of the run, for a CSV or a summary beside it.
+pub fn run_and_write_json(
+    w: &mut impl Write,
+    name: &str,
+    input: &SimulationInput,
+    max_samples: usize,
+    options: PropagationOptions,
+) -> io::Result<StreamedOutput> {
+    let periods = StreamedPeriods {
+        input,
+        max_samples,
+        options,
+        run: RefCell::new(None),
+    };
+    let rotation_period_s = input.scheme.turns().then(|| input.scheme.period_s());
+    {
+        let mut ser = serde_json::Serializer::pretty(&mut *w);
+        let mut m = ser.serialize_map(Some(5))?;
+        m.serialize_entry("name", name)?;
+        m.serialize_entry("period_s", &rotation_period_s)?;
+        m.serialize_entry("periods", &periods)?;
+        let run = periods.run.borrow();
+        let run = run
+            .as_ref()
+            .ok_or_else(|| serde_json::Error::custom("the run did not finish"))?;
+        m.serialize_entry(
+            "closed_form_period_rad",
+            &run.closed_form_period_rad.map(|v| [v.x, v.y, v.z]),
+        )?;
+        m.serialize_entry("final", &Final(&run.final_sample))?;
+        SerializeMap::end(m)?;
+    }
+    writeln!(w)?;
+    periods
+        .run
+        .into_inner()
+        .ok_or_else(|| io::Error::other("the run did not finish"))
+}
+
+/// Keeps the first period only (what the summary shows), however long the run.
+#[derive(Default)]
+pub struct FirstPeriod(pub Option<Vector3<f64>>);
+
+impl PeriodSink for FirstPeriod {
+    fn period(&mut self, v: Vector3<f64>) {
+        self.0.get_or_insert(v);
+    }
+
+    fn repeating(&mut self, pattern: &[Vector3<f64>], count: usize) {
+        if count > 0 {
+            self.0 = self.0.or(pattern.first().copied());
+        }
+    }
 }
 
 /// The CSV header of [`write_csv`].
@@ -82,9 +186,18 @@ pub fn write_csv(
     input: &SimulationInput,
     output: &SimulationOutput,
 ) -> io::Result<()> {
+    write_csv_samples(w, input, &output.samples)
+}
+
+/// [`write_csv`] from the samples alone (of a run of `input`).
+pub fn write_csv_samples(
+    w: &mut impl Write,
+    input: &SimulationInput,
+    samples: &[NavSample],
+) -> io::Result<()> {
     let sources = input.sources();
     writeln!(w, "{CSV_HEADER}")?;
-    for s in &output.samples {
+    for s in samples {
         let (eps, _) = sources.eps_and_nabla_n(&input.scheme.state_at(s.t_s));
         let st = &s.state;
         let a = &st.eps_integral_n;
@@ -113,20 +226,24 @@ pub fn write_csv(
 
 /// Writes a short human-readable summary of a run (what `simulate FILE` prints without
 /// `--json`): the first period against the closed form, and the final state in arcsec, m and
-/// nautical miles.
-pub fn write_summary(w: &mut impl Write, name: &str, output: &SimulationOutput) -> io::Result<()> {
+/// nautical miles. `first_period` is the first period's `int eps^n dt` ([`FirstPeriod`]).
+pub fn write_summary(
+    w: &mut impl Write,
+    name: &str,
+    output: &StreamedOutput,
+    first_period: Option<Vector3<f64>>,
+) -> io::Result<()> {
     let f = &output.final_sample;
     writeln!(w, "scenario: {name}")?;
     match output.rotation_period_s {
         Some(period_s) => writeln!(
             w,
             "period: {:.3} s, whole periods: {}",
-            period_s,
-            output.periods.len()
+            period_s, output.period_count
         )?,
         None => writeln!(w, "static IMU: no rotation period")?,
     }
-    if let Some(p) = output.periods.get(0) {
+    if let Some(p) = first_period {
         let p = p.map(rad_to_arcsec);
         writeln!(
             w,
