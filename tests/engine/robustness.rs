@@ -268,6 +268,9 @@ fn arb_scenario() -> impl Strategy<Value = Scenario> {
                 s
             },
         )
+        // A custom scheme of one short fast step can last under the 0.1 s a period needs: the
+        // controls refuse it, so it is not a scenario a user can save.
+        .prop_filter("the controls accept it", |s| s.validate().is_ok())
 }
 
 proptest! {
