@@ -2,6 +2,7 @@
 //! uses the browser's file picker and downloads. Results come back through a channel that the
 //! app polls each frame, so both platforms look the same to the app.
 
+use super::notice::Notice;
 use eframe::egui;
 use std::sync::mpsc;
 
@@ -16,7 +17,7 @@ pub enum FileEvent {
         bytes: Vec<u8>,
     },
     /// Something to tell the user (written, failed, ...).
-    Notice(String),
+    Notice(Notice),
 }
 
 /// What a pending path window is for.
@@ -158,8 +159,8 @@ impl Files {
         #[cfg(target_arch = "wasm32")]
         {
             let notice = match web::download(suggested_name, mime, &bytes) {
-                Ok(()) => format!("{what} downloaded as {suggested_name}"),
-                Err(e) => format!("cannot download the {what}: {e}"),
+                Ok(()) => Notice::info(format!("{what} downloaded as {suggested_name}")),
+                Err(e) => Notice::error(format!("cannot download the {what}: {e}")),
             };
             let _ = self.tx.send(FileEvent::Notice(notice));
         }
@@ -324,10 +325,10 @@ impl Files {
                 Purpose::Save { bytes, what } => match std::fs::write(&path, bytes) {
                     Ok(()) => {
                         let shown = std::fs::canonicalize(&path).unwrap_or(path);
-                        let _ = self.tx.send(FileEvent::Notice(format!(
+                        let _ = self.tx.send(FileEvent::Notice(Notice::info(format!(
                             "{what} written to {}",
                             shown.display()
-                        )));
+                        ))));
                         self.window = None;
                     }
                     Err(e) => window.error = Some(format!("{}: cannot write: {e}", path.display())),
@@ -382,10 +383,10 @@ mod web {
                             name,
                             bytes: text.as_string().unwrap_or_default().into_bytes(),
                         },
-                        Err(e) => FileEvent::Notice(format!(
+                        Err(e) => FileEvent::Notice(super::Notice::error(format!(
                             "{name}: cannot read the file: {}",
                             describe(e)
-                        )),
+                        ))),
                     };
                     let _ = tx.send(event);
                     ctx.request_repaint();

@@ -10,6 +10,7 @@ pub mod design;
 pub mod files;
 pub mod lessons;
 pub mod model;
+pub mod notice;
 pub mod plots;
 pub mod render;
 pub mod scene;
@@ -21,6 +22,7 @@ use controls::ControlsState;
 use eframe::egui::{self, Color32, RichText};
 use files::{FileEvent, Files};
 use model::{Plotted, Run, M_PER_NMI, S_PER_H};
+use notice::{Notice, NoticeKind};
 use scene::OrbitCamera;
 use serde::{Deserialize, Serialize};
 use std::sync::{mpsc, Arc};
@@ -110,13 +112,6 @@ impl ViewState {
         }
         (self, replaced)
     }
-}
-
-/// A message for the user.
-#[derive(Clone, Debug, PartialEq)]
-struct Notice {
-    text: String,
-    is_error: bool,
 }
 
 /// Default width of the scenario panel, points.
@@ -290,10 +285,7 @@ impl RinsApp {
             eps_window_start_s: 0.0,
             eps_start_drawn_s: f64::NAN,
             run_error: None,
-            notice: (!notices.is_empty()).then(|| Notice {
-                text: notices.join(". "),
-                is_error: true,
-            }),
+            notice: (!notices.is_empty()).then(|| Notice::error(notices.join(". "))),
             lesson_scenario,
             controls: ControlsState::default(),
             view,
@@ -361,7 +353,12 @@ impl RinsApp {
 
     /// The notice shown in the top bar, if any.
     pub fn notice(&self) -> Option<&str> {
-        self.notice.as_ref().map(|n| n.text.as_str())
+        self.notice.as_ref().map(Notice::text)
+    }
+
+    /// Whether the notice reports something done or a failure, if there is a notice.
+    pub fn notice_kind(&self) -> Option<NoticeKind> {
+        self.notice.as_ref().map(Notice::kind)
     }
 
     /// Whether the 3D view is running (false when there is no wgpu render state).
@@ -409,17 +406,13 @@ impl RinsApp {
                     .iter()
                     .position(|l| l.scenario().is_ok_and(|ls| ls == s));
                 self.set_scenario(ctx, s, lesson);
-                self.notice = Some(Notice {
-                    text: format!("opened {name}"),
-                    is_error: false,
-                });
+                self.notice = Some(Notice::info(format!("opened {name}")));
                 true
             }
             Err(e) => {
-                self.notice = Some(Notice {
-                    text: format!("refused, the current scenario is kept: {e}"),
-                    is_error: true,
-                });
+                self.notice = Some(Notice::error(format!(
+                    "refused, the current scenario is kept: {e}"
+                )));
                 false
             }
         }
@@ -436,12 +429,7 @@ impl RinsApp {
                 self.view.t_s = 0.0;
                 self.update_eps_window();
             }
-            Err(e) => {
-                self.notice = Some(Notice {
-                    text: format!("lesson {index}: {e}"),
-                    is_error: true,
-                })
-            }
+            Err(e) => self.notice = Some(Notice::error(format!("lesson {index}: {e}"))),
         }
     }
 
@@ -518,10 +506,7 @@ impl RinsApp {
                 FileEvent::Opened { name, bytes } => {
                     self.open_scenario_bytes(ctx, &name, &bytes);
                 }
-                FileEvent::Notice(text) => {
-                    let is_error = text.contains("cannot");
-                    self.notice = Some(Notice { text, is_error });
-                }
+                FileEvent::Notice(notice) => self.notice = Some(notice),
             }
         }
         if let Some(image) = self.screenshot_rx.try_iter().last() {
@@ -530,12 +515,7 @@ impl RinsApp {
                     self.files
                         .save("rins-explorer.png", "image/png", "window image (PNG)", png)
                 }
-                Err(e) => {
-                    self.notice = Some(Notice {
-                        text: format!("cannot encode the PNG: {e}"),
-                        is_error: true,
-                    })
-                }
+                Err(e) => self.notice = Some(Notice::error(format!("cannot encode the PNG: {e}"))),
             }
         }
         #[cfg(not(target_arch = "wasm32"))]
@@ -609,10 +589,7 @@ impl RinsApp {
                             self.files.save(&name, "text/csv", "time series (CSV)", bytes);
                         }
                         Err(e) => {
-                            self.notice = Some(Notice {
-                                text: format!("cannot write the CSV: {e}"),
-                                is_error: true,
-                            })
+                            self.notice = Some(Notice::error(format!("cannot write the CSV: {e}")))
                         }
                     }
                 }
@@ -633,12 +610,11 @@ impl RinsApp {
             // wrapped onto the next rows where it does not: a phone reads all of it.
             if let Some(n) = &self.notice {
                 ui.separator();
-                let color = if n.is_error {
-                    ui.visuals().error_fg_color
-                } else {
-                    Color32::from_rgb(140, 200, 140)
+                let color = match n.kind() {
+                    NoticeKind::Error => ui.visuals().error_fg_color,
+                    NoticeKind::Info => Color32::from_rgb(140, 200, 140),
                 };
-                let text = n.text.clone();
+                let text = n.text().to_owned();
                 if ui.small_button("x").on_hover_text("Dismiss").clicked() {
                     self.notice = None;
                 }

@@ -362,6 +362,26 @@ fn a_broken_scenario_file_is_refused_and_the_current_one_kept() {
     assert_plots_match_engine(h.state());
 }
 
+/// A notice is an error because it was made as one, whatever its words say.
+#[test]
+fn a_notice_is_an_error_by_its_kind_not_its_words() {
+    use rins_explorer::gui::notice::NoticeKind;
+    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    assert_eq!(h.state().notice_kind(), None);
+    let ctx = h.ctx.clone();
+    assert!(!h
+        .state_mut()
+        .open_scenario_bytes(&ctx, "broken.toml", b"latitude = 1\n"));
+    h.run();
+    assert_eq!(h.state().notice_kind(), Some(NoticeKind::Error));
+    assert!(h
+        .state_mut()
+        .open_scenario_bytes(&ctx, "cannot.toml", b"latitude_deg = 10.0\n"));
+    h.run();
+    assert_eq!(h.state().notice(), Some("opened cannot.toml"));
+    assert_eq!(h.state().notice_kind(), Some(NoticeKind::Info));
+}
+
 #[test]
 fn without_a_gpu_the_3d_view_says_so_instead_of_panicking() {
     let h = harness(Scenario::default());

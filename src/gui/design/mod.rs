@@ -525,10 +525,7 @@ impl RinsApp {
         {
             self.set_scenario(&ctx, scenario, None);
             if let Some(text) = notice {
-                self.notice = Some(super::Notice {
-                    text,
-                    is_error: false,
-                });
+                self.notice = Some(super::notice::Notice::info(text));
             }
             if show_run {
                 self.design.set_tab(DesignTab::Run);
