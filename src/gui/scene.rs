@@ -85,6 +85,28 @@ pub struct SceneSnapshot {
     pub labels: Vec<Label3d>,
 }
 
+/// Nearest to the eye plane (clip-space w) a point may be and still be projected: nearer, and
+/// behind the camera, its perspective division is meaningless.
+const PROJECT_MIN_W: f32 = 1e-3;
+
+/// Where the world point `position` lands in a viewport `size` = [width, height], seen
+/// through `view_proj` ([`OrbitCamera::view_proj`]): from the viewport's top-left corner, y
+/// down, in the viewport's units. `None` for a point behind the camera (or in its eye plane),
+/// which is not drawn. Points off to the side give positions outside the viewport.
+pub fn project_to_viewport(
+    view_proj: &Matrix4<f32>,
+    position: Vector3<f32>,
+    size: [f32; 2],
+) -> Option<[f32; 2]> {
+    let clip = view_proj * position.push(1.0);
+    if clip.w <= PROJECT_MIN_W {
+        return None;
+    }
+    let (x, y) = (clip.x / clip.w, clip.y / clip.w);
+    // Normalised device coordinates are y up from -1 to 1; the viewport's are y down.
+    Some([(x + 1.0) * 0.5 * size[0], (1.0 - y) * 0.5 * size[1]])
+}
+
 /// Colours, gamma space.
 mod palette {
     pub const BACKGROUND: [f32; 4] = [0.075, 0.085, 0.105, 1.0];

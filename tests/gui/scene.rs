@@ -125,3 +125,50 @@ fn every_label_is_inside_the_default_view() {
         }
     }
 }
+
+/// The projection that places the labels over the 3D view: the camera's target lands in the
+/// viewport's centre, a point behind the camera is not drawn, and a point lands where the
+/// camera's view-projection matrix puts it (y down from the top-left corner).
+#[test]
+fn labels_are_projected_where_the_camera_sees_them() {
+    use nalgebra::{Vector3, Vector4};
+    use rins_explorer::gui::scene::{project_to_viewport, OrbitCamera};
+    let camera = OrbitCamera::default();
+    let size = [800.0f32, 500.0];
+    let view_proj = camera.view_proj(size[0] / size[1]);
+    let close = |got: [f32; 2], want: [f32; 2], what: &str| {
+        assert!(
+            (got[0] - want[0]).abs() < 0.05 && (got[1] - want[1]).abs() < 0.05,
+            "{what}: {got:?} vs {want:?}"
+        );
+    };
+
+    // The orbit camera looks at the origin: every point of its axis in front of it is the
+    // centre.
+    for along in [0.0f32, 0.5, -2.0] {
+        let p = camera.eye() * along;
+        let at = project_to_viewport(&view_proj, p, size).expect("in front of the camera");
+        close(at, [400.0, 250.0], &format!("{along} of the eye"));
+    }
+    // Behind the camera (beyond the eye, away from the origin): not drawn.
+    assert_eq!(
+        project_to_viewport(&view_proj, camera.eye() * 2.0, size),
+        None
+    );
+    assert_eq!(project_to_viewport(&view_proj, camera.eye(), size), None);
+
+    // Points taken back from normalised device coordinates through the inverse matrix land
+    // where those coordinates say: x right, y up, the viewport's corners at +-1.
+    let inverse = view_proj.try_inverse().expect("invertible");
+    for (ndc, want) in [
+        ([0.5f32, -0.5], [600.0f32, 375.0]),
+        ([-1.0, 1.0], [0.0, 0.0]),
+        ([1.0, -1.0], [800.0, 500.0]),
+        ([-0.25, 0.8], [300.0, 50.0]),
+    ] {
+        let world = inverse * Vector4::new(ndc[0], ndc[1], 0.9, 1.0);
+        let world: Vector3<f32> = world.xyz() / world.w;
+        let at = project_to_viewport(&view_proj, world, size).expect("in front of the camera");
+        close(at, want, &format!("ndc {ndc:?}"));
+    }
+}

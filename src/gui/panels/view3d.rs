@@ -89,16 +89,11 @@ impl RinsApp {
             },
         ));
         for label in &snapshot.labels {
-            let p = label.position;
-            let clip = view_proj * nalgebra::Vector4::new(p.x, p.y, p.z, 1.0);
-            if clip.w <= 1e-3 {
+            let size = [rect.width(), rect.height()];
+            let Some([x, y]) = scene::project_to_viewport(&view_proj, label.position, size) else {
                 continue;
-            }
-            let (x, y) = (clip.x / clip.w, clip.y / clip.w);
-            let pos = egui::pos2(
-                rect.left() + (x + 1.0) * 0.5 * rect.width(),
-                rect.top() + (1.0 - y) * 0.5 * rect.height(),
-            );
+            };
+            let pos = rect.left_top() + egui::vec2(x, y);
             let [r, g, b, _] = label.color.map(|c| (c * 255.0).round() as u8);
             // A gyro axis ends next to its body axis (the error is exaggerated, not large):
             // its label goes below the tip, the body axis's above, so the two do not overlap.
