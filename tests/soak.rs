@@ -18,7 +18,7 @@ use egui_kittest::Harness;
 use rand::{RngExt, SeedableRng};
 use rins_explorer::engine::scheme::GimbalAxis;
 use rins_explorer::engine::simulation::{
-    simulate_streaming, simulate_with, PeriodSink, PropagationOptions,
+    simulate_streaming, simulate_with, PropagationOptions, RunObserver,
 };
 use rins_explorer::gui::lessons::LESSONS;
 use rins_explorer::gui::{RinsApp, Startup};
@@ -96,7 +96,7 @@ fn never_returning(hours: f64) -> Scenario {
 #[derive(Default)]
 struct Count(usize);
 
-impl PeriodSink for Count {
+impl RunObserver for Count {
     fn period(&mut self, _: nalgebra::Vector3<f64>) {
         self.0 += 1;
     }
@@ -239,5 +239,75 @@ fn a_long_session_neither_panics_nor_grows() {
     assert!(
         most_after < 4 << 20,
         "the live heap grew by {most_after} bytes after the warm-up"
+    );
+}
+
+#[test]
+fn superseded_runs_are_stopped_and_never_pile_up() {
+    let _one = MEASURE.lock().unwrap_or_else(|e| e.into_inner());
+    // A first run slow enough (tens of ms) that the next ones go to a worker thread.
+    let first = never_returning(1.0);
+    let mut h = Harness::builder()
+        .with_size(eframe::egui::vec2(1600.0, 1000.0))
+        .build_eframe(move |cc| {
+            RinsApp::new(
+                cc,
+                Startup {
+                    scenario: Some(first),
+                    ..Default::default()
+                },
+            )
+        });
+    h.state_mut().set_playing(false);
+    h.step();
+    // Runs that would take minutes each (720 h of a scheme that never returns), changed every
+    // frame: each change stops the run before it.
+    let ctx = h.ctx.clone();
+    let mut most = 0;
+    for k in 0..40 {
+        let mut s = never_returning(720.0);
+        s.gyro_mounting_arcsec.zy = k as f64;
+        let text = s.to_toml_string();
+        assert!(h
+            .state_mut()
+            .open_scenario_bytes(&ctx, "slow", text.as_bytes()));
+        h.step();
+        most = most.max(h.state().workers_running());
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(
+        h.state().is_computing_in_background(),
+        "the slow runs go to a worker"
+    );
+    // A quick scenario supersedes the last slow one; its result arrives and the slow workers end.
+    let text = Scenario::default().to_toml_string();
+    assert!(h
+        .state_mut()
+        .open_scenario_bytes(&ctx, "quick", text.as_bytes()));
+    let started = std::time::Instant::now();
+    while (h.state().is_computing_in_background() || h.state().workers_running() > 0)
+        && started.elapsed().as_secs() < 60
+    {
+        h.step();
+        most = most.max(h.state().workers_running());
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let waited_s = started.elapsed().as_secs_f64();
+    eprintln!("soak: 41 changes of minute-long runs: at most {most} workers alive; all done {waited_s:.2} s after the last");
+    assert_eq!(
+        h.state().workers_running(),
+        0,
+        "workers still running after {waited_s} s"
+    );
+    assert!(!h.state().is_computing_in_background());
+    assert!(most <= 3, "{most} workers alive at once");
+    assert_eq!(
+        h.state().scenario(),
+        &Scenario::default(),
+        "the last change wins"
+    );
+    assert_eq!(
+        h.state().output().map(|o| o.final_sample.t_s),
+        Some(Scenario::default().run.duration_h * 3600.0)
     );
 }

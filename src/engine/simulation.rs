@@ -131,12 +131,13 @@ impl NavSample {
     }
 }
 
-/// Where a run's per-period accumulations go, in order, as they become known. A scheme that
-/// never returns to its start completes them one by one as the walk goes ([`Self::period`]); one
-/// that returns gives its cycle's pattern once, with how many periods the run holds
-/// ([`Self::repeating`]). [`PeriodAccumulations`] keeps them; the command line writes them out
-/// as they come, so its memory does not grow with the number of periods.
-pub trait PeriodSink {
+/// What watches a run as it goes. It gets the per-period accumulations in order as they become
+/// known: a scheme that never returns to its start completes them one by one as the walk goes
+/// ([`Self::period`]); one that returns gives its cycle's pattern once, with how many periods
+/// the run holds ([`Self::repeating`]). [`PeriodAccumulations`] keeps them; the command line
+/// writes them out as they come, so its memory does not grow with the number of periods. And
+/// it may stop the run ([`Self::keep_going`]): the app stops a run the user has superseded.
+pub trait RunObserver {
     /// `int eps^n dt` over the next whole period, rad.
     fn period(&mut self, eps_integral_rad: Vector3<f64>);
 
@@ -150,6 +151,12 @@ pub trait PeriodSink {
             self.period(pattern[k % pattern.len()]);
         }
     }
+
+    /// Asked before each cycle (each period, for a scheme that never returns): `false` stops
+    /// the run there ([`StreamedOutput::stopped`]).
+    fn keep_going(&mut self) -> bool {
+        true
+    }
 }
 
 /// `int eps^n dt` over each whole period of the run, stored as one cycle repeated when the
@@ -160,7 +167,7 @@ pub struct PeriodAccumulations {
     count: usize,
 }
 
-impl PeriodSink for PeriodAccumulations {
+impl RunObserver for PeriodAccumulations {
     fn period(&mut self, eps_integral_rad: Vector3<f64>) {
         self.pattern.push(eps_integral_rad);
         self.count += 1;
@@ -194,7 +201,7 @@ impl PeriodAccumulations {
     }
 }
 
-/// What a run produces besides its per-period accumulations, which went to a [`PeriodSink`]
+/// What a run produces besides its per-period accumulations, which went to a [`RunObserver`]
 /// ([`simulate_streaming`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct StreamedOutput {
@@ -202,8 +209,12 @@ pub struct StreamedOutput {
     pub period_s: f64,
     /// The rotation period as a user means it, s: `None` when the scheme never turns a gimbal.
     pub rotation_period_s: Option<f64>,
-    /// How many whole periods went to the sink.
+    /// How many whole periods went to the observer.
     pub period_count: usize,
+    /// Whether the observer stopped the run before its end: the run is then incomplete, its
+    /// samples and final sample end where it stopped and `period_count` counts the periods
+    /// passed to the observer until then.
+    pub stopped: bool,
     /// The closed form where it applies, rad ([`SimulationInput::closed_form_period_integral`]).
     pub closed_form_period_rad: Option<Vector3<f64>>,
     /// The navigation error at about the resolution asked for, from `t = 0` to the end.
@@ -296,23 +307,30 @@ pub fn simulate_with(
 ) -> SimulationOutput {
     let mut periods = PeriodAccumulations::default();
     let run = simulate_streaming(input, max_samples, options, &mut periods);
-    SimulationOutput {
-        period_s: run.period_s,
-        rotation_period_s: run.rotation_period_s,
-        periods,
-        closed_form_period_rad: run.closed_form_period_rad,
-        samples: run.samples,
-        final_sample: run.final_sample,
+    SimulationOutput::from_parts(run, periods)
+}
+
+impl SimulationOutput {
+    /// A streamed run and the periods its observer kept, as one output.
+    pub fn from_parts(run: StreamedOutput, periods: PeriodAccumulations) -> Self {
+        Self {
+            period_s: run.period_s,
+            rotation_period_s: run.rotation_period_s,
+            periods,
+            closed_form_period_rad: run.closed_form_period_rad,
+            samples: run.samples,
+            final_sample: run.final_sample,
+        }
     }
 }
 
 /// Runs the pipeline, handing each whole period's `int eps^n dt` to `sink` in order instead of
-/// keeping them (see [`PeriodSink`]); everything else is returned as by [`simulate_with`].
+/// keeping them (see [`RunObserver`]); everything else is returned as by [`simulate_with`].
 pub fn simulate_streaming(
     input: &SimulationInput,
     max_samples: usize,
     options: PropagationOptions,
-    sink: &mut dyn PeriodSink,
+    sink: &mut dyn RunObserver,
 ) -> StreamedOutput {
     let earth = input.earth();
     let quadrature = Quadrature {
@@ -342,9 +360,14 @@ pub fn simulate_streaming(
     let mut x = input.initial_state.to_vector();
     sampler.offer(0.0, &x, &earth);
 
+    let mut stopped_at_s = None;
     'cycles: for c in 0usize.. {
         let cycle_start_s = c as f64 * cycle.length_s;
         if cycle_start_s >= duration_s - tolerance_s {
+            break;
+        }
+        if !recorder.sink.keep_going() {
+            stopped_at_s = Some(cycle_start_s);
             break;
         }
         let cycle_end_s = cycle_start_s + cycle.length_s;
@@ -396,9 +419,10 @@ pub fn simulate_streaming(
         }
     }
 
-    let final_sample = NavSample::new(duration_s, &x, &earth);
+    let final_sample = NavSample::new(stopped_at_s.unwrap_or(duration_s), &x, &earth);
     let samples = sampler.finish(final_sample);
     let period_count = match &cycle.repeat {
+        Some(_) if stopped_at_s.is_some() => 0,
         Some(repeat) => {
             recorder
                 .sink
@@ -411,6 +435,7 @@ pub fn simulate_streaming(
         period_s,
         rotation_period_s: rotates.then_some(period_s),
         period_count,
+        stopped: stopped_at_s.is_some(),
         closed_form_period_rad: input.closed_form_period_integral(),
         samples,
         final_sample,
@@ -697,7 +722,7 @@ impl Cycle {
 /// handed on as each period completes (never more than the run's whole periods: the last
 /// piece can end a rounding past the run's end).
 struct PeriodRecorder<'s> {
-    sink: &'s mut dyn PeriodSink,
+    sink: &'s mut dyn RunObserver,
     open: Vector3<f64>,
     recorded: usize,
     wanted: usize,

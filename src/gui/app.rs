@@ -192,6 +192,17 @@ impl RinsApp {
         self.runner.set_synchronous(synchronous);
     }
 
+    /// Engine runs on worker threads still going: a superseded one is stopped at its next
+    /// cycle, so this stays at one or two however fast the user changes things.
+    pub fn workers_running(&self) -> usize {
+        self.runner.workers_running()
+    }
+
+    /// Whether a run is on its way from a worker thread (the UI says "computing").
+    pub fn is_computing_in_background(&self) -> bool {
+        self.is_computing()
+    }
+
     /// The current time of the 3D view and the plot cursors, s.
     pub fn time_s(&self) -> f64 {
         self.view.t_s

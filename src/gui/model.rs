@@ -2,9 +2,12 @@
 
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::engine::simulation::{
-    cycle_periods, simulate_with, PropagationOptions, SimulationInput, SimulationOutput,
+    cycle_periods, simulate_streaming, PeriodAccumulations, PropagationOptions, RunObserver,
+    SimulationInput, SimulationOutput,
 };
+pub use crate::engine::units::{M_PER_NMI, S_PER_H};
 use crate::scenario::{FieldError, Scenario};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Navigation samples per run: plenty for a plot, cheap to draw.
 pub const NAV_SAMPLES: usize = 2000;
@@ -14,10 +17,6 @@ pub const MAX_PERIOD_BARS: usize = 1500;
 pub const EPS_POINTS: usize = 720;
 /// How many periods the `eps^n` plot spans.
 pub const EPS_WINDOW_PERIODS: f64 = 3.0;
-/// Seconds per hour.
-pub const S_PER_H: f64 = 3600.0;
-/// Metres per nautical mile.
-pub const M_PER_NMI: f64 = 1852.0;
 
 /// One run: the engine's input and output for the current scenario.
 pub struct Run {
@@ -40,6 +39,27 @@ impl Run {
     /// whole cycle ends (see [`PropagationOptions::samples_at_cycle_ends`]), and only when
     /// the cycle is short (see [`Run::short_cycle_s`]).
     pub fn compute(scenario: &Scenario, cycle_ends: bool) -> Result<Self, FieldError> {
+        // Nothing sets this flag, so the run is never stopped.
+        Self::compute_with(scenario, cycle_ends, &AtomicBool::new(false)).map(|(run, _)| run)
+    }
+
+    /// [`Run::compute`], unless `stop` is set while it runs (the user changed the scenario
+    /// again): then `Ok(None)`, as soon as the engine finishes the cycle it is in.
+    pub fn compute_unless_stopped(
+        scenario: &Scenario,
+        cycle_ends: bool,
+        stop: &AtomicBool,
+    ) -> Result<Option<Self>, FieldError> {
+        Self::compute_with(scenario, cycle_ends, stop)
+            .map(|(run, stopped)| (!stopped).then_some(run))
+    }
+
+    /// The run, and whether `stop` cut it short.
+    fn compute_with(
+        scenario: &Scenario,
+        cycle_ends: bool,
+        stop: &AtomicBool,
+    ) -> Result<(Self, bool), FieldError> {
         let input = scenario.to_input()?;
         let short_cycle_s = short_cycle_s(&input);
         let cycle_periods = cycle_periods(&input.scheme);
@@ -47,15 +67,42 @@ impl Run {
             samples_at_cycle_ends: cycle_ends && short_cycle_s.is_some(),
             ..Default::default()
         };
-        let output = simulate_with(&input, NAV_SAMPLES, options);
+        let mut observer = Stoppable {
+            periods: PeriodAccumulations::default(),
+            stop,
+        };
+        let run = simulate_streaming(&input, NAV_SAMPLES, options, &mut observer);
+        let stopped = run.stopped;
+        let output = SimulationOutput::from_parts(run, observer.periods);
         let whole_cycles = whole_cycles_accumulation(&output, cycle_periods.unwrap_or(1));
-        Ok(Self {
+        let run = Self {
             whole_cycles,
             input,
             output,
             short_cycle_s,
             cycle_periods,
-        })
+        };
+        Ok((run, stopped))
+    }
+}
+
+/// Keeps the periods, and stops the run once `stop` is set.
+struct Stoppable<'a> {
+    periods: PeriodAccumulations,
+    stop: &'a AtomicBool,
+}
+
+impl RunObserver for Stoppable<'_> {
+    fn period(&mut self, eps_integral_rad: nalgebra::Vector3<f64>) {
+        self.periods.period(eps_integral_rad);
+    }
+
+    fn repeating(&mut self, pattern: &[nalgebra::Vector3<f64>], count: usize) {
+        self.periods.repeating(pattern, count);
+    }
+
+    fn keep_going(&mut self) -> bool {
+        !self.stop.load(Ordering::Relaxed)
     }
 }
 

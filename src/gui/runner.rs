@@ -6,6 +6,10 @@
 use super::model::Run;
 use crate::scenario::Scenario;
 use eframe::egui;
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::Arc;
 
 /// A run slower than this (ms) sends the next runs to a worker thread (native).
 pub const SLOW_RUN_MS: f64 = 30.0;
@@ -27,6 +31,22 @@ pub(super) struct Runner {
     synchronous: bool,
     /// A run on a worker thread, with how long it took (ms).
     pending: Option<std::sync::mpsc::Receiver<(RunResult, f64)>>,
+    /// Set to stop the worker's run: a newer change supersedes it, so that at most one
+    /// worker computes (the one stopped ends at its next cycle, milliseconds later).
+    stop_pending: Arc<AtomicBool>,
+    /// Worker threads still running, for tests that check runs never pile up.
+    workers: Arc<AtomicUsize>,
+}
+
+/// Counts a worker thread while it lives (dropped at its end, also if it unwinds).
+#[cfg(not(target_arch = "wasm32"))]
+struct Alive(Arc<AtomicUsize>);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Drop for Alive {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::Relaxed);
+    }
 }
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -49,13 +69,26 @@ impl Runner {
         scenario: &Scenario,
         cycle_ends: bool,
     ) -> Option<RunResult> {
+        // Whatever a worker is computing is stale now: stop it.
+        self.stop_pending.store(true, Ordering::Relaxed);
         if self.last_run_ms > SLOW_RUN_MS && !self.synchronous {
             let (tx, rx) = std::sync::mpsc::channel();
             let scenario = scenario.clone();
             let ctx = ctx.clone();
+            let stop = Arc::new(AtomicBool::new(false));
+            self.stop_pending = Arc::clone(&stop);
+            self.workers.fetch_add(1, Ordering::Relaxed);
+            let alive = Alive(Arc::clone(&self.workers));
             std::thread::spawn(move || {
+                let _alive = alive;
                 let started = std::time::Instant::now();
-                let run = compute(&scenario, cycle_ends);
+                let run = Run::compute_unless_stopped(&scenario, cycle_ends, &stop);
+                // A stopped run is dropped unsent: a newer one is on its way.
+                let run = match run {
+                    Ok(Some(run)) => Ok(run),
+                    Ok(None) => return,
+                    Err(e) => Err(e.to_string()),
+                };
                 let _ = tx.send((run, started.elapsed().as_secs_f64() * 1000.0));
                 ctx.request_repaint();
             });
@@ -63,6 +96,7 @@ impl Runner {
             self.pending = Some(rx);
             return None;
         }
+        self.pending = None;
         let started = std::time::Instant::now();
         let run = compute(scenario, cycle_ends);
         self.last_run_ms = started.elapsed().as_secs_f64() * 1000.0;
@@ -91,6 +125,12 @@ impl Runner {
     /// Whether a worker thread is still computing.
     pub(super) fn is_computing(&self) -> bool {
         self.pending.is_some()
+    }
+
+    /// Worker threads still running (the current one, and any stopped one finishing its
+    /// cycle).
+    pub(super) fn workers_running(&self) -> usize {
+        self.workers.load(Ordering::Relaxed)
     }
 }
 
@@ -130,5 +170,10 @@ impl Runner {
     /// Never computing between frames.
     pub(super) fn is_computing(&self) -> bool {
         false
+    }
+
+    /// No worker threads on the web.
+    pub(super) fn workers_running(&self) -> usize {
+        0
     }
 }

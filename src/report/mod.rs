@@ -2,7 +2,7 @@
 //! time series and a plain-text summary.
 
 use crate::engine::simulation::{
-    simulate_streaming, NavSample, PeriodSink, PropagationOptions, SimulationInput,
+    simulate_streaming, NavSample, PropagationOptions, RunObserver, SimulationInput,
     SimulationOutput, StreamedOutput,
 };
 use crate::engine::units::{rad_to_arcsec, M_PER_NMI, S_PER_H};
@@ -92,7 +92,7 @@ struct SeqSink<'a, T: SerializeSeq> {
     error: Option<T::Error>,
 }
 
-impl<T: SerializeSeq> PeriodSink for SeqSink<'_, T> {
+impl<T: SerializeSeq> RunObserver for SeqSink<'_, T> {
     fn period(&mut self, v: Vector3<f64>) {
         if self.error.is_none() {
             if let Err(e) = self.seq.serialize_element(&[v.x, v.y, v.z]) {
@@ -164,7 +164,7 @@ pub fn run_and_write_json(
 #[derive(Default)]
 pub struct FirstPeriod(pub Option<Vector3<f64>>);
 
-impl PeriodSink for FirstPeriod {
+impl RunObserver for FirstPeriod {
     fn period(&mut self, v: Vector3<f64>) {
         self.0.get_or_insert(v);
     }
