@@ -374,6 +374,11 @@ impl eframe::App for RinsApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        persistence::save(storage, &self.scenario, &self.view);
+        if let Some(problem) = persistence::save(storage, &self.scenario, &self.view) {
+            // Said once, not at every auto-save.
+            if self.notice.as_ref().map(Notice::text) != Some(problem.as_str()) {
+                self.notice = Some(Notice::error(problem));
+            }
+        }
     }
 }

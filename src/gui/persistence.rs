@@ -100,30 +100,71 @@ pub(super) struct Stored {
 
 /// Reads what the last session stored (nothing without storage: the defaults).
 pub(super) fn load(storage: Option<&dyn eframe::Storage>) -> Stored {
-    let scenario = storage
-        .and_then(|s| eframe::get_value::<String>(s, STORAGE_SCENARIO))
-        .and_then(|text| Scenario::from_toml_str(&text, "last session").ok());
-    let (view, replaced) = storage
-        .and_then(|s| eframe::get_value::<ViewState>(s, STORAGE_VIEW))
-        .unwrap_or_default()
-        .validated();
-    let notice = (!replaced.is_empty()).then(|| {
-        format!(
+    let raw = |key| storage.and_then(|s| s.get_string(key));
+    restore(
+        raw(STORAGE_SCENARIO).as_deref(),
+        raw(STORAGE_VIEW).as_deref(),
+    )
+}
+
+/// What the last session stored, from the stored strings (eframe's RON encoding): anything
+/// that does not read back (another program's key, a hand-edited or truncated file, a newer
+/// version's format) is dropped with a notice saying what, never an error. Nothing stored
+/// at all is a first start, without a notice.
+pub(super) fn restore(scenario_ron: Option<&str>, view_ron: Option<&str>) -> Stored {
+    let mut notices = Vec::new();
+    let scenario = scenario_ron.and_then(|ron_text| {
+        let read = ron::from_str::<String>(ron_text)
+            .map_err(|e| format!("not a stored scenario ({e})"))
+            .and_then(|toml_text| {
+                Scenario::from_toml_str(&toml_text, "last session").map_err(|e| e.to_string())
+            });
+        read.map_err(|e| {
+            notices.push(format!(
+                "the scenario stored by the last session could not be read and is not used: {e}"
+            ))
+        })
+        .ok()
+    });
+    let view = view_ron.and_then(|ron_text| {
+        ron::from_str::<ViewState>(ron_text)
+            .map_err(|_| {
+                notices.push("the stored view could not be read; the default is used".to_owned())
+            })
+            .ok()
+    });
+    let (view, replaced) = view.unwrap_or_default().validated();
+    if !replaced.is_empty() {
+        notices.push(format!(
             "the stored view had an unusable {}; the default is used",
             replaced.join(", ")
-        )
-    });
+        ));
+    }
     Stored {
         scenario,
         view,
-        notice,
+        notice: (!notices.is_empty()).then(|| notices.join(". ")),
     }
 }
 
-/// Stores the scenario and the view for the next session.
-pub(super) fn save(storage: &mut dyn eframe::Storage, scenario: &Scenario, view: &ViewState) {
-    eframe::set_value(storage, STORAGE_SCENARIO, &scenario.to_toml_string());
+/// Stores the scenario and the view for the next session. Returns what went wrong if the
+/// storage did not keep them (a full or disabled browser storage: eframe only logs it), read
+/// back to be sure; the session goes on either way.
+pub(super) fn save(
+    storage: &mut dyn eframe::Storage,
+    scenario: &Scenario,
+    view: &ViewState,
+) -> Option<String> {
+    let toml_text = scenario.to_toml_string();
+    eframe::set_value(storage, STORAGE_SCENARIO, &toml_text);
     eframe::set_value(storage, STORAGE_VIEW, view);
+    let kept =
+        eframe::get_value::<String>(storage, STORAGE_SCENARIO).as_deref() == Some(&toml_text);
+    (!kept).then(|| {
+        "the browser's storage did not keep this scenario (full or disabled): it will not come \
+         back on the next visit, but the page's link still holds it"
+            .to_owned()
+    })
 }
 
 /// Puts the scenario and the open lesson into the page URL (web; natively there is no URL).
@@ -182,6 +223,78 @@ mod tests {
         let mut far = ViewState::default();
         far.camera.distance = 1e9;
         assert_eq!(far.validated().1, vec!["camera"]);
+    }
+
+    #[test]
+    fn a_stored_state_round_trips_and_nothing_stored_is_a_quiet_first_start() {
+        let scenario = lessons::LESSONS[3].scenario().unwrap();
+        let view = ViewState {
+            speed: 10.0,
+            ..Default::default()
+        };
+        let scenario_ron = ron::to_string(&scenario.to_toml_string()).unwrap();
+        let view_ron = ron::to_string(&view).unwrap();
+        let stored = restore(Some(&scenario_ron), Some(&view_ron));
+        assert_eq!(stored.scenario, Some(scenario));
+        assert_eq!(stored.view, view);
+        assert_eq!(stored.notice, None);
+        let first = restore(None, None);
+        assert_eq!((first.scenario, first.notice), (None, None));
+    }
+
+    #[test]
+    fn a_corrupted_or_foreign_stored_state_is_dropped_with_a_notice() {
+        let bad_toml = ron::to_string(&"latitude_deg = 95.0".to_owned()).unwrap();
+        let stored = restore(Some(&bad_toml), None);
+        assert_eq!(stored.scenario, None);
+        let notice = stored.notice.unwrap();
+        assert!(
+            notice.contains("last session") && notice.contains("latitude_deg"),
+            "{notice}"
+        );
+        let stored = restore(Some("(not: a string"), Some("{\"speed\": 10}"));
+        assert_eq!(stored.scenario, None);
+        let notice = stored.notice.unwrap();
+        assert!(
+            notice.contains("scenario stored") && notice.contains("stored view"),
+            "{notice}"
+        );
+        assert_eq!(stored.view, ViewState::default());
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(
+            std::env::var("RINS_FUZZ_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(20_000)
+        ))]
+
+        /// The stored-state reader under random text and mutations of a real stored state:
+        /// never a panic; whatever it keeps is usable; whatever was stored and dropped is
+        /// said.
+        #[test]
+        fn fuzz_the_stored_state_reader(
+            scenario_text in proptest::option::of(proptest::prelude::any::<String>()),
+            view_text in proptest::option::of("[ -~]{0,80}"),
+            cut in 0usize..400,
+            flip in 0usize..400,
+            byte in proptest::prelude::any::<u8>(),
+        ) {
+            let real = ron::to_string(&lessons::LESSONS[5].scenario().unwrap().to_toml_string()).unwrap();
+            let mut mutated = real.clone().into_bytes();
+            mutated.truncate(cut.max(1).min(mutated.len()));
+            if let Some(b) = mutated.get_mut(flip) {
+                *b = byte;
+            }
+            let mutated = String::from_utf8_lossy(&mutated).into_owned();
+            for scenario_ron in [scenario_text.as_deref(), Some(mutated.as_str())] {
+                let stored = restore(scenario_ron, view_text.as_deref());
+                if let Some(s) = &stored.scenario {
+                    proptest::prop_assert!(s.validate().is_ok());
+                } else if scenario_ron.is_some() {
+                    proptest::prop_assert!(stored.notice.is_some(), "dropped silently: {scenario_ron:?}");
+                }
+                proptest::prop_assert_eq!(&stored.view.clone().validated().1, &Vec::<&str>::new());
+            }
+        }
     }
 
     #[test]

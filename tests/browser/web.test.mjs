@@ -589,6 +589,40 @@ async function main() {
       await empty.context.close();
     }
 
+    // 4d. A corrupted or foreign stored state (issue 11.6): the first start's scenario and a
+    // notice, no error; and a full storage: reported in a notice, the session goes on.
+    const storageCases = [
+      ['corrupted-storage', () => {
+        localStorage.setItem('rins_scenario_toml', '(not a stored scenario');
+        localStorage.setItem('rins_view', 'garbage');
+      }],
+      ['full-storage', () => {
+        const setItem = Storage.prototype.setItem;
+        Storage.prototype.setItem = function (key, value) {
+          if (String(key).startsWith('rins_')) {
+            throw new DOMException('the quota has been exceeded', 'QuotaExceededError');
+          }
+          return setItem.call(this, key, value);
+        };
+      }],
+    ];
+    for (const [name, initScript] of storageCases) {
+      const app = await openApp(browser, name, '', { initScript });
+      if (!app) continue;
+      // The app saves every second on the web: wait for a save to have been refused.
+      await app.page.waitForTimeout(2500);
+      const img = await pausedShot(app, name);
+      if (defImg) {
+        const notice = diff(defImg, img, LAYOUT.topBar);
+        check(`${name}: a notice shows in the top bar`, notice > 0.01,
+          `${fmtPct(notice)} of the top bar differs from the default's`);
+        const plots = diff(defImg, img, LAYOUT.plots);
+        check(`${name}: the first start's scenario is open`, plots < 0.002,
+          `${fmtPct(plots)} of the plot pixels differ from the default's`);
+      }
+      await app.context.close();
+    }
+
     // 4c. A phone (390x844, issue 10.5): one column that fits the screen, drawn.
     const phone = await openApp(browser, 'phone', '', { viewport: { width: 390, height: 844 } });
     if (phone) {
