@@ -11,7 +11,7 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-say() { printf 'test: %s\n' "$*" >&2; }
+say() { printf 'test: [%4d s] %s\n' "$SECONDS" "$*" >&2; }
 
 apt_install() {
   local missing=()
