@@ -9,7 +9,7 @@ use crate::engine::earth::EarthModel;
 use crate::engine::mounting::{MountingAngle, MountingAngles};
 use crate::engine::scheme::{GimbalAxis, Scheme, SchemeError, Step};
 use crate::engine::sensor_errors::{AccelErrors, GyroErrors};
-use crate::engine::simulation::SimulationInput;
+use crate::engine::simulation::{step_pieces, SimulationInput, MAX_PIECES_PER_PERIOD};
 use crate::engine::units::{deg_h_to_rad_s, ppm_to_ratio, ug_to_mps2, S_PER_H};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -865,6 +865,26 @@ impl Scenario {
                     "scheme.steps".into(),
                     format!(
                         "the steps last {period_s:.3e} s in all: a scheme period of at least {MIN_PERIOD_S} s"
+                    ),
+                );
+            }
+            let pieces: f64 = s
+                .steps
+                .iter()
+                .map(|st| match *st {
+                    StepSpec::Rotate {
+                        angle_deg,
+                        rate_deg_s,
+                        ..
+                    } => step_pieces(angle_deg.to_radians(), angle_deg.abs() / rate_deg_s),
+                    StepSpec::Dwell { dwell_s } => step_pieces(0.0, dwell_s),
+                })
+                .sum();
+            if pieces > MAX_PIECES_PER_PERIOD {
+                return fail(
+                    "scheme.steps".into(),
+                    format!(
+                        "the steps are too long to simulate: one period is {pieces:.3e} pieces of at most 30 deg or 120 s each, at most {MAX_PIECES_PER_PERIOD:.0} (fewer steps or smaller angles)"
                     ),
                 );
             }

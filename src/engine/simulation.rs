@@ -270,28 +270,53 @@ impl Default for PropagationOptions {
     }
 }
 
-/// How many quadrature pieces a run walks one by one when the scheme never returns to its
-/// start (the general path), `None` when it returns and the run jumps whole cycles. The cost of
-/// a run is about a microsecond a piece: callers warn when this is large.
-pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
-    if cycle_periods(&input.scheme).is_some() {
-        return None;
-    }
-    let per_period: f64 = input
-        .scheme
+/// Most quadrature pieces one period of a scheme may hold; the scenario files refuse more (a
+/// piece costs about 130 bytes while its cycle is kept and a microsecond each time it is walked:
+/// 10,000 steps of 600 deg each are 200,000 pieces).
+pub const MAX_PIECES_PER_PERIOD: f64 = 200_000.0;
+/// Most pieces a cycle may hold for the run to jump whole cycles (about 260 MB at most); a
+/// longer cycle is walked period by period, as a scheme that never returns is, in the memory
+/// of one period.
+const MAX_CYCLE_PIECES: f64 = 2_000_000.0;
+
+/// How many quadrature pieces a step of `angle_rad` (0 for a dwell) lasting `duration_s` is
+/// cut into: at most 30 deg of travel and 120 s each, at least one.
+pub fn step_pieces(angle_rad: f64, duration_s: f64) -> f64 {
+    (angle_rad.abs() / MAX_PIECE_ANGLE_RAD)
+        .ceil()
+        .max((duration_s / MAX_PIECE_S).ceil())
+        .max(1.0)
+}
+
+/// How many quadrature pieces one period of `scheme` is cut into.
+pub fn pieces_per_period(scheme: &Scheme) -> f64 {
+    scheme
         .steps()
         .iter()
         .map(|step| {
-            let by_angle = match *step {
-                Step::Rotate { angle_rad, .. } => (angle_rad.abs() / MAX_PIECE_ANGLE_RAD).ceil(),
-                Step::Dwell { .. } => 1.0,
+            let angle_rad = match *step {
+                Step::Rotate { angle_rad, .. } => angle_rad,
+                Step::Dwell { .. } => 0.0,
             };
-            by_angle
-                .max((step.duration_s() / MAX_PIECE_S).ceil())
-                .max(1.0)
+            step_pieces(angle_rad, step.duration_s())
         })
-        .sum();
-    Some(per_period * (input.duration_s / input.scheme.period_s()).ceil())
+        .sum()
+}
+
+/// After how many periods the run jumps whole cycles: the scheme's return to its start
+/// ([`cycle_periods`]), if its cycle is small enough to keep ([`MAX_CYCLE_PIECES`]).
+fn jumps_after(scheme: &Scheme) -> Option<usize> {
+    cycle_periods(scheme).filter(|&m| m as f64 * pieces_per_period(scheme) <= MAX_CYCLE_PIECES)
+}
+
+/// How many quadrature pieces a run walks one by one when it cannot jump whole cycles (a
+/// scheme that never returns to its start: the general path), `None` when it jumps. The cost
+/// of a run is about a microsecond a piece: callers warn when this is large.
+pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
+    if jumps_after(&input.scheme).is_some() {
+        return None;
+    }
+    Some(pieces_per_period(&input.scheme) * (input.duration_s / input.scheme.period_s()).ceil())
 }
 
 /// Runs the pipeline with about `max_samples` navigation samples (at least 2).
@@ -630,7 +655,7 @@ impl Cycle {
     fn new(quadrature: &Quadrature<'_>, options: &PropagationOptions) -> Self {
         let scheme = quadrature.scheme;
         let returns_after = if options.use_periodicity {
-            cycle_periods(scheme)
+            jumps_after(scheme)
         } else {
             None
         };
@@ -654,13 +679,11 @@ impl Cycle {
         for period_in_cycle in 0..self.periods {
             for (step_index, step) in scheme.steps().iter().enumerate() {
                 let duration_s = step.duration_s();
-                let by_angle = match *step {
-                    Step::Rotate { angle_rad, .. } => {
-                        (angle_rad.abs() / MAX_PIECE_ANGLE_RAD).ceil()
-                    }
-                    Step::Dwell { .. } => 1.0,
+                let angle_rad = match *step {
+                    Step::Rotate { angle_rad, .. } => angle_rad,
+                    Step::Dwell { .. } => 0.0,
                 };
-                let count = (by_angle.max((duration_s / MAX_PIECE_S).ceil()) * refinement).max(1.0);
+                let count = step_pieces(angle_rad, duration_s) * refinement;
                 let length_s = duration_s / count;
                 let map_index = self.map_index_for(&quadrature.a, length_s);
                 let step_start_s =

@@ -221,7 +221,7 @@ fn largest_scenario(steps: usize) -> Scenario {
                 }
             } else {
                 StepSpec::Dwell {
-                    dwell_s: 86_399.0 + std::f64::consts::LN_2,
+                    dwell_s: 99.0 + std::f64::consts::LN_2,
                 }
             }
         })
@@ -277,4 +277,20 @@ fn files_too_large_or_not_text_are_refused_with_their_name() {
         assert!(e.contains("/dev/zero") && e.contains("too large"), "{e}");
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_scheme_too_long_to_simulate_is_refused_naming_its_steps() {
+    // Found by setting a step's angle control to 1e12 deg: 3e10 pieces a period filled 23 GB.
+    let text = "[scheme]\npreset = \"custom\"\nsteps = [{ axis = \"outer\", angle_deg = 1e12, rate_deg_s = 1000.0 }]\n";
+    let e = Scenario::from_toml_str(text, "huge")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("scheme.steps") && e.contains("too long to simulate"),
+        "{e}"
+    );
+    // Under the limit it is accepted: 199,667 pieces of 30 deg.
+    let at_limit = "[scheme]\npreset = \"custom\"\nsteps = [{ axis = \"outer\", angle_deg = 5.99e6, rate_deg_s = 1000.0 }]\n";
+    assert!(Scenario::from_toml_str(at_limit, "at-limit").is_ok());
 }

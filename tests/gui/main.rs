@@ -7,6 +7,7 @@
 
 mod app;
 mod design;
+mod extremes;
 mod lessons;
 mod scene;
 mod shaders;
