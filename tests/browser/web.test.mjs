@@ -33,6 +33,10 @@ const FIRST_FRAME_TIMEOUT_MS = 30_000;
 // Targets: the first frame within 3 s of navigation, the module at most 3 MB gzipped.
 const FIRST_FRAME_BUDGET_MS = Number(process.env.RINS_FIRST_FRAME_BUDGET_MS || 3000);
 const WASM_GZIP_BUDGET_BYTES = 3_000_000;
+// The long session (issue 11.5): seconds of fastest playback, and what the heaps may grow by
+// after the warm-up (a leak of a frame's worth, thousands of frames, would be far more).
+const SOAK_S = Number(process.env.RINS_WEB_SOAK_S || 90);
+const SOAK_GROWTH_BUDGET_BYTES = 4 << 20;
 // The timing target is reported (a WARN line) unless RINS_STRICT_TIMING=1 makes it a check: on
 // a loaded 2-core machine a software-rendered first frame can miss it through no fault here.
 const STRICT_TIMING = process.env.RINS_STRICT_TIMING === '1';
@@ -640,6 +644,52 @@ async function main() {
       await phone.context.close();
     }
 
+    // 4e. A long session: the dual-axis lesson at the fastest playback for SOAK_S seconds. The
+    // JS heap and the wasm module's memory stay flat after the warm-up; no console error.
+    {
+      // eframe stores each value as RON; a RON string is written as a JSON string is.
+      const toml = fs.readFileSync(
+        path.join(ROOT, 'assets', 'scenarios', 'sec3_3_skew_dual_axis.toml'), 'utf8');
+      const app = await openApp(browser, 'soak', '', {
+        initScript: `localStorage.setItem('rins_scenario_toml', ${JSON.stringify(JSON.stringify(toml))});
+          localStorage.setItem('rins_view', '(speed:10000.0,lesson:Some("sec3_3_skew_dual_axis"))');`,
+      });
+      if (app) {
+        const cdp = await app.context.newCDPSession(app.page);
+        const sample = async () => {
+          const heap = await cdp.send('Runtime.getHeapUsage');
+          const wasmBytes = await app.page.evaluate(
+            () => window.__rinsWasmMemory?.buffer.byteLength ?? null);
+          return { js: heap.usedSize, wasm: wasmBytes };
+        };
+        const warmUpS = Math.min(20, SOAK_S / 4);
+        await app.page.waitForTimeout(warmUpS * 1000);
+        await cdp.send('HeapProfiler.collectGarbage');
+        const start = await sample();
+        let most = { js: 0, wasm: 0 };
+        const samples = [];
+        for (let t = warmUpS; t < SOAK_S; t += 10) {
+          await app.page.waitForTimeout(10_000);
+          const s = await sample();
+          samples.push(s);
+          most = { js: Math.max(most.js, s.js), wasm: Math.max(most.wasm, s.wasm ?? 0) };
+        }
+        await cdp.send('HeapProfiler.collectGarbage');
+        const end = await sample();
+        const mb = (b) => (b / 1048576).toFixed(2);
+        timings.soak = { seconds: SOAK_S, start, end, most };
+        await save(app.page, 'soak-end');
+        check(`soak: the wasm memory is known`, start.wasm !== null, 'window.__rinsWasmMemory missing');
+        check(`soak: ${SOAK_S} s at 10000x, the JS heap stays flat after ${warmUpS} s`,
+          end.js - start.js < SOAK_GROWTH_BUDGET_BYTES,
+          `${mb(start.js)} MB -> ${mb(end.js)} MB (at most ${mb(most.js)} MB)`);
+        check(`soak: the wasm memory stays flat after ${warmUpS} s`,
+          (end.wasm ?? 0) - (start.wasm ?? 0) < SOAK_GROWTH_BUDGET_BYTES,
+          `${mb(start.wasm ?? 0)} MB -> ${mb(end.wasm ?? 0)} MB`);
+        await app.context.close();
+      }
+    }
+
     // 5. A browser with neither WebGPU nor WebGL2 gets a message, not a blank page.
     const nographics = await open(browser, 'no-graphics', '', {
       initScript: () => {
@@ -671,6 +721,12 @@ async function main() {
     console.log(`first frame (default scenario, ${VIEWPORT.width}x${VIEWPORT.height}): ` +
       `start() resolved at ${r(timings.startedMs)} ms, first frame painted at ${r(timings.paintedMs)} ms, ` +
       `seen in a screenshot by ${r(timings.visibleMs)} ms after navigation start`);
+  }
+  if (timings.soak) {
+    const { seconds, start, end, most } = timings.soak;
+    const mb = (b) => ((b ?? 0) / 1048576).toFixed(2);
+    console.log(`soak: ${seconds} s at 10000x: JS heap ${mb(start.js)} -> ${mb(end.js)} MB ` +
+      `(at most ${mb(most.js)}), wasm memory ${mb(start.wasm)} -> ${mb(end.wasm)} MB`);
   }
   if (timings.wasmBytes !== undefined) {
     console.log(`wasm: ${timings.wasmBytes} bytes, gzip -9: ${timings.wasmGzipBytes} bytes`);
