@@ -409,7 +409,7 @@ mod web {
                         source_name: name,
                         bytes: file.size() as u64,
                     };
-                    let _ = tx.send(FileEvent::Notice(error.to_string()));
+                    let _ = tx.send(FileEvent::Notice(super::Notice::error(error.to_string())));
                     ctx.request_repaint();
                     return;
                 }

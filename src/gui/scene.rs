@@ -74,6 +74,19 @@ pub struct Label3d {
     pub text: String,
     /// Gamma-space RGBA.
     pub color: [f32; 4],
+    /// Which side of its point the text goes.
+    pub placement: LabelPlacement,
+}
+
+/// Where a label's text goes relative to its point, so that labels of points that end close
+/// together (a gyro axis next to its body axis: the error is exaggerated, not large) do not
+/// overlap.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LabelPlacement {
+    /// Above and to the right of the point.
+    Above,
+    /// Below and to the right of the point.
+    Below,
 }
 
 /// The 3D view at one instant.
@@ -229,10 +242,21 @@ impl Builder {
     }
 
     fn label(&mut self, position: Vector3<f32>, text: &str, color: [f32; 4]) {
+        self.placed_label(position, text, color, LabelPlacement::Above);
+    }
+
+    fn placed_label(
+        &mut self,
+        position: Vector3<f32>,
+        text: &str,
+        color: [f32; 4],
+        placement: LabelPlacement,
+    ) {
         self.labels.push(Label3d {
             position,
             text: text.to_owned(),
             color,
+            placement,
         });
     }
 }
@@ -339,7 +363,12 @@ pub fn build_scene(
         let sensing_b = e_b + dc.row(i).transpose() * exaggeration;
         let sensing_n = (c_b_n * sensing_b.normalize()).cast::<f32>();
         b.arrow(Vector3::zeros(), sensing_n, 1.45, 0.018, palette::GYRO[i]);
-        b.label(sensing_n * 1.55, names_gyro[i], palette::GYRO[i]);
+        b.placed_label(
+            sensing_n * 1.55,
+            names_gyro[i],
+            palette::GYRO[i],
+            LabelPlacement::Below,
+        );
     }
 
     // The biases, when on: a vector on the IMU along the body-frame bias, its length by decade.

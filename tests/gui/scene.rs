@@ -172,3 +172,16 @@ fn labels_are_projected_where_the_camera_sees_them() {
         close(at, want, &format!("ndc {ndc:?}"));
     }
 }
+
+#[test]
+fn a_gyro_axis_label_goes_below_its_tip_and_the_body_axis_label_above() {
+    use rins_explorer::gui::scene::LabelPlacement;
+    let input = Scenario::default().to_input().unwrap();
+    let snap = build_scene(&input, 0.0, 5000.0, &OrbitCamera::default(), 1.6);
+    for i in ["x", "y", "z"] {
+        let gyro = snap.labels.iter().find(|l| l.text == format!("gyro {i}")).unwrap();
+        let body = snap.labels.iter().find(|l| l.text == format!("{i}_b")).unwrap();
+        assert_eq!(gyro.placement, LabelPlacement::Below, "gyro {i}");
+        assert_eq!(body.placement, LabelPlacement::Above, "{i}_b");
+    }
+}

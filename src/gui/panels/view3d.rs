@@ -95,12 +95,9 @@ impl RinsApp {
             };
             let pos = rect.left_top() + egui::vec2(x, y);
             let [r, g, b, _] = label.color.map(|c| (c * 255.0).round() as u8);
-            // A gyro axis ends next to its body axis (the error is exaggerated, not large):
-            // its label goes below the tip, the body axis's above, so the two do not overlap.
-            let (anchor, offset) = if label.text.starts_with("gyro") {
-                (egui::Align2::LEFT_TOP, egui::vec2(4.0, 2.0))
-            } else {
-                (egui::Align2::LEFT_BOTTOM, egui::vec2(4.0, -2.0))
+            let (anchor, offset) = match label.placement {
+                scene::LabelPlacement::Below => (egui::Align2::LEFT_TOP, egui::vec2(4.0, 2.0)),
+                scene::LabelPlacement::Above => (egui::Align2::LEFT_BOTTOM, egui::vec2(4.0, -2.0)),
             };
             painter.text(
                 pos + offset,
