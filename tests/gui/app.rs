@@ -464,7 +464,7 @@ fn a_link_with_a_lesson_opens_the_lesson_and_an_edit_keeps_its_text_marked_modif
     );
     assert_eq!(h.state().lesson_id(), Some(lesson.id()));
     assert!(!h.state().lesson_modified());
-    h.get_by_label_contains(&lesson.text[..40]);
+    h.get_by_label_contains(&lesson.text()[..40]);
     assert!(h.query_by_label("back to the lesson's values").is_none());
 
     // Issue 10.8: an edit keeps the text, marked modified, with the way back.
@@ -473,7 +473,7 @@ fn a_link_with_a_lesson_opens_the_lesson_and_an_edit_keeps_its_text_marked_modif
     assert_eq!(h.state().scenario().latitude_deg, 45.0);
     assert_eq!(h.state().lesson_id(), Some(lesson.id()));
     assert!(h.state().lesson_modified());
-    h.get_by_label_contains(&lesson.text[..40]);
+    h.get_by_label_contains(&lesson.text()[..40]);
     h.get_by_label("modified");
     h.get_by_label("back to the lesson's values").click();
     h.run();

@@ -56,7 +56,7 @@ impl RinsApp {
                             .wrap(),
                     );
                 });
-            ui.label(lesson.text);
+            ui.label(lesson.text());
         }
         if let Some(i) = chosen {
             self.open_lesson(&ctx, i);
