@@ -421,7 +421,7 @@ pub const LESSONS: [Lesson; 13] = [
             fig("cycle_n_arcsec", "−111.7"),
             fig("end_h", "72"),
             fig("cycles", "810"),
-            fig("end_n_arcsec", "−90 460"),
+            fig("end_n_arcsec", "−90 459"),
             fig("end_n_deg", "−25"),
             fig("dual16_n_arcsec", "−128"),
         ],

@@ -46,17 +46,6 @@ fn shows(v: f64, file: &str, name: &str) {
     );
 }
 
-/// `v` is within `tol` of figure `name` of lesson `file` (a figure the text does not round as
-/// shown).
-fn within(v: f64, file: &str, name: &str, tol: f64) {
-    let f = figure(file, name);
-    assert!(
-        (v - f.value()).abs() < tol,
-        "{file} {name}: computed {v}, the text shows {}",
-        f.shown
-    );
-}
-
 fn run(file: &str) -> SimulationOutput {
     let input = lesson(file)
         .scenario()
@@ -309,7 +298,7 @@ fn the_wrong_dual_axis_order_is_worse() {
     let good = run("sec3_3_skew_dual_axis.toml");
     let b = bad.final_sample.state.eps_integral_n * ARCSEC_PER_RAD;
     let g = good.final_sample.state.eps_integral_n * ARCSEC_PER_RAD;
-    within(b.y, "dual_axis_bad_order.toml", "end_n_arcsec", 5.0);
+    shows(b.y, "dual_axis_bad_order.toml", "end_n_arcsec");
     assert!(b.norm() > 100.0 * g.norm(), "bad {b:?} good {g:?}");
 }
 
@@ -362,7 +351,7 @@ fn the_wrong_dual_axis_order_is_told_per_cycle_by_text_plot_and_readout() {
         "72 h end a cycle"
     );
     let n = arcsec(run.whole_cycles.1.y);
-    within(n, f, "end_n_arcsec", 5.0);
+    shows(n, f, "end_n_arcsec");
     shows(n / 3600.0, f, "end_n_deg");
     // The sixteen-position sequence with the same IMU, at its last whole period.
     let good = run_whole("sec3_3_skew_dual_axis.toml");
