@@ -234,7 +234,7 @@ pub const LESSONS: [Lesson; 13] = [
         "∫₀^T ε_U dt = δK_z (2π sign(ω) + ω_ieU T)   (eq. 17 with Δ' = M(δK + ΔC)M^T)",
         "A 10 ppm scale-factor error on the z gyro, turning one way at 6°/s. The z gyro measures \
          the turn itself, 360° a turn, 10 ppm too much: 2π × 10 ppm = {per_turn_arcsec}\" each turn, a \
-         drift of {drift_deg_h}°/h, 20 times the bias of lesson A. After 24 h ∫ε_U dt is about {acc_24h_u_arcsec}\" \
+         drift of {drift_deg_h}°/h, about 22 times the bias of lesson A. After 24 h ∫ε_U dt is about {acc_24h_u_arcsec}\" \
          ({acc_24h_u_deg}°), and through the longitude error (ε_U sin L) the position error reaches about \
          {pos_24h_km} km. Choose reversing: the ±2π terms cancel, {rev_per_period_u_arcsec}\" per 120 s period remains and \
          the position error drops to about {rev_pos_24h_m} m.",
