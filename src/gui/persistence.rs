@@ -112,7 +112,7 @@ pub(super) fn load(storage: Option<&dyn eframe::Storage>) -> Stored {
 /// version's format) is dropped with a notice saying what, never an error. Nothing stored
 /// at all is a first start, without a notice.
 pub(super) fn restore(scenario_ron: Option<&str>, view_ron: Option<&str>) -> Stored {
-    let mut notices = Vec::new();
+    let mut scenario_dropped = false;
     let scenario = scenario_ron.and_then(|ron_text| {
         let read = ron::from_str::<String>(ron_text)
             .map_err(|e| format!("not a stored scenario ({e})"))
@@ -120,30 +120,40 @@ pub(super) fn restore(scenario_ron: Option<&str>, view_ron: Option<&str>) -> Sto
                 Scenario::from_toml_str(&toml_text, "last session").map_err(|e| e.to_string())
             });
         read.map_err(|e| {
-            notices.push(format!(
-                "the scenario stored by the last session could not be read and is not used: {e}"
-            ))
+            // The detail is for a developer; the notice stays one short line (a long one
+            // would push the whole layout down).
+            log::warn!("the stored scenario is not used: {e}");
+            scenario_dropped = true;
         })
         .ok()
     });
     let view = view_ron.and_then(|ron_text| {
         ron::from_str::<ViewState>(ron_text)
-            .map_err(|_| {
-                notices.push("the stored view could not be read; the default is used".to_owned())
-            })
+            .map_err(|e| log::warn!("the stored view is not used: {e}"))
             .ok()
     });
+    let view_dropped = view_ron.is_some() && view.is_none();
     let (view, replaced) = view.unwrap_or_default().validated();
-    if !replaced.is_empty() {
-        notices.push(format!(
-            "the stored view had an unusable {}; the default is used",
-            replaced.join(", ")
-        ));
-    }
+    let notice = match (scenario_dropped, view_dropped) {
+        (true, true) => Some(
+            "the last session's stored state could not be read; the first lesson is open"
+                .to_owned(),
+        ),
+        (true, false) => Some(
+            "the last session's scenario could not be read; the first lesson is open".to_owned(),
+        ),
+        (false, true) => Some("the stored view could not be read; the default is used".to_owned()),
+        (false, false) => (!replaced.is_empty()).then(|| {
+            format!(
+                "the stored view had an unusable {}; the default is used",
+                replaced.join(", ")
+            )
+        }),
+    };
     Stored {
         scenario,
         view,
-        notice: (!notices.is_empty()).then(|| notices.join(". ")),
+        notice,
     }
 }
 
@@ -161,8 +171,8 @@ pub(super) fn save(
     let kept =
         eframe::get_value::<String>(storage, STORAGE_SCENARIO).as_deref() == Some(&toml_text);
     (!kept).then(|| {
-        "the browser's storage did not keep this scenario (full or disabled): it will not come \
-         back on the next visit, but the page's link still holds it"
+        "browser storage full or off: this scenario is not kept for the next visit (its link \
+         keeps it)"
             .to_owned()
     })
 }
@@ -248,17 +258,16 @@ mod tests {
         let stored = restore(Some(&bad_toml), None);
         assert_eq!(stored.scenario, None);
         let notice = stored.notice.unwrap();
-        assert!(
-            notice.contains("last session") && notice.contains("latitude_deg"),
-            "{notice}"
-        );
+        assert!(notice.contains("last session's scenario"), "{notice}");
         let stored = restore(Some("(not: a string"), Some("{\"speed\": 10}"));
         assert_eq!(stored.scenario, None);
         let notice = stored.notice.unwrap();
         assert!(
-            notice.contains("scenario stored") && notice.contains("stored view"),
+            notice.contains("stored state") && notice.contains("first lesson"),
             "{notice}"
         );
+        let only_view = restore(None, Some("garbage"));
+        assert!(only_view.notice.unwrap().contains("stored view"));
         assert_eq!(stored.view, ViewState::default());
     }
 

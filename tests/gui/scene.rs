@@ -179,8 +179,16 @@ fn a_gyro_axis_label_goes_below_its_tip_and_the_body_axis_label_above() {
     let input = Scenario::default().to_input().unwrap();
     let snap = build_scene(&input, 0.0, 5000.0, &OrbitCamera::default(), 1.6);
     for i in ["x", "y", "z"] {
-        let gyro = snap.labels.iter().find(|l| l.text == format!("gyro {i}")).unwrap();
-        let body = snap.labels.iter().find(|l| l.text == format!("{i}_b")).unwrap();
+        let gyro = snap
+            .labels
+            .iter()
+            .find(|l| l.text == format!("gyro {i}"))
+            .unwrap();
+        let body = snap
+            .labels
+            .iter()
+            .find(|l| l.text == format!("{i}_b"))
+            .unwrap();
         assert_eq!(gyro.placement, LabelPlacement::Below, "gyro {i}");
         assert_eq!(body.placement, LabelPlacement::Above, "{i}_b");
     }
