@@ -679,7 +679,8 @@ async function main() {
         const mb = (b) => (b / 1048576).toFixed(2);
         timings.soak = { seconds: SOAK_S, start, end, most };
         await save(app.page, 'soak-end');
-        check(`soak: the wasm memory is known`, start.wasm !== null, 'window.__rinsWasmMemory missing');
+        check('soak: the wasm memory is known', start.wasm !== null,
+          start.wasm !== null ? `${mb(start.wasm)} MB` : 'window.__rinsWasmMemory missing');
         check(`soak: ${SOAK_S} s at 10000x, the JS heap stays flat after ${warmUpS} s`,
           end.js - start.js < SOAK_GROWTH_BUDGET_BYTES,
           `${mb(start.js)} MB -> ${mb(end.js)} MB (at most ${mb(most.js)} MB)`);
