@@ -521,6 +521,20 @@ pub enum StepSpec {
     },
 }
 
+impl StepSpec {
+    /// The signed gimbal turn (deg, 0 for a dwell) and how long the step lasts (s).
+    fn turn_deg_and_duration_s(&self) -> (f64, f64) {
+        match *self {
+            StepSpec::Rotate {
+                angle_deg,
+                rate_deg_s,
+                ..
+            } => (angle_deg, angle_deg.abs() / rate_deg_s),
+            StepSpec::Dwell { dwell_s } => (0.0, dwell_s),
+        }
+    }
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawStep {
@@ -851,14 +865,7 @@ impl Scenario {
             let period_s: f64 = s
                 .steps
                 .iter()
-                .map(|st| match *st {
-                    StepSpec::Rotate {
-                        angle_deg,
-                        rate_deg_s,
-                        ..
-                    } => angle_deg.abs() / rate_deg_s,
-                    StepSpec::Dwell { dwell_s } => dwell_s,
-                })
+                .map(|st| st.turn_deg_and_duration_s().1)
                 .sum();
             if period_s < MIN_PERIOD_S {
                 return fail(
@@ -871,13 +878,9 @@ impl Scenario {
             let pieces: f64 = s
                 .steps
                 .iter()
-                .map(|st| match *st {
-                    StepSpec::Rotate {
-                        angle_deg,
-                        rate_deg_s,
-                        ..
-                    } => step_pieces(angle_deg.to_radians(), angle_deg.abs() / rate_deg_s),
-                    StepSpec::Dwell { dwell_s } => step_pieces(0.0, dwell_s),
+                .map(|st| {
+                    let (turn_deg, duration_s) = st.turn_deg_and_duration_s();
+                    step_pieces(turn_deg.to_radians(), duration_s)
                 })
                 .sum();
             if pieces > MAX_PIECES_PER_PERIOD {
