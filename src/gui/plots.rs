@@ -7,13 +7,21 @@
 //! plot showed only `0`. [`tick_marks`] picks 1-2-5 steps that leave room for a label instead,
 //! and [`tick_label`] gives each the decimals its step needs. Legends are drawn above the plots
 //! (never over the data) and show each line's dash.
+//!
+//! A series with more samples than the plot has pixel columns (72 h of a dual-axis scheme is
+//! thousands of rotation cycles) is drawn by [`dense_series`] as the band of its least and
+//! largest sample in each column, with the trend inside ([`envelope`]), recomputed for the range
+//! in view: zoomed in, the same series is the real curve again.
+
+pub mod envelope;
 
 use super::model::{Plotted, M_PER_NMI, S_PER_H};
 use eframe::egui::{self, Color32, Stroke};
 use egui_plot::{
-    AxisHints, Bar, BarChart, GridInput, GridMark, HLine, HPlacement, Line, LineStyle, Plot,
-    PlotPoints, VLine,
+    AxisHints, Bar, BarChart, FilledArea, GridInput, GridMark, HLine, HPlacement, Line, LineStyle,
+    Plot, PlotPoints, PlotUi, VLine,
 };
+use envelope::{decimate, Decimated};
 
 /// Component colours, E N U: red, green, blue.
 pub const ENU_COLORS: [Color32; 3] = [
@@ -140,7 +148,7 @@ pub fn tick_label(value: f64, step: f64) -> String {
 }
 
 /// An x axis with readable ticks.
-fn x_axis(label: &str, integer: bool) -> AxisHints<'static> {
+pub fn x_axis(label: &str, integer: bool) -> AxisHints<'static> {
     AxisHints::new_x()
         .label(label.to_owned())
         .formatter(|mark, _| tick_label(mark.value, mark.step_size))
@@ -149,7 +157,7 @@ fn x_axis(label: &str, integer: bool) -> AxisHints<'static> {
 }
 
 /// A y axis with readable ticks.
-fn y_axis(label: &str) -> AxisHints<'static> {
+pub fn y_axis(label: &str) -> AxisHints<'static> {
     AxisHints::new_y()
         .label(label.to_owned())
         .formatter(|mark, _| tick_label(mark.value, mark.step_size))
@@ -157,7 +165,7 @@ fn y_axis(label: &str) -> AxisHints<'static> {
 }
 
 /// A plot with readable ticks on both axes (period numbers on x when `integer_x`).
-fn plot(id: &str, width: f32, height: f32, integer_x: bool) -> Plot<'static> {
+pub fn plot(id: &str, width: f32, height: f32, integer_x: bool) -> Plot<'static> {
     Plot::new(id)
         .width(width)
         .height(height)
@@ -167,46 +175,315 @@ fn plot(id: &str, width: f32, height: f32, integer_x: bool) -> Plot<'static> {
 }
 
 /// How a line of a legend is drawn.
-#[derive(Clone, Copy, PartialEq)]
-enum Dash {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Dash {
+    /// A solid line.
     Solid,
+    /// A dashed line.
     Dashed,
+    /// A bar of a bar chart.
     Bar,
+    /// An envelope's band with its trend line.
+    Band,
+}
+
+/// One entry of a [`legend_row`]: a sample in each of `colors` side by side (one colour per
+/// component when an entry stands for three lines), and its text.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegendEntry {
+    /// The sample's colours, left to right.
+    pub colors: Vec<Color32>,
+    /// How the sample is drawn.
+    pub dash: Dash,
+    /// The entry's text.
+    pub text: String,
+    /// What the entry means, on hover.
+    pub hover: Option<String>,
+}
+
+impl LegendEntry {
+    /// An entry of one colour.
+    pub fn new(color: Color32, dash: Dash, text: impl Into<String>) -> Self {
+        Self {
+            colors: vec![color],
+            dash,
+            text: text.into(),
+            hover: None,
+        }
+    }
+
+    /// An entry for three lines at once, one sample per colour.
+    pub fn many(colors: &[Color32], dash: Dash, text: impl Into<String>) -> Self {
+        Self {
+            colors: colors.to_vec(),
+            dash,
+            text: text.into(),
+            hover: None,
+        }
+    }
+
+    /// With a hover text.
+    pub fn hover(mut self, text: impl Into<String>) -> Self {
+        self.hover = Some(text.into());
+        self
+    }
+
+    /// The entry that explains an envelope's band, in `color`.
+    pub fn band(color: Color32) -> Self {
+        Self::new(color, Dash::Band, BAND_LEGEND).hover(BAND_TOOLTIP)
+    }
 }
 
 /// A legend above a plot (it must never cover the data): a sample of each line, dash and all.
-fn legend_row(ui: &mut egui::Ui, entries: &[(Color32, Dash, String)]) {
+/// An entry wraps to the next line as a whole, never between its sample and its text.
+pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 4.0;
-        for (color, dash, text) in entries {
-            let (rect, _) = ui.allocate_exact_size(egui::vec2(22.0, 12.0), egui::Sense::hover());
-            let y = rect.center().y;
-            let (a, b) = (egui::pos2(rect.left(), y), egui::pos2(rect.right(), y));
-            let painter = ui.painter();
-            match dash {
-                Dash::Solid => {
-                    painter.line_segment([a, b], Stroke::new(2.0, *color));
-                }
-                Dash::Dashed => {
-                    painter.extend(egui::Shape::dashed_line(
-                        &[a, b],
-                        Stroke::new(2.0, *color),
-                        4.0,
-                        3.0,
-                    ));
-                }
-                Dash::Bar => {
-                    painter.rect_filled(rect.shrink2(egui::vec2(6.0, 1.0)), 1.0, *color);
-                }
+        let font = egui::TextStyle::Small.resolve(ui.style());
+        let left = ui.max_rect().left();
+        for entry in entries {
+            // An entry that does not fit the rest of the line starts the next one (an entry
+            // longer than a whole line wraps its text instead).
+            let text_w = ui
+                .painter()
+                .layout_no_wrap(entry.text.clone(), font.clone(), Color32::WHITE)
+                .size()
+                .x;
+            let width = sample_width(entry) + 2.0 * 4.0 + text_w;
+            let fits_a_line = width <= ui.max_rect().width();
+            if width > ui.available_width() && ui.cursor().left() > left + 1.0 {
+                ui.end_row();
             }
-            ui.label(egui::RichText::new(text).small());
+            // The sample and the text as two widgets of the wrapping row (a nested layout in
+            // a wrapping one takes the row's whole height); the check above keeps them on
+            // one line.
+            legend_sample(ui, entry);
+            let mode = if fits_a_line {
+                egui::TextWrapMode::Extend
+            } else {
+                egui::TextWrapMode::Wrap
+            };
+            let label =
+                ui.add(egui::Label::new(egui::RichText::new(&entry.text).small()).wrap_mode(mode));
+            if let Some(hover) = &entry.hover {
+                label.on_hover_text(hover);
+            }
             ui.add_space(6.0);
         }
     });
 }
 
+/// A legend sample's width: 22 points for one colour, 12 for each of several.
+fn sample_width(entry: &LegendEntry) -> f32 {
+    match entry.colors.len() {
+        0 | 1 => 22.0,
+        n => 12.0 * n as f32,
+    }
+}
+
+/// The sample of a legend entry: 22 points wide for one colour, 12 more for each other.
+fn legend_sample(ui: &mut egui::Ui, entry: &LegendEntry) {
+    let n = entry.colors.len().max(1);
+    let each = sample_width(entry) / n as f32;
+    let (rect, _) =
+        ui.allocate_exact_size(egui::vec2(sample_width(entry), 12.0), egui::Sense::hover());
+    let painter = ui.painter();
+    for (i, color) in entry.colors.iter().enumerate() {
+        let left = rect.left() + each * i as f32;
+        let part = egui::Rect::from_min_size(
+            egui::pos2(left, rect.top()),
+            egui::vec2(each - if n > 1 { 2.0 } else { 0.0 }, rect.height()),
+        );
+        let y = part.center().y;
+        let (a, b) = (egui::pos2(part.left(), y), egui::pos2(part.right(), y));
+        match entry.dash {
+            Dash::Solid => {
+                painter.line_segment([a, b], Stroke::new(2.0, *color));
+            }
+            Dash::Dashed => {
+                painter.extend(egui::Shape::dashed_line(
+                    &[a, b],
+                    Stroke::new(2.0, *color),
+                    4.0,
+                    3.0,
+                ));
+            }
+            Dash::Bar => {
+                painter.rect_filled(part.shrink2(egui::vec2(3.0, 1.0)), 1.0, *color);
+            }
+            Dash::Band => {
+                painter.rect_filled(part, 1.0, color.gamma_multiply(BAND_ALPHA * 1.5));
+                painter.line_segment([a, b], Stroke::new(1.5, *color));
+            }
+        }
+    }
+}
+
+/// The legend's words for an envelope: what the band and the line inside it are.
+pub const BAND_LEGEND: &str = "band: swing, line: mean";
+
+/// What [`BAND_LEGEND`] means, on hover.
+pub const BAND_TOOLTIP: &str = "The run has more samples than the plot has pixels: each pixel \
+    column shows the least to the largest value over two scheme periods around it (the swing \
+    within a period) and the line their mean (the trend from period to period). Zoom in (drag \
+    a box with the right button, or Ctrl + wheel) to see the curve itself.";
+
+/// The time axis of the run-wide plots, in hours; where the plot drew an envelope its label
+/// says what the band and the line are (there, not in the legend above: no extra line of
+/// height on a small window).
+fn hours_axis(band: bool) -> AxisHints<'static> {
+    if band {
+        x_axis(&format!("t (h) · {BAND_LEGEND}"), false)
+    } else {
+        x_axis("t (h)", false)
+    }
+}
+
+/// Whether a plot drew an envelope last frame (its axis label, made before the plot draws,
+/// says so this frame: one frame late at worst, when a zoom crosses the threshold).
+fn band_drawn(ui: &egui::Ui, id: egui::Id) -> bool {
+    ui.data(|d| d.get_temp::<bool>(id)).unwrap_or(false)
+}
+
+fn set_band_drawn(ui: &egui::Ui, id: egui::Id, drawn: bool) {
+    ui.data_mut(|d| d.insert_temp(id, drawn));
+}
+
+/// Component `c` (0 E, 1 N, 2 U) of `[t, E, N, U]` rows as `[t, value]`.
+fn component(points: &[[f64; 4]], c: usize) -> Vec<[f64; 2]> {
+    points.iter().map(|p| [p[0], p[c + 1]]).collect()
+}
+
 fn series(points: &[[f64; 4]], c: usize) -> PlotPoints<'static> {
     points.iter().map(|p| [p[0], p[c + 1]]).collect()
+}
+
+/// Pixel columns per envelope column: one, the finest the screen shows.
+pub const ENVELOPE_COLUMN_PX: f64 = 1.0;
+/// Opacity of an envelope's band: light, so that the bands of three components overlap
+/// readably and the trend line inside stands out.
+pub const BAND_ALPHA: f32 = 0.28;
+
+/// Scheme periods in the window of the run-wide plots' envelopes.
+pub const ENVELOPE_PERIODS: f64 = 2.0;
+
+/// How [`dense_series`] draws a series.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SeriesStyle {
+    /// The line's (and the band's) colour.
+    pub color: Color32,
+    /// The line's width, points.
+    pub width: f32,
+    /// A dashed line (the companions of the solid ones).
+    pub dashed: bool,
+    /// The band's opacity, 0 ..= 1 ([`BAND_ALPHA`]; 0: the trend line alone).
+    pub band_alpha: f32,
+}
+
+impl SeriesStyle {
+    /// A solid line of `color`.
+    pub fn solid(color: Color32, width: f32) -> Self {
+        Self {
+            color,
+            width,
+            dashed: false,
+            band_alpha: BAND_ALPHA,
+        }
+    }
+
+    /// A dashed line of `color`, without a band: a companion drawn beside a solid line whose
+    /// band already shows the swing (three more bands over three would hide every line).
+    pub fn dashed(color: Color32, width: f32) -> Self {
+        Self {
+            color,
+            width,
+            dashed: true,
+            band_alpha: 0.0,
+        }
+    }
+
+    fn line<'a>(&self, name: &str, points: PlotPoints<'a>) -> Line<'a> {
+        let line = Line::new(name, points).color(self.color).width(self.width);
+        if self.dashed {
+            line.style(LineStyle::dashed_loose())
+        } else {
+            line
+        }
+    }
+}
+
+/// The x range a plot shows this frame, and its x units per pixel: the last frame's bounds, or
+/// the data's extent while the x axis follows the data (the first frame has no bounds yet).
+fn view_x(p: &PlotUi<'_>, points: &[[f64; 2]]) -> Option<((f64, f64), f64)> {
+    let frame_px = f64::from(p.transform().frame().width());
+    let bounds = p.plot_bounds();
+    let (lo, hi) = if p.auto_bounds().x || !bounds.is_valid_x() {
+        points.iter().map(|q| q[0]).filter(|x| x.is_finite()).fold(
+            None,
+            |acc: Option<(f64, f64)>, x| match acc {
+                None => Some((x, x)),
+                Some((a, b)) => Some((a.min(x), b.max(x))),
+            },
+        )?
+    } else {
+        (bounds.min()[0], bounds.max()[0])
+    };
+    (hi > lo && frame_px >= 1.0).then(|| ((lo, hi), (hi - lo) / frame_px))
+}
+
+/// Draws `points` (`[x, y]`, x ascending) into a plot: as a line where it has at most
+/// [`envelope::DENSE_SAMPLES_PER_COLUMN`] samples per pixel column in view, else as the band of
+/// the least and largest sample over a window `trend_window` long in x around each column
+/// (light, the series' colour) with the trend inside, the mean over the same window: over a
+/// rotation cycle the band is the swing within the cycle and the mean averages it out (0: each
+/// column's own). `None`: always a line (a static IMU's series are smooth, nothing swings
+/// within a pixel). Returns whether it drew the band.
+pub fn dense_series(
+    p: &mut PlotUi<'_>,
+    name: &str,
+    points: &[[f64; 2]],
+    style: SeriesStyle,
+    trend_window: Option<f64>,
+) -> bool {
+    let Some(trend_window) = trend_window else {
+        let line: PlotPoints<'_> = points.iter().copied().collect();
+        p.line(style.line(name, line));
+        return false;
+    };
+    let columns = view_x(p, points).and_then(|((lo, hi), per_px)| {
+        let width = per_px * ENVELOPE_COLUMN_PX;
+        // A view's width either side too: a pan shows data at its edge before the next frame
+        // decimates for the new range.
+        let span = hi - lo;
+        match decimate(points, (lo - span, hi + span), width) {
+            Decimated::Envelope(columns) => Some((columns, width)),
+            Decimated::Line(_) => None,
+        }
+    });
+    let Some((columns, width)) = columns else {
+        let line: PlotPoints<'_> = points.iter().copied().collect();
+        p.line(style.line(name, line));
+        return false;
+    };
+    let window_columns = if trend_window.is_finite() && trend_window > 0.0 {
+        (trend_window / width).min(envelope::MAX_COLUMNS as f64)
+    } else {
+        0.0
+    };
+    let fill = style.color.gamma_multiply(style.band_alpha);
+    for run in envelope::runs(&columns) {
+        if style.band_alpha > 0.0 {
+            let (xs, lo, hi) = envelope::band(run, window_columns);
+            p.add(
+                FilledArea::new(format!("{name}: least to largest"), &xs, &lo, &hi)
+                    .fill_color(fill)
+                    .allow_hover(false),
+            );
+        }
+        let trend: PlotPoints<'_> = envelope::trend(run, window_columns).into_iter().collect();
+        p.line(style.line(name, trend));
+    }
+    true
 }
 
 /// A staircase: each period's value held across the period, so it reads as steps.
@@ -216,6 +493,18 @@ fn steps(points: &[[f64; 4]], c: usize, stride: usize) -> PlotPoints<'static> {
         .iter()
         .flat_map(|p| [[p[0] - half, p[c + 1]], [p[0] + half, p[c + 1]]])
         .collect()
+}
+
+/// An English ordinal: `1st`, `2nd`, `3rd`, `4th`, `11th`, `12th`, `13th`, `21st`, `29th`.
+pub fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
 }
 
 /// The smallest half-span of the period plot's y axis, arcsec.
@@ -266,6 +555,12 @@ pub fn plots_ui(
         )
     };
     let t_h = t_s / S_PER_H;
+    // An envelope's window: two scheme periods. Whole periods, so that the mean averages the
+    // swing within a period out; two, because the run's samples catch only some of a period's
+    // stops (2000 samples over 72 h are one every 130 s) and a window of one would leave the
+    // band's height to chance. A static IMU's series are smooth lines.
+    let cycle_h = (plotted.rotates && plotted.period_s > 0.0)
+        .then(|| ENVELOPE_PERIODS * plotted.period_s / S_PER_H);
     let row = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
         if one_column {
             add(ui);
@@ -288,7 +583,7 @@ pub fn plots_ui(
         cell(ui, &mut |ui| {
             // eps^n over the window, time in s.
             let entries: Vec<_> = (0..3)
-                .map(|c| (ENU_COLORS[c], Dash::Solid, format!("ε_{} (°/h)", ENU[c])))
+                .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("ε_{}", ENU[c])))
                 .collect();
             legend_row(ui, &entries);
             // Zero and the data's extremes in view: a constant drift (a bias on a static IMU)
@@ -360,7 +655,7 @@ pub fn plots_ui(
             // Accumulation per period.
             let mut entries: Vec<_> = (0..3)
                 .map(|c| {
-                    (
+                    LegendEntry::new(
                         ENU_COLORS[c],
                         Dash::Bar,
                         format!("∫ε_{} dt per period", ENU[c]),
@@ -368,18 +663,18 @@ pub fn plots_ui(
                 })
                 .collect();
             if plotted.closed_form_arcsec.is_some() {
-                entries.push((
-                    Color32::GRAY,
+                entries.push(LegendEntry::many(
+                    &ENU_LIGHT,
                     Dash::Dashed,
-                    "eq. (17), light shades".to_owned(),
+                    "eq. (17), E N U",
                 ));
             }
             if !plotted.rotates {
                 // A static IMU has no period: say so where the bars would be.
-                entries = vec![(
+                entries = vec![LegendEntry::new(
                     Color32::GRAY,
                     Dash::Bar,
-                    "static IMU: no rotation period, nothing accumulates per period".to_owned(),
+                    "static IMU: no rotation period, nothing accumulates per period",
                 )];
             }
             legend_row(ui, &entries);
@@ -399,7 +694,7 @@ pub fn plots_ui(
                 (lo * 1.05, hi * 1.05)
             };
             let x_label = if plotted.period_stride > 1 {
-                format!("period k (every {}th shown)", plotted.period_stride)
+                format!("period k (every {} shown)", ordinal(plotted.period_stride))
             } else {
                 "period k".to_owned()
             };
@@ -460,37 +755,42 @@ pub fn plots_ui(
     row(ui, &mut |ui| {
         cell(ui, &mut |ui| {
             let mut entries: Vec<_> = (0..3)
-                .map(|c| (ENU_COLORS[c], Dash::Solid, format!("φ_{}", ENU[c])))
+                .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("φ_{}", ENU[c])))
                 .collect();
-            entries
-                .extend((0..3).map(|c| (ENU_LIGHT[c], Dash::Dashed, format!("∫ε_{} dt", ENU[c]))));
+            entries.push(
+                LegendEntry::many(&ENU_LIGHT, Dash::Dashed, "∫ε^n dt E N U").hover(
+                    "The paper's accumulated error angle, light shades of the same colours \
+                     (φ grows like −∫ε^n dt at first).",
+                ),
+            );
+            let band_id = egui::Id::unique("plot_phi_band");
             legend_row(ui, &entries);
             let resp = plot("plot_phi", width, ui.available_height().max(80.0), false)
                 .link_axis(link, [true, false])
                 .link_cursor(link, [true, false])
-                .custom_x_axes(vec![x_axis("t (h)", false)])
+                .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
                 .custom_y_axes(vec![y_axis("angle (arcsec)")])
                 .include_x(0.0)
                 .include_x(duration_s / S_PER_H)
                 .show(ui, |p| {
+                    let mut band = false;
+                    // The companions first, under the solid lines they are drawn beside.
                     for c in 0..3 {
-                        p.line(
-                            Line::new(
-                                format!("φ_{}: navigation error", ENU[c]),
-                                series(&plotted.phi_arcsec, c),
-                            )
-                            .color(ENU_COLORS[c])
-                            .width(2.0),
+                        band |= dense_series(
+                            p,
+                            &format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
+                            &component(&plotted.accumulated_arcsec, c),
+                            SeriesStyle::dashed(ENU_LIGHT[c], 1.0),
+                            cycle_h,
                         );
                     }
                     for c in 0..3 {
-                        p.line(
-                            Line::new(
-                                format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
-                                series(&plotted.accumulated_arcsec, c),
-                            )
-                            .color(ENU_LIGHT[c])
-                            .style(LineStyle::dashed_loose()),
+                        band |= dense_series(
+                            p,
+                            &format!("φ_{}: navigation error", ENU[c]),
+                            &component(&plotted.phi_arcsec, c),
+                            SeriesStyle::solid(ENU_COLORS[c], 2.0),
+                            cycle_h,
                         );
                     }
                     p.vline(
@@ -498,13 +798,16 @@ pub fn plots_ui(
                             .color(CURSOR)
                             .style(LineStyle::dashed_dense()),
                     );
-                    p.response()
+                    let clicked = p
+                        .response()
                         .clicked()
                         .then(|| p.pointer_coordinate())
                         .flatten()
-                        .map(|c| c.x * S_PER_H)
+                        .map(|c| c.x * S_PER_H);
+                    (clicked, band)
                 });
-            out.clicked_s = out.clicked_s.or(resp.inner);
+            set_band_drawn(ui, band_id, resp.inner.1);
+            out.clicked_s = out.clicked_s.or(resp.inner.0);
         });
 
         cell(ui, &mut |ui| {
@@ -515,9 +818,14 @@ pub fn plots_ui(
                 .filter(|v| v.is_finite())
                 .fold(0.0f64, f64::max);
             let (unit, m_per_unit) = position_unit(peak_m);
+            let band_id = egui::Id::unique("plot_position_band");
             legend_row(
                 ui,
-                &[(POSITION, Dash::Solid, format!("position error ({unit})"))],
+                &[LegendEntry::new(
+                    POSITION,
+                    Dash::Solid,
+                    format!("position error ({unit})"),
+                )],
             );
             let resp = plot(
                 "plot_position",
@@ -527,7 +835,7 @@ pub fn plots_ui(
             )
             .link_axis(link, [true, false])
             .link_cursor(link, [true, false])
-            .custom_x_axes(vec![x_axis("t (h)", false)])
+            .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
             .custom_y_axes(vec![
                 y_axis(&format!("position error ({unit})")).placement(HPlacement::Left)
             ])
@@ -548,24 +856,33 @@ pub fn plots_ui(
             .include_x(0.0)
             .include_x(duration_s / S_PER_H)
             .show(ui, |p| {
-                let points: PlotPoints<'static> = plotted
+                let points: Vec<[f64; 2]> = plotted
                     .position_error_m
                     .iter()
                     .map(|v| [v[0], v[1] / m_per_unit])
                     .collect();
-                p.line(Line::new(format!("position error ({unit})"), points).color(POSITION));
+                let band = dense_series(
+                    p,
+                    &format!("position error ({unit})"),
+                    &points,
+                    SeriesStyle::solid(POSITION, 1.5),
+                    cycle_h,
+                );
                 p.vline(
                     VLine::new("", t_h)
                         .color(CURSOR)
                         .style(LineStyle::dashed_dense()),
                 );
-                p.response()
+                let clicked = p
+                    .response()
                     .clicked()
                     .then(|| p.pointer_coordinate())
                     .flatten()
-                    .map(|c| c.x * S_PER_H)
+                    .map(|c| c.x * S_PER_H);
+                (clicked, band)
             });
-            out.clicked_s = out.clicked_s.or(resp.inner);
+            set_band_drawn(ui, band_id, resp.inner.1);
+            out.clicked_s = out.clicked_s.or(resp.inner.0);
         });
     });
     out
@@ -626,6 +943,21 @@ mod tests {
                 "{labels:?}"
             );
         }
+    }
+
+    #[test]
+    fn ordinals_read_as_english() {
+        let got: Vec<String> = [1, 2, 3, 4, 11, 12, 13, 21, 22, 23, 29, 101, 111, 112]
+            .into_iter()
+            .map(ordinal)
+            .collect();
+        assert_eq!(
+            got,
+            [
+                "1st", "2nd", "3rd", "4th", "11th", "12th", "13th", "21st", "22nd", "23rd", "29th",
+                "101st", "111th", "112th"
+            ]
+        );
     }
 
     #[test]
