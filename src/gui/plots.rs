@@ -249,7 +249,8 @@ pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
                 .layout_no_wrap(entry.text.clone(), font.clone(), Color32::WHITE)
                 .size()
                 .x;
-            let width = sample_width(entry) + 2.0 * 4.0 + text_w;
+            // The sample, the spacing either side of the text and the space after it.
+            let width = sample_width(entry) + 3.0 * 4.0 + 6.0 + text_w;
             let fits_a_line = width <= ui.max_rect().width();
             if width > ui.available_width() && ui.cursor().left() > left + 1.0 {
                 ui.end_row();

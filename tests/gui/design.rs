@@ -1,7 +1,9 @@
 //! The design views of the app: their jobs advance in bounded steps to exactly what the batch
 //! functions of `rins_explorer::design` compute, a changed scenario cancels them, the heatmap's
 //! log colour scale is monotonic with its legend's ends where they belong, a click on a ranked
-//! row makes its scheme current, and every view renders at the usual window sizes.
+//! row makes its scheme current, the user's custom scheme stays a column when a preset cell is
+//! loaded, schemes of lessons and files join the comparison and the matrix, and every view
+//! renders at the usual window sizes.
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
@@ -13,10 +15,12 @@ use rins_explorer::design::SchemeChoice;
 use rins_explorer::gui::design::jobs::{
     BudgetList, CompareList, Job, MonteCarloList, RunList, SensitivityList, StepLimit,
 };
-use rins_explorer::gui::design::matrix_view::{colormap, LogColorScale};
-use rins_explorer::gui::design::{compare_key, compare_view, DesignTab, MONTE_CARLO_SEED};
+use rins_explorer::gui::design::matrix_view::{self, colormap, LogColorScale};
+use rins_explorer::gui::design::{
+    compare_key, compare_view, scheme_label, DesignTab, CUSTOM_LABEL, MONTE_CARLO_SEED,
+};
 use rins_explorer::gui::{RinsApp, Startup};
-use rins_explorer::scenario::{Scenario, SchemePreset};
+use rins_explorer::scenario::{ErrorTerm, Scenario, SchemePreset};
 
 /// A short run (the engine is unoptimised in test builds) with errors of every kind, sigmas on
 /// a few terms, and a tilted IMU.
@@ -270,7 +274,8 @@ fn a_changed_scenario_cancels_the_job_and_a_ranked_row_sets_the_scheme() {
         .find(|(_, r)| r.choice != SchemeChoice::Preset(SchemePreset::FourPosition))
         .expect("another scheme");
     let restarts = h.state().design().restarts();
-    h.get_by_label(&compare_view::row_label(rank, pick)).click();
+    h.get_by_label(&compare_view::row_label(rank, scheme_label(pick.choice)))
+        .click();
     h.step();
     h.step();
     let SchemeChoice::Preset(preset) = pick.choice else {
@@ -346,4 +351,178 @@ fn a_sigma_edit_changes_the_scenario_and_restarts_the_budget() {
         .terms
         .iter()
         .any(|t| t.term.sigma_name() == "gyro_bias_deg_h_sigma.y"));
+}
+
+/// The lesson whose scenario file is `file`.
+fn lesson(file: &str) -> &'static rins_explorer::gui::lessons::Lesson {
+    rins_explorer::gui::lessons::LESSONS
+        .iter()
+        .find(|l| l.file == file)
+        .expect("a shipped lesson")
+}
+
+fn matrix_labels(h: &Harness<'static, RinsApp>) -> Vec<String> {
+    h.state()
+        .design()
+        .sensitivity_job()
+        .expect("a matrix")
+        .list()
+        .columns
+        .iter()
+        .map(|c| c.label.clone())
+        .collect()
+}
+
+/// Issue 8: "the custom column drops after clicking a preset cell". The columns were the
+/// current scenario's (`file` only while it is custom), and the key kept a custom scheme, so
+/// the one-term preset scenario a click loads restarted the matrix without the user's scheme.
+/// The custom scheme is now remembered as a column of its own.
+#[test]
+fn the_custom_column_stays_after_a_preset_cell_is_loaded() {
+    let mut s = scenario();
+    let custom = lesson("dual_axis_bad_order.toml")
+        .scenario()
+        .expect("the lesson parses")
+        .scheme;
+    assert_eq!(custom.preset, SchemePreset::Custom);
+    s.scheme = custom.clone();
+    let mut h = harness(s.clone(), (1600.0, 1000.0));
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    finish(&mut h);
+    let before = matrix_labels(&h);
+    assert_eq!(before.len(), 7, "{before:?}");
+    assert_eq!(before[6], CUSTOM_LABEL);
+    let restarts = h.state().design().restarts();
+    let cells = h
+        .state()
+        .design()
+        .sensitivity_job()
+        .and_then(Job::result)
+        .cloned()
+        .expect("a finished matrix");
+
+    // The cell of the gyro bias x under reversing, as a click on it loads it.
+    let job = h.state().design().sensitivity_job().expect("a matrix");
+    let list = job.list();
+    let ncols = list.columns.len();
+    let j = list
+        .columns
+        .iter()
+        .position(|c| c.label == "reversing")
+        .expect("a reversing column");
+    let i = ErrorTerm::all()
+        .iter()
+        .position(|t| t.sigma_name() == "gyro_bias_deg_h_sigma.x")
+        .expect("the gyro bias x");
+    let term = ErrorTerm::all()[i];
+    let action = matrix_view::cell_action(
+        term,
+        list.sizes.get(term.table),
+        &list.columns[j],
+        &list.specs[i * ncols + j],
+    );
+    let ctx = h.ctx.clone();
+    h.state_mut().design_action(&ctx, action);
+    h.step();
+    assert_eq!(h.state().scenario().scheme.preset, SchemePreset::Reversing);
+    assert_eq!(h.state().scenario().gyro_bias_deg_h.x, 0.01);
+    assert_eq!(h.state().design().tab(), DesignTab::Run);
+
+    // Back on the matrix: the same columns, custom included, and the same cells, not rerun.
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    h.step();
+    assert_eq!(matrix_labels(&h), before);
+    assert_eq!(h.state().design().restarts(), restarts);
+    let job = h.state().design().sensitivity_job().expect("a matrix");
+    assert_eq!(job.list().columns[6].scheme.as_ref(), Some(&custom));
+    assert_eq!(job.result(), Some(&cells));
+    // The custom column's cells are the user's scheme's: a direct run of one of them.
+    let spec = &job.list().specs[i * ncols + 6];
+    assert_eq!(spec.scenario.scheme, custom);
+    assert_eq!(
+        job.outputs()[i * ncols + 6],
+        spec.run().expect("a cell run")
+    );
+}
+
+/// Issue 8 point 1: a shipped lesson's scheme (the menu) and a scenario file's (the file
+/// picker's hook) become a row of the comparison and a column of the matrix, labelled with the
+/// file's name, run on the current IMU.
+#[test]
+fn schemes_of_lessons_and_files_are_added_to_compare_and_the_matrix() {
+    let s = scenario();
+    let mut h = harness(s.clone(), (1600.0, 1000.0));
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(&mut h);
+    let forward_reverse = lesson("sec3_1_forward_reverse.toml");
+    h.get_by_label("add scheme from a lesson/scenario…").click();
+    h.run();
+    h.get_by_label(forward_reverse.title).click();
+    // The comparison restarts with the new row: steps, not a settled run.
+    h.step();
+    finish(&mut h);
+    let lesson_scheme = forward_reverse.scenario().expect("parses").scheme;
+    let job = h.state().design().compare_job().expect("a comparison");
+    let columns = &job.list().columns;
+    assert_eq!(columns.len(), 7);
+    assert_eq!(columns[6].label, "sec3_1_forward_reverse");
+    assert_eq!(columns[6].scheme.as_ref(), Some(&lesson_scheme));
+    // The current IMU under the lesson's scheme, as a direct run gives it.
+    let mut expected = s.clone();
+    expected.scheme = lesson_scheme.clone();
+    let run = &job.outputs()[6];
+    assert_eq!(run.scenario, expected);
+    assert_eq!(
+        run.output,
+        rins_explorer::design::run(&expected).expect("a direct run")
+    );
+    let rank = compare_view::ranking(job.outputs())
+        .iter()
+        .position(|&i| i == 6)
+        .expect("ranked");
+    h.get_by_label(&compare_view::row_label(rank, "sec3_1_forward_reverse"));
+    // The same one again is refused, with a notice.
+    let again = h
+        .state_mut()
+        .design_mut()
+        .add_scheme("sec3_1_forward_reverse", lesson_scheme.clone());
+    assert!(again.contains("already a column"), "{again}");
+    assert_eq!(h.state().design().added_schemes().len(), 1);
+
+    // A scenario file's scheme (a custom one), labelled with its name without folders.
+    let bad_order = lesson("dual_axis_bad_order.toml");
+    let notice = h
+        .state_mut()
+        .design_mut()
+        .open_scheme_bytes("/home/me/schemes/my order.toml", bad_order.toml.as_bytes())
+        .expect("the file's scheme is added");
+    assert!(notice.contains("my order"), "{notice}");
+    // A broken file adds nothing and says why, naming the file.
+    let err = h
+        .state_mut()
+        .design_mut()
+        .open_scheme_bytes("broken.toml", b"[scheme]\npreset = 3\n")
+        .expect_err("refused");
+    assert!(err.contains("broken.toml"), "{err}");
+    assert_eq!(h.state().design().added_schemes().len(), 2);
+
+    // The matrix has both columns, each cell its one-term IMU under that scheme.
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    finish(&mut h);
+    let labels = matrix_labels(&h);
+    assert_eq!(&labels[6..], ["sec3_1_forward_reverse", "my order"]);
+    let job = h.state().design().sensitivity_job().expect("a matrix");
+    let ncols = job.list().columns.len();
+    let spec = &job.list().specs[ncols + 7];
+    assert_eq!(spec.term, ErrorTerm::all()[1]);
+    assert_eq!(
+        spec.scenario.scheme,
+        bad_order.scenario().expect("parses").scheme
+    );
+    assert_eq!(job.outputs()[ncols + 7], spec.run().expect("a cell run"));
+
+    // Removing a column restarts the matrix without it.
+    h.state_mut().design_mut().remove_scheme("my order");
+    finish(&mut h);
+    assert_eq!(matrix_labels(&h).len(), 7);
 }

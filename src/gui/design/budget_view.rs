@@ -11,10 +11,12 @@ use crate::design::budget::Budget;
 use crate::engine::earth::EarthAtLatitude;
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::model::S_PER_H;
-use crate::gui::plots::ENU_COLORS;
+use crate::gui::plots::{
+    self, dense_series, legend_row, Dash, LegendEntry, SeriesStyle, ENU_COLORS,
+};
 use crate::scenario::{ErrorTable, ErrorTerm, Scenario};
 use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Vec2};
-use egui_plot::{AxisHints, Bar, BarChart, Corner, FilledArea, Legend, Line, Plot, PlotPoints};
+use egui_plot::{Bar, BarChart, FilledArea, Line, PlotPoints};
 
 /// 95 % of a normal variable lies within this many sigma.
 pub const SIGMA_95: f64 = 1.96;
@@ -41,6 +43,12 @@ struct PdfCache {
     key: (nalgebra::Matrix2<f64>, nalgebra::Vector2<f64>, [f64; 2]),
     points: Option<Vec<[f64; 2]>>,
 }
+
+/// The rms position error's colour (the main view's position colour).
+const RMS_COLOR: Color32 = Color32::from_rgb(230, 170, 80);
+
+/// The Monte Carlo histogram's colour.
+const MC_COLOR: Color32 = Color32::from_rgb(95, 150, 245);
 
 /// Points of the density curve.
 const PDF_POINTS: usize = 200;
@@ -308,36 +316,54 @@ fn sigma_editor(
     }
 }
 
-fn legend() -> Legend {
-    Legend::default()
-        .position(Corner::LeftTop)
-        .background_alpha(0.6)
+/// Opacity of the 95 % and the 1-sigma bands.
+const BAND_95_ALPHA: f32 = 0.18;
+const BAND_1_ALPHA: f32 = 0.35;
+
+/// The legend entries of one [`bands_into`]: its mean and its two bands.
+fn band_entries(name: &str, color: Color32) -> [LegendEntry; 3] {
+    [
+        LegendEntry::new(color, Dash::Solid, format!("{name} mean")).hover(
+            "The mean over the draws (the nominal run). Where the run has more samples than \
+             the plot has pixels, the mean over two scheme periods: zoom in for the swing.",
+        ),
+        LegendEntry::new(color.gamma_multiply(BAND_1_ALPHA * 2.0), Dash::Bar, "1σ"),
+        LegendEntry::new(color.gamma_multiply(BAND_95_ALPHA * 2.0), Dash::Bar, "95 %"),
+    ]
 }
 
-fn bands_into(p: &mut egui_plot::PlotUi<'_>, name: &str, bands: &Bands, color: Color32) {
+fn bands_into(
+    p: &mut egui_plot::PlotUi<'_>,
+    name: &str,
+    bands: &Bands,
+    color: Color32,
+    window_h: Option<f64>,
+) {
     let lo95 = bands.offset(-SIGMA_95);
     let hi95 = bands.offset(SIGMA_95);
     let lo1 = bands.offset(-1.0);
     let hi1 = bands.offset(1.0);
     p.add(
         FilledArea::new(format!("{name} 95 %"), &bands.t_h, &lo95, &hi95)
-            .fill_color(color.gamma_multiply(0.18)),
+            .fill_color(color.gamma_multiply(BAND_95_ALPHA)),
     );
     p.add(
         FilledArea::new(format!("{name} 1σ"), &bands.t_h, &lo1, &hi1)
-            .fill_color(color.gamma_multiply(0.35)),
+            .fill_color(color.gamma_multiply(BAND_1_ALPHA)),
     );
-    let mean: PlotPoints<'static> = bands
+    let mean: Vec<[f64; 2]> = bands
         .t_h
         .iter()
         .zip(&bands.mean)
         .map(|(&t, &m)| [t, m])
         .collect();
-    p.line(
-        Line::new(format!("{name} mean"), mean)
-            .color(color)
-            .width(1.8),
-    );
+    // The trend alone where the series is dense: the sigma bands already fill the plot, a
+    // band of the mean's swing over them would hide them.
+    let style = SeriesStyle {
+        band_alpha: 0.0,
+        ..SeriesStyle::solid(color, 1.8)
+    };
+    dense_series(p, &format!("{name} mean"), &mean, style, window_h);
 }
 
 fn results_ui(
@@ -376,7 +402,12 @@ fn results_ui(
     let height = ((ui.available_height() - spacing.y - 30.0) / 2.0).max(160.0);
     let duration_h = job.list().scenario.run.duration_h;
     let link = egui::Id::unique("budget_time_axis");
-    let hours = || vec![AxisHints::new_x().label("t (h)").label_spacing(28.0..=40.0)];
+    let hours = || vec![plots::x_axis("t (h)", false)];
+    // The mean's envelope window: two scheme periods, as in the main plots.
+    let window_h = budget
+        .nominal
+        .rotation_period_s
+        .map(|p| plots::ENVELOPE_PERIODS * p / S_PER_H);
     ui.horizontal(|ui| {
         ui.label("angle:");
         for (c, name) in ENU.iter().enumerate() {
@@ -391,22 +422,22 @@ fn results_ui(
             f.sigma.phi_n.z * ARCSEC_PER_RAD
         ));
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_top(|ui| {
         let c = state.angle_component.min(2);
         let bands = angle_bands(budget, c);
-        Plot::new("budget_angle")
-            .width(width)
-            .height(height)
-            .legend(legend())
-            .link_axis(link, [true, false])
-            .custom_x_axes(hours())
-            .y_axis_label(format!("φ_{} (arcsec)", ENU[c]))
-            .include_x(0.0)
-            .include_x(duration_h)
-            .allow_scroll(false)
-            .show(ui, |p| {
-                bands_into(p, &format!("φ_{}", ENU[c]), &bands, ENU_COLORS[c])
-            });
+        ui.vertical(|ui| {
+            ui.set_width(width);
+            legend_row(ui, &band_entries(&format!("φ_{}", ENU[c]), ENU_COLORS[c]));
+            plots::plot("budget_angle", width, height, false)
+                .link_axis(link, [true, false])
+                .custom_x_axes(hours())
+                .custom_y_axes(vec![plots::y_axis(&format!("φ_{} (arcsec)", ENU[c]))])
+                .include_x(0.0)
+                .include_x(duration_h)
+                .show(ui, |p| {
+                    bands_into(p, &format!("φ_{}", ENU[c]), &bands, ENU_COLORS[c], window_h)
+                });
+        });
         let north = position_bands(budget, &earth, true);
         let east = position_bands(budget, &earth, false);
         let rms: PlotPoints<'static> = budget
@@ -414,25 +445,33 @@ fn results_ui(
             .iter()
             .map(|s| [s.t_s / S_PER_H, s.position_error_m_rms])
             .collect();
-        Plot::new("budget_position")
-            .width(width)
-            .height(height)
-            .legend(legend())
-            .link_axis(link, [true, false])
-            .custom_x_axes(hours())
-            .y_axis_label("position error (m)")
-            .include_x(0.0)
-            .include_x(duration_h)
-            .allow_scroll(false)
-            .show(ui, |p| {
-                bands_into(p, "north", &north, ENU_COLORS[1]);
-                bands_into(p, "east", &east, ENU_COLORS[0]);
-                p.line(
-                    Line::new("rms |position error|", rms)
-                        .color(Color32::from_rgb(230, 170, 80))
-                        .style(egui_plot::LineStyle::dashed_loose()),
-                );
-            });
+        ui.vertical(|ui| {
+            ui.set_width(width);
+            let mut entries = band_entries("north", ENU_COLORS[1]).to_vec();
+            entries.extend(band_entries("east", ENU_COLORS[0]));
+            entries.push(LegendEntry::new(
+                RMS_COLOR,
+                Dash::Dashed,
+                "rms |position error|",
+            ));
+            legend_row(ui, &entries);
+            plots::plot("budget_position", width, height, false)
+                .link_axis(link, [true, false])
+                .custom_x_axes(hours())
+                .custom_y_axes(vec![plots::y_axis("position error (m)")])
+                .include_x(0.0)
+                .include_x(duration_h)
+                .include_y(0.0)
+                .show(ui, |p| {
+                    bands_into(p, "north", &north, ENU_COLORS[1], window_h);
+                    bands_into(p, "east", &east, ENU_COLORS[0], window_h);
+                    p.line(
+                        Line::new("rms |position error|", rms)
+                            .color(RMS_COLOR)
+                            .style(egui_plot::LineStyle::dashed_loose()),
+                    );
+                });
+        });
     });
     ui.horizontal_top(|ui| {
         ui.vertical(|ui| {
@@ -601,31 +640,38 @@ fn monte_carlo_ui(
             .map(|&[r, p]| [r / unit_m, p * unit_m])
             .collect()
     });
-    Plot::new("budget_monte_carlo")
-        .width(width)
-        .height((height - 52.0).max(120.0))
-        .legend(legend())
-        .custom_x_axes(vec![AxisHints::new_x()
-            .label(format!("final position error ({unit})"))
-            .label_spacing(28.0..=40.0)])
-        .y_axis_label(format!("density (1/{unit})"))
-        .include_y(0.0)
-        .allow_scroll(false)
-        .show(ui, |p| {
-            let bars: Vec<Bar> = bins
-                .iter()
-                .map(|&(c, w, d)| Bar::new(c / unit_m, d * unit_m).width(w / unit_m * 0.95))
-                .collect();
-            p.bar_chart(
-                BarChart::new("Monte Carlo draws", bars).color(Color32::from_rgb(95, 150, 245)),
+    legend_row(
+        ui,
+        &[
+            LegendEntry::new(MC_COLOR, Dash::Bar, "Monte Carlo draws"),
+            LegendEntry::new(RMS_COLOR, Dash::Solid, "budget density"),
+        ],
+    );
+    plots::plot(
+        "budget_monte_carlo",
+        width,
+        (height - 72.0).max(120.0),
+        false,
+    )
+    .custom_x_axes(vec![plots::x_axis(
+        &format!("final position error ({unit})"),
+        false,
+    )])
+    .custom_y_axes(vec![plots::y_axis(&format!("density (1/{unit})"))])
+    .include_y(0.0)
+    .show(ui, |p| {
+        let bars: Vec<Bar> = bins
+            .iter()
+            .map(|&(c, w, d)| Bar::new(c / unit_m, d * unit_m).width(w / unit_m * 0.95))
+            .collect();
+        p.bar_chart(BarChart::new("Monte Carlo draws", bars).color(MC_COLOR));
+        if let Some(pdf) = pdf {
+            let points: PlotPoints<'static> = pdf.into_iter().collect();
+            p.line(
+                Line::new("budget density", points)
+                    .color(RMS_COLOR)
+                    .width(2.0),
             );
-            if let Some(pdf) = pdf {
-                let points: PlotPoints<'static> = pdf.into_iter().collect();
-                p.line(
-                    Line::new("budget density", points)
-                        .color(Color32::from_rgb(230, 170, 80))
-                        .width(2.0),
-                );
-            }
-        });
+        }
+    });
 }

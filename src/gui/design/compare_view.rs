@@ -1,15 +1,18 @@
-//! Compare schemes: the current IMU under every preset (and the current custom scheme), the
-//! runs overlaid (position error, heading error `phi_U`, level tilt) and ranked in a table by
-//! the position error at the end of the run. A click on a row makes its scheme the current one.
+//! Compare schemes: the current IMU under every preset, the user's custom scheme and the
+//! schemes added from scenario files and lessons, the runs overlaid (position error, heading
+//! error `phi_U`, level tilt) and ranked in a table by the position error at the end of the
+//! run. A click on a row makes its scheme the current one.
 
 use super::jobs::{CompareList, Job};
-use super::{format_m, heading, is_current, scheme_color, scheme_label, DesignAction};
+use super::{format_m, heading, DesignAction, SchemeColumn};
 use crate::design::compare::SchemeRun;
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::model::{M_PER_NMI, S_PER_H};
+use crate::gui::plots::{
+    self, dense_series, legend_row, Dash, LegendEntry, SeriesStyle, ENVELOPE_PERIODS,
+};
 use crate::scenario::Scenario;
-use eframe::egui::{self, RichText};
-use egui_plot::{AxisHints, Corner, Legend, Line, Plot, PlotPoints};
+use eframe::egui::{self, Color32, RichText};
 
 /// The smallest position error the log plot shows, m (a run starts at zero).
 pub const LOG_FLOOR_M: f64 = 1e-3;
@@ -62,8 +65,22 @@ impl CompareSeries {
 }
 
 /// The label of a ranked row (also what a test clicks): `"1. reversing"`.
-pub fn row_label(rank: usize, run: &SchemeRun) -> String {
-    format!("{}. {}", rank + 1, scheme_label(run.choice))
+pub fn row_label(rank: usize, label: &str) -> String {
+    format!("{}. {label}", rank + 1)
+}
+
+/// The indices of `runs` ranked by the run-length position error, smallest first (ties keep
+/// their order), as [`crate::design::compare::rank`] sorts the runs themselves.
+pub fn ranking(runs: &[SchemeRun]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..runs.len()).collect();
+    order.sort_by(|&a, &b| {
+        runs[a]
+            .output
+            .final_sample
+            .position_error_m
+            .total_cmp(&runs[b].output.final_sample.position_error_m)
+    });
+    order
 }
 
 /// Draws the view; a clicked row asks to make its scheme current.
@@ -72,6 +89,7 @@ pub fn compare_ui(
     state: &mut CompareUi,
     job: Option<&Job<CompareList>>,
     scenario: &Scenario,
+    added: &[SchemeColumn],
 ) -> Option<DesignAction> {
     heading(
         ui,
@@ -79,28 +97,35 @@ pub fn compare_ui(
         "The current IMU (its errors and attitude) under every scheme, ranked by the position \
          error at the end of the run. Click a row to make its scheme the current one.",
     );
+    let mut action = super::schemes_bar(ui, added);
     let job = job?;
     if let Some(e) = job.error() {
         ui.colored_label(ui.visuals().error_fg_color, e.to_string());
-        return None;
+        return action;
     }
-    // The ranking while the runs come in, the final one when all are done.
-    let mut runs: Vec<SchemeRun> = match job.result() {
-        Some(r) => r.clone(),
-        None => job.outputs().to_vec(),
-    };
-    crate::design::compare::rank(&mut runs);
+    // The runs in list order (each beside its column); the ranking while they come in, the
+    // final one when all are done.
+    let runs = job.outputs();
+    let columns = &job.list().columns;
+    let order = ranking(runs);
     // A narrow window scrolls the table sideways rather than squeezing its numbers.
-    let action = egui::ScrollArea::horizontal()
+    let clicked = egui::ScrollArea::horizontal()
         .id_salt("compare_table_scroll")
-        .show(ui, |ui| table_ui(ui, &runs, scenario))
+        .show(ui, |ui| table_ui(ui, runs, columns, &order, scenario))
         .inner;
+    action = action.or(clicked);
     ui.add_space(6.0);
-    plots_ui(ui, state, &runs, scenario);
+    plots_ui(ui, state, runs, columns, &order, scenario);
     action
 }
 
-fn table_ui(ui: &mut egui::Ui, runs: &[SchemeRun], scenario: &Scenario) -> Option<DesignAction> {
+fn table_ui(
+    ui: &mut egui::Ui,
+    runs: &[SchemeRun],
+    columns: &[SchemeColumn],
+    order: &[usize],
+    scenario: &Scenario,
+) -> Option<DesignAction> {
     let mut action = None;
     let a = ARCSEC_PER_RAD;
     egui::Grid::new("compare_table")
@@ -120,19 +145,19 @@ fn table_ui(ui: &mut egui::Ui, runs: &[SchemeRun], scenario: &Scenario) -> Optio
                 .on_hover_text("At the end of the run: the ranking.");
             ui.label(RichText::new("max over run").strong());
             ui.end_row();
-            for (rank, run) in runs.iter().enumerate() {
-                let current = is_current(run.choice, scenario);
-                let text = RichText::new(row_label(rank, run)).color(scheme_color(run.choice));
+            for (rank, &i) in order.iter().enumerate() {
+                let (Some(run), Some(column)) = (runs.get(i), columns.get(i)) else {
+                    continue;
+                };
+                let current = column.is_current(scenario);
+                let text = RichText::new(row_label(rank, &column.label)).color(column.color);
                 let r = ui
                     .selectable_label(current, text)
                     .on_hover_text("Make this the current scheme.");
                 if r.clicked() && !current {
                     action = Some(DesignAction::Load {
                         scenario: run.scenario.clone(),
-                        notice: Some(format!(
-                            "scheme {} (from the comparison)",
-                            scheme_label(run.choice)
-                        )),
+                        notice: Some(format!("scheme {} (from the comparison)", column.label)),
                         show_run: false,
                     });
                 }
@@ -155,52 +180,93 @@ fn table_ui(ui: &mut egui::Ui, runs: &[SchemeRun], scenario: &Scenario) -> Optio
     action
 }
 
-/// One legend, on the position plot, where the lines leave room (the table's colours name the
-/// lines of the other two).
-fn legend() -> Legend {
-    Legend::default()
-        .position(Corner::RightBottom)
-        .background_alpha(0.6)
+/// A log axis's tick label: the length at a whole decade, nothing between.
+fn log_tick_label(value: f64) -> String {
+    if (value - value.round()).abs() < 1e-6 {
+        format_m(10f64.powf(value.round()))
+    } else {
+        String::new()
+    }
 }
 
-fn plots_ui(ui: &mut egui::Ui, state: &mut CompareUi, runs: &[SchemeRun], scenario: &Scenario) {
+fn plots_ui(
+    ui: &mut egui::Ui,
+    state: &mut CompareUi,
+    runs: &[SchemeRun],
+    columns: &[SchemeColumn],
+    order: &[usize],
+    scenario: &Scenario,
+) {
     ui.horizontal(|ui| {
         ui.checkbox(&mut state.log_position, "position error on a log axis")
             .on_hover_text(
                 "The schemes differ by decades: on a linear axis the best ones sit on zero.",
             );
-        ui.weak("colours as in the table; the current scheme drawn thicker");
+        ui.weak("the current scheme drawn thicker");
     });
-    let series: Vec<(&SchemeRun, CompareSeries)> =
-        runs.iter().map(|r| (r, CompareSeries::of(r))).collect();
+    // One legend for the three plots, above them, in the table's order.
+    let band_id = egui::Id::unique("compare_band");
+    let mut entries: Vec<LegendEntry> = order
+        .iter()
+        .filter_map(|&i| columns.get(i))
+        .map(|c| LegendEntry::new(c.color, Dash::Solid, c.label.clone()))
+        .collect();
+    if ui.data(|d| d.get_temp::<bool>(band_id)).unwrap_or(false) {
+        entries.push(LegendEntry::band(Color32::GRAY));
+    }
+    legend_row(ui, &entries);
+    let series: Vec<(&SchemeRun, &SchemeColumn, CompareSeries)> = runs
+        .iter()
+        .zip(columns)
+        .map(|(r, c)| (r, c, CompareSeries::of(r)))
+        .collect();
     let spacing = ui.spacing().item_spacing.x;
     let width = ((ui.available_width() - 2.0 * spacing) / 3.0).max(160.0);
     let height = (ui.available_height() - 4.0).max(180.0);
     let duration_h = scenario.run.duration_h;
     let link = egui::Id::unique("compare_time_axis");
-    let hours_axis = || vec![AxisHints::new_x().label("t (h)").label_spacing(28.0..=40.0)];
     let log = state.log_position;
+    let style = |run: &SchemeRun, column: &SchemeColumn| {
+        let width = if column.is_current(scenario) {
+            2.5
+        } else {
+            1.5
+        };
+        // The envelope's window: two of the run's periods (see the main plots); a static run's
+        // lines are smooth.
+        let window_h = run
+            .output
+            .rotation_period_s
+            .map(|p| ENVELOPE_PERIODS * p / S_PER_H);
+        (SeriesStyle::solid(column.color, width), window_h)
+    };
+    let mut band = false;
     ui.horizontal(|ui| {
-        let mut plot = Plot::new("compare_position")
-            .width(width)
-            .height(height)
-            .legend(legend())
+        let position_label = if log {
+            "position error (log scale)"
+        } else {
+            "position error (m)"
+        };
+        let mut y_axis = plots::y_axis(position_label);
+        if log {
+            y_axis = y_axis.formatter(|mark, _| log_tick_label(mark.value));
+        }
+        let mut plot = plots::plot("compare_position", width, height, false)
             .link_axis(link, [true, false])
             .link_cursor(link, [true, false])
-            .custom_x_axes(hours_axis())
+            .custom_x_axes(vec![plots::x_axis("t (h)", false)])
+            .custom_y_axes(vec![y_axis])
             .include_x(0.0)
-            .include_x(duration_h)
-            .allow_scroll(false);
+            .include_x(duration_h);
         plot = if log {
-            plot.custom_y_axes(vec![AxisHints::new_y()
-                .label("position error (log)")
-                .formatter(|mark, _| format_m(10f64.powf(mark.value)))])
+            // Ticks on whole decades (1-2-5 steps of decades when they crowd).
+            plot.y_grid_spacer(|input| plots::tick_marks(input, plots::Y_LABEL_PX, true))
         } else {
-            plot.y_axis_label("position error (m)").include_y(0.0)
+            plot.include_y(0.0)
         };
         plot.show(ui, |p| {
-            for (run, s) in &series {
-                let points: PlotPoints<'static> = s
+            for (run, column, s) in &series {
+                let points: Vec<[f64; 2]> = s
                     .position_m
                     .iter()
                     .map(|&[t, m]| {
@@ -211,15 +277,8 @@ fn plots_ui(ui: &mut egui::Ui, state: &mut CompareUi, runs: &[SchemeRun], scenar
                         }
                     })
                     .collect();
-                p.line(
-                    Line::new(scheme_label(run.choice), points)
-                        .color(scheme_color(run.choice))
-                        .width(if is_current(run.choice, scenario) {
-                            2.5
-                        } else {
-                            1.5
-                        }),
-                );
+                let (style, window) = style(run, column);
+                band |= dense_series(p, &column.label, &points, style, window);
             }
         });
         for (id, label, pick) in [
@@ -234,31 +293,34 @@ fn plots_ui(ui: &mut egui::Ui, state: &mut CompareUi, runs: &[SchemeRun], scenar
                 |s: &CompareSeries| &s.tilt_arcsec,
             ),
         ] {
-            Plot::new(id)
-                .width(width)
-                .height(height)
+            plots::plot(id, width, height, false)
                 .link_axis(link, [true, false])
                 .link_cursor(link, [true, false])
-                .custom_x_axes(hours_axis())
-                .y_axis_label(label)
+                .custom_x_axes(vec![plots::x_axis("t (h)", false)])
+                .custom_y_axes(vec![plots::y_axis(label)])
                 .include_x(0.0)
                 .include_x(duration_h)
                 .include_y(0.0)
-                .allow_scroll(false)
                 .show(ui, |p| {
-                    for (run, s) in &series {
-                        let points: PlotPoints<'static> = pick(s).iter().copied().collect();
-                        p.line(
-                            Line::new(scheme_label(run.choice), points)
-                                .color(scheme_color(run.choice))
-                                .width(if is_current(run.choice, scenario) {
-                                    2.5
-                                } else {
-                                    1.5
-                                }),
-                        );
+                    for (run, column, s) in &series {
+                        let (style, window) = style(run, column);
+                        band |= dense_series(p, &column.label, pick(s), style, window);
                     }
                 });
         }
     });
+    ui.data_mut(|d| d.insert_temp(band_id, band));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_log_axis_labels_whole_decades_only() {
+        assert_eq!(log_tick_label(3.0), "1.00 km");
+        assert_eq!(log_tick_label(0.0), "1.0 m");
+        assert_eq!(log_tick_label(-2.0), "10 mm");
+        assert_eq!(log_tick_label(2.5), "");
+    }
 }

@@ -7,14 +7,15 @@
 //! (nothing runs outside `step`). Natively each batch of a step is split across the cores with
 //! [`crate::design::par_map`]; on the web the same batch runs in order.
 
+use super::SchemeColumn;
 use crate::design::budget::{assemble, Budget, TermSpec};
 use crate::design::compare::{rank, SchemeRun};
 use crate::design::monte_carlo::{run_draw, MonteCarlo};
-use crate::design::sensitivity::{CellSpec, SensitivityMatrix, UnitSizes};
+use crate::design::sensitivity::{one_term_scenario, CellSpec, SensitivityMatrix, UnitSizes};
 use crate::design::{max_position_error_m, par_map, run, SchemeChoice};
 use crate::engine::navigation::NavErrorState;
 use crate::engine::simulation::SimulationOutput;
-use crate::scenario::{FieldError, Scenario};
+use crate::scenario::{ErrorTerm, FieldError, Scenario};
 
 /// Wall-clock milliseconds from an arbitrary origin (`std::time::Instant` panics on wasm).
 pub fn now_ms() -> f64 {
@@ -193,7 +194,9 @@ impl<L: RunList> Job<L> {
 
 /// The compare view's runs: one IMU under each scheme.
 pub struct CompareList {
-    /// The schemes, in run order.
+    /// The schemes, in run order (labels and colours for the view).
+    pub columns: Vec<SchemeColumn>,
+    /// The schemes as the engine's design functions see them, in run order.
     pub choices: Vec<SchemeChoice>,
     /// The user's scenario under each scheme.
     pub scenarios: Vec<Scenario>,
@@ -202,9 +205,16 @@ pub struct CompareList {
 impl CompareList {
     /// `scenario` under each of `choices` (as [`crate::design::compare::compare`] runs it).
     pub fn new(scenario: &Scenario, choices: &[SchemeChoice]) -> Self {
+        let columns: Vec<SchemeColumn> = choices.iter().map(|&c| SchemeColumn::preset(c)).collect();
+        Self::from_columns(scenario, &columns)
+    }
+
+    /// `scenario` under each of `columns` (presets, the custom scheme, files' schemes).
+    pub fn from_columns(scenario: &Scenario, columns: &[SchemeColumn]) -> Self {
         Self {
-            choices: choices.to_vec(),
-            scenarios: choices.iter().map(|c| c.apply(scenario)).collect(),
+            columns: columns.to_vec(),
+            choices: columns.iter().map(|c| c.choice).collect(),
+            scenarios: columns.iter().map(|c| c.apply(scenario)).collect(),
         }
     }
 }
@@ -242,7 +252,9 @@ impl RunList for CompareList {
 
 /// The sensitivity matrix's runs: one per term and scheme.
 pub struct SensitivityList {
-    /// The columns.
+    /// The columns (labels and colours for the view).
+    pub columns: Vec<SchemeColumn>,
+    /// The columns as the engine's design functions see them.
     pub choices: Vec<SchemeChoice>,
     /// The terms' sizes.
     pub sizes: UnitSizes,
@@ -253,10 +265,30 @@ pub struct SensitivityList {
 impl SensitivityList {
     /// The cells of [`crate::design::sensitivity::cell_specs`].
     pub fn new(scenario: &Scenario, choices: &[SchemeChoice], sizes: &UnitSizes) -> Self {
+        let columns: Vec<SchemeColumn> = choices.iter().map(|&c| SchemeColumn::preset(c)).collect();
+        Self::from_columns(scenario, &columns, sizes)
+    }
+
+    /// The cells of every term under each of `columns`, row by row: for presets the same cells
+    /// as [`crate::design::sensitivity::cell_specs`], for a whole scheme its one-term IMU under
+    /// that scheme.
+    pub fn from_columns(scenario: &Scenario, columns: &[SchemeColumn], sizes: &UnitSizes) -> Self {
+        let mut specs = Vec::with_capacity(ErrorTerm::all().len() * columns.len());
+        for term in ErrorTerm::all() {
+            let one = one_term_scenario(scenario, term, sizes.get(term.table));
+            for column in columns {
+                specs.push(CellSpec {
+                    term,
+                    choice: column.choice,
+                    scenario: column.apply(&one),
+                });
+            }
+        }
         Self {
-            choices: choices.to_vec(),
+            columns: columns.to_vec(),
+            choices: columns.iter().map(|c| c.choice).collect(),
             sizes: *sizes,
-            specs: crate::design::sensitivity::cell_specs(scenario, choices, sizes),
+            specs,
         }
     }
 }

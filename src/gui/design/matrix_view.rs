@@ -9,7 +9,7 @@
 //! rects of egui's painter.
 
 use super::jobs::{Job, SensitivityList};
-use super::{format_m, heading, scheme_label, DesignAction};
+use super::{format_m, heading, DesignAction, SchemeColumn};
 use crate::design::sensitivity::{Cell, UnitSizes};
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::scenario::{ErrorTable, ErrorTerm, Scenario};
@@ -143,6 +143,7 @@ pub fn matrix_ui(
     job: Option<&Job<SensitivityList>>,
     sizes: &mut UnitSizes,
     scenario: &Scenario,
+    extra: &[SchemeColumn],
 ) -> Option<DesignAction> {
     heading(
         ui,
@@ -152,6 +153,7 @@ pub fn matrix_ui(
          the scheme removes it; bright: it survives. Hover for numbers, click to load the cell.",
     );
     sizes_ui(ui, sizes);
+    let added = super::schemes_bar(ui, extra);
     let job = job?;
     if let Some(e) = job.error() {
         ui.colored_label(ui.visuals().error_fg_color, e.to_string());
@@ -172,7 +174,29 @@ pub fn matrix_ui(
             ui.add_space(4.0);
             action = heatmap_ui(ui, job, scale, scenario);
         });
-    action
+    added.or(action)
+}
+
+/// `text` shortened with an ellipsis to fit `max_width` points in `font` (a file's name over a
+/// narrow column).
+fn fit_text(painter: &egui::Painter, text: &str, font: &egui::FontId, max_width: f32) -> String {
+    let width = |t: &str| {
+        painter
+            .layout_no_wrap(t.to_owned(), font.clone(), Color32::WHITE)
+            .size()
+            .x
+    };
+    if width(text) <= max_width {
+        return text.to_owned();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    for keep in (1..chars.len()).rev() {
+        let short: String = chars[..keep].iter().collect::<String>() + "…";
+        if width(&short) <= max_width {
+            return short;
+        }
+    }
+    "…".to_owned()
 }
 
 fn sizes_ui(ui: &mut egui::Ui, sizes: &mut UnitSizes) {
@@ -311,16 +335,16 @@ fn heatmap_ui(
             Vec2::new(cell_w, cell_h),
         )
     };
-    for (j, &choice) in list.choices.iter().enumerate() {
+    for (j, column) in list.columns.iter().enumerate() {
         let x = origin.x + (j as f32 + 0.5) * cell_w;
-        let current = super::is_current(choice, scenario);
+        let current = column.is_current(scenario);
         painter.text(
             Pos2::new(x, rect.top() + header_h * 0.5),
             egui::Align2::CENTER_CENTER,
-            scheme_label(choice),
+            fit_text(&painter, &column.label, &font, cell_w - 4.0),
             font.clone(),
-            if current {
-                super::scheme_color(choice)
+            if current || column.scheme.is_some() {
+                column.color
             } else {
                 text
             },
@@ -390,52 +414,55 @@ fn heatmap_ui(
     let mut action = None;
     if let Some((i, j)) = hovered {
         let index = i * ncols + j;
-        let (Some(term), Some(&choice), Some(spec)) =
-            (terms.get(i), list.choices.get(j), list.specs.get(index))
+        let (Some(term), Some(column), Some(spec)) =
+            (terms.get(i), list.columns.get(j), list.specs.get(index))
         else {
             return None;
         };
         let size = list.sizes.get(term.table);
         let cell = job.outputs().get(index).copied();
         let response = response.on_hover_ui_at_pointer(|ui| {
-            cell_tooltip(ui, *term, size, choice, cell);
+            cell_tooltip(ui, *term, size, &column.label, cell);
         });
         if response.clicked() {
-            let mut scenario = spec.scenario.clone();
-            scenario.name = format!(
-                "{} = {} alone, {}",
-                term.name(),
-                unit_text(term.table, size),
-                scheme_label(choice)
-            );
-            action = Some(DesignAction::Load {
-                scenario,
-                notice: Some(format!(
-                    "loaded {} = {} alone under {}; the Sensitivity matrix tab goes back",
-                    term.name(),
-                    unit_text(term.table, size),
-                    scheme_label(choice)
-                )),
-                show_run: true,
-            });
+            action = Some(cell_action(*term, size, column, spec));
         }
     }
     action
 }
 
-fn cell_tooltip(
-    ui: &mut egui::Ui,
+/// What a click on a cell asks: its one-term scenario, named after the cell, in the main view.
+pub fn cell_action(
     term: ErrorTerm,
     size: f64,
-    choice: crate::design::SchemeChoice,
-    cell: Option<Cell>,
-) {
-    ui.label(
-        RichText::new(format!(
-            "{} = {} under {}",
+    column: &SchemeColumn,
+    spec: &crate::design::sensitivity::CellSpec,
+) -> DesignAction {
+    let mut scenario = spec.scenario.clone();
+    scenario.name = format!(
+        "{} = {} alone, {}",
+        term.name(),
+        unit_text(term.table, size),
+        column.label
+    );
+    DesignAction::Load {
+        scenario,
+        notice: Some(format!(
+            "loaded {} = {} alone under {}; the Sensitivity matrix tab goes back",
             term.name(),
             unit_text(term.table, size),
-            scheme_label(choice)
+            column.label
+        )),
+        show_run: true,
+    }
+}
+
+fn cell_tooltip(ui: &mut egui::Ui, term: ErrorTerm, size: f64, label: &str, cell: Option<Cell>) {
+    ui.label(
+        RichText::new(format!(
+            "{} = {} under {label}",
+            term.name(),
+            unit_text(term.table, size),
         ))
         .strong(),
     );

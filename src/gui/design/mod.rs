@@ -16,7 +16,7 @@ pub mod matrix_view;
 use super::RinsApp;
 use crate::design::sensitivity::UnitSizes;
 use crate::design::SchemeChoice;
-use crate::scenario::{ErrorTerm, Scenario, SchemePreset};
+use crate::scenario::{ErrorTerm, Scenario, SchemePreset, SchemeSpec};
 use eframe::egui::{self, Color32, RichText};
 use jobs::{BudgetList, CompareList, Job, MonteCarloList, RunList, SensitivityList, StepLimit};
 
@@ -79,6 +79,8 @@ impl DesignTab {
 
 /// What a view asks of the app.
 #[derive(Clone, Debug, PartialEq)]
+// At most one action a frame, moved once: the size of the scenario it carries costs nothing.
+#[allow(clippy::large_enum_variant)]
 pub enum DesignAction {
     /// Make this the current scenario (a row's scheme, a cell's one-term IMU, edited sigmas);
     /// `notice` says what was loaded; `show_run` switches to the main view.
@@ -90,6 +92,94 @@ pub enum DesignAction {
         /// Switch to the main view to show it.
         show_run: bool,
     },
+    /// Add a scheme as a column (a lesson's, from the menu).
+    AddScheme {
+        /// The column's label.
+        label: String,
+        /// The scheme.
+        scheme: SchemeSpec,
+    },
+    /// Open the file picker for a scenario file whose scheme to add.
+    OpenSchemeFile,
+    /// Remove the column with this label (an added scheme, or the custom one).
+    RemoveScheme(String),
+}
+
+/// One scheme of the design views: a row of the comparison, a column of the matrix.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SchemeColumn {
+    /// What the views call it: the preset's name, `custom (yours)`, or a file's name.
+    pub label: String,
+    /// How the engine's design functions see it: a preset, or `file` (the scenario's scheme as
+    /// it is, `scheme` below put in first).
+    pub choice: SchemeChoice,
+    /// The whole scheme, for the user's custom one and a file's; `None` for a preset, which
+    /// takes the current scenario's rate and dwell.
+    pub scheme: Option<SchemeSpec>,
+    /// Its colour, the same in every view.
+    pub color: Color32,
+}
+
+impl SchemeColumn {
+    /// A preset (or `file`, the scenario's own scheme) as the views label and colour it.
+    pub fn preset(choice: SchemeChoice) -> Self {
+        Self {
+            label: scheme_label(choice).to_owned(),
+            choice,
+            scheme: None,
+            color: scheme_color(choice),
+        }
+    }
+
+    /// A whole scheme (the user's custom one, a file's) under `label`.
+    pub fn scheme(label: impl Into<String>, scheme: SchemeSpec, color: Color32) -> Self {
+        Self {
+            label: label.into(),
+            choice: SchemeChoice::File,
+            scheme: Some(scheme),
+            color,
+        }
+    }
+
+    /// `scenario`'s IMU under this scheme.
+    pub fn apply(&self, scenario: &Scenario) -> Scenario {
+        match &self.scheme {
+            Some(spec) => {
+                let mut s = scenario.clone();
+                s.scheme = spec.clone();
+                s
+            }
+            None => self.choice.apply(scenario),
+        }
+    }
+
+    /// Whether `scenario` runs this scheme (highlighted in the views).
+    pub fn is_current(&self, scenario: &Scenario) -> bool {
+        match &self.scheme {
+            Some(spec) => &scenario.scheme == spec,
+            None => is_current(self.choice, scenario),
+        }
+    }
+}
+
+/// The label of the user's custom scheme's column.
+pub const CUSTOM_LABEL: &str = "custom (yours)";
+
+/// Colours of the schemes added from files, in turn (apart from the presets' and the custom
+/// one's).
+const ADDED_COLORS: [Color32; 6] = [
+    Color32::from_rgb(245, 120, 170),
+    Color32::from_rgb(200, 160, 110),
+    Color32::from_rgb(235, 235, 235),
+    Color32::from_rgb(150, 220, 120),
+    Color32::from_rgb(255, 150, 110),
+    Color32::from_rgb(150, 170, 255),
+];
+
+/// The name a file's scheme goes by: its file name without folders and `.toml`.
+pub fn file_label(name: &str) -> String {
+    let base = name.rsplit(['/', '\\']).next().unwrap_or(name);
+    base.strip_suffix(".toml").unwrap_or(base).to_owned()
 }
 
 /// A job and the key of the scenario it was made for.
@@ -109,6 +199,14 @@ pub struct DesignViews {
     budget: Option<Keyed<BudgetList>>,
     monte_carlo: Option<Keyed<MonteCarloList>>,
     restarts: u64,
+    /// The user's custom scheme, the last one the current scenario had: a column that stays
+    /// when a cell or a row loads a preset (it is the user's, not the current scenario's).
+    custom: Option<SchemeSpec>,
+    /// Schemes added from scenario files and lessons, `(label, scheme)`, in the order added.
+    added: Vec<(String, SchemeSpec)>,
+    /// The file picker of "add a scheme from a file" (its own, so that what it opens is a
+    /// scheme to add, not the scenario to open).
+    files: super::files::Files,
     pub(crate) compare_ui: compare_view::CompareUi,
     pub(crate) budget_ui: budget_view::BudgetUi,
 }
@@ -125,6 +223,9 @@ impl Default for DesignViews {
             budget: None,
             monte_carlo: None,
             restarts: 0,
+            custom: None,
+            added: Vec::new(),
+            files: super::files::Files::default(),
             compare_ui: compare_view::CompareUi::default(),
             budget_ui: budget_view::BudgetUi::default(),
         }
@@ -138,12 +239,11 @@ fn unnamed(scenario: &Scenario) -> Scenario {
     s
 }
 
-/// The scheme reduced to what the presets read of it (rate, dwell): a preset scenario under
-/// another preset has the same comparison. A custom scheme stays (it is a column of its own).
+/// The scheme reduced to what the presets read of it (rate, dwell): a scenario under another
+/// scheme has the same comparison. A custom scheme is not part of the key but a column of its
+/// own ([`DesignViews::columns`]): a cell of a preset column loaded from a custom scenario
+/// keeps the matrix it came from, custom column and all.
 fn without_preset(scenario: &Scenario) -> Scenario {
-    if scenario.scheme.preset == SchemePreset::Custom {
-        return unnamed(scenario);
-    }
     let mut s = SchemeChoice::Preset(SchemePreset::Continuous).apply(&unnamed(scenario));
     s.scheme.preset = SchemePreset::Continuous;
     s
@@ -261,32 +361,114 @@ impl DesignViews {
         }
     }
 
+    /// The schemes the Compare and Sensitivity views show: every preset, the user's custom
+    /// scheme (once there has been one), and the schemes added from files, in that order.
+    pub fn columns(&self) -> Vec<SchemeColumn> {
+        let mut columns: Vec<SchemeColumn> = SchemePreset::ALL
+            .into_iter()
+            .filter(|p| *p != SchemePreset::Custom)
+            .map(|p| SchemeColumn::preset(SchemeChoice::Preset(p)))
+            .collect();
+        if let Some(spec) = &self.custom {
+            columns.push(SchemeColumn::scheme(
+                CUSTOM_LABEL,
+                spec.clone(),
+                scheme_color(SchemeChoice::File),
+            ));
+        }
+        for (i, (label, spec)) in self.added.iter().enumerate() {
+            let color = ADDED_COLORS[i % ADDED_COLORS.len()];
+            columns.push(SchemeColumn::scheme(label.clone(), spec.clone(), color));
+        }
+        columns
+    }
+
+    /// The columns past the presets: the custom scheme and the added ones.
+    fn extra_columns(&self) -> Vec<SchemeColumn> {
+        self.columns()
+            .into_iter()
+            .filter(|c| c.scheme.is_some())
+            .collect()
+    }
+
+    /// The schemes added from files, `(label, scheme)`.
+    pub fn added_schemes(&self) -> &[(String, SchemeSpec)] {
+        &self.added
+    }
+
+    /// Adds `scheme` as a column labelled `label`; a label already taken is numbered (`name
+    /// (2)`). Returns what to tell the user.
+    pub fn add_scheme(&mut self, label: &str, scheme: SchemeSpec) -> String {
+        if let Some((existing, _)) = self.added.iter().find(|(_, s)| *s == scheme) {
+            return format!("the scheme of {label} is already a column ({existing})");
+        }
+        let taken = |l: &str| l == CUSTOM_LABEL || self.added.iter().any(|(a, _)| a == l);
+        let mut name = label.to_owned();
+        let mut n = 2;
+        while taken(&name) {
+            name = format!("{label} ({n})");
+            n += 1;
+        }
+        let notice = format!(
+            "added the scheme of {label} ({}) to Compare and the Sensitivity matrix",
+            scheme.preset.name()
+        );
+        self.added.push((name, scheme));
+        notice
+    }
+
+    /// Removes an added scheme (or, for [`CUSTOM_LABEL`], the custom column until the current
+    /// scenario is custom again).
+    pub fn remove_scheme(&mut self, label: &str) {
+        if label == CUSTOM_LABEL {
+            self.custom = None;
+        }
+        self.added.retain(|(l, _)| l != label);
+    }
+
+    /// Adds the scheme of a scenario file's text (the file picker's hook, and the tests'): the
+    /// file's name labels the column. The notice to show, or the file's error.
+    pub fn open_scheme_bytes(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
+        let text = std::str::from_utf8(bytes)
+            .map_err(|_| format!("{name}: not a text file (UTF-8), no scheme added"))?;
+        let scenario =
+            Scenario::from_toml_str(text, name).map_err(|e| format!("{e} (no scheme added)"))?;
+        Ok(self.add_scheme(&file_label(name), scenario.scheme))
+    }
+
     /// Makes sure the open tab's jobs are for `scenario` (restarting them if not) and steps
     /// them within the frame's limit. Returns whether a job is still running.
     pub fn update(&mut self, scenario: &Scenario) -> bool {
         let limit = self.step_limit;
+        // The user's custom scheme is the one the scenario has when it is custom; a preset
+        // loaded from a cell or a row leaves it a column.
+        if scenario.scheme.preset == SchemePreset::Custom
+            && self.custom.as_ref() != Some(&scenario.scheme)
+        {
+            self.custom = Some(scenario.scheme.clone());
+        }
         match self.tab {
             DesignTab::Run => false,
             DesignTab::Compare => {
-                let choices = SchemeChoice::defaults_for(scenario);
+                let columns = self.columns();
                 if ensure(
                     &mut self.compare,
                     compare_key(scenario),
-                    |l| l.choices == choices,
-                    || CompareList::new(scenario, &choices),
+                    |l| l.columns == columns,
+                    || CompareList::from_columns(scenario, &columns),
                 ) {
                     self.restarts += 1;
                 }
                 step(&mut self.compare, limit)
             }
             DesignTab::Sensitivity => {
-                let choices = SchemeChoice::defaults_for(scenario);
+                let columns = self.columns();
                 let sizes = self.sizes;
                 if ensure(
                     &mut self.sensitivity,
                     sensitivity_key(scenario),
-                    |l| l.choices == choices && l.sizes == sizes,
-                    || SensitivityList::new(scenario, &choices, &sizes),
+                    |l| l.columns == columns && l.sizes == sizes,
+                    || SensitivityList::from_columns(scenario, &columns, &sizes),
                 ) {
                     self.restarts += 1;
                 }
@@ -372,12 +554,14 @@ impl DesignViews {
         match self.tab {
             DesignTab::Run => None,
             DesignTab::Compare => {
+                let extra = self.extra_columns();
                 let job = self.compare.as_ref().map(|k| &k.job);
-                compare_view::compare_ui(ui, &mut self.compare_ui, job, scenario)
+                compare_view::compare_ui(ui, &mut self.compare_ui, job, scenario, &extra)
             }
             DesignTab::Sensitivity => {
+                let extra = self.extra_columns();
                 let job = self.sensitivity.as_ref().map(|k| &k.job);
-                matrix_view::matrix_ui(ui, job, &mut self.sizes, scenario)
+                matrix_view::matrix_ui(ui, job, &mut self.sizes, scenario, &extra)
             }
             DesignTab::Budget => {
                 let budget = self.budget.as_ref().map(|k| &k.job);
@@ -484,6 +668,73 @@ pub fn format_drift3(d: nalgebra::Vector3<f64>) -> String {
     )
 }
 
+/// The line of the Compare and Sensitivity views that adds and removes schemes: the menu of
+/// the shipped lessons' scenarios, a scenario file, and each column past the presets with a
+/// button that removes it.
+fn schemes_bar(ui: &mut egui::Ui, extra: &[SchemeColumn]) -> Option<DesignAction> {
+    let mut action = None;
+    ui.horizontal_wrapped(|ui| {
+        ui.menu_button("add scheme from a lesson/scenario…", |ui| {
+            ui.weak("the scheme of a shipped scenario, as a column of its own:");
+            for lesson in super::lessons::LESSONS.iter() {
+                let Ok(s) = lesson.scenario() else {
+                    continue;
+                };
+                let r = ui.button(lesson.title).on_hover_text(format!(
+                    "{} ({})",
+                    lesson.file,
+                    s.scheme.preset.name()
+                ));
+                if r.clicked() {
+                    action = Some(DesignAction::AddScheme {
+                        label: file_label(lesson.file),
+                        scheme: s.scheme,
+                    });
+                    ui.close();
+                }
+            }
+            ui.separator();
+            if ui
+                .button("a scenario file…")
+                .on_hover_text("Open a scenario file (TOML) and add its scheme.")
+                .clicked()
+            {
+                action = Some(DesignAction::OpenSchemeFile);
+                ui.close();
+            }
+        });
+        for column in extra {
+            ui.label(RichText::new(&column.label).color(column.color))
+                .on_hover_text(column_hover(column));
+            if ui
+                .small_button("×")
+                .on_hover_text(format!("Remove the column {}.", column.label))
+                .clicked()
+            {
+                action = Some(DesignAction::RemoveScheme(column.label.clone()));
+            }
+        }
+    });
+    action
+}
+
+/// What a column's scheme is, for a tooltip.
+fn column_hover(column: &SchemeColumn) -> String {
+    match &column.scheme {
+        Some(spec) if spec.preset == SchemePreset::Custom => {
+            format!("{}: custom, {} steps", column.label, spec.steps.len())
+        }
+        Some(spec) => format!(
+            "{}: {} at {} °/s, dwell {} s",
+            column.label,
+            spec.preset.name(),
+            spec.rate_deg_s,
+            spec.dwell_s
+        ),
+        None => column.label.clone(),
+    }
+}
+
 /// A short heading with a weak explanation after it.
 fn heading(ui: &mut egui::Ui, title: &str, explain: &str) {
     ui.horizontal_wrapped(|ui| {
@@ -503,10 +754,61 @@ impl RinsApp {
         &mut self.design
     }
 
+    /// Does what a design view asks (a click on a row or a cell, the schemes menu).
+    pub fn design_action(&mut self, ctx: &egui::Context, action: DesignAction) {
+        let notice = match action {
+            DesignAction::Load {
+                scenario,
+                notice,
+                show_run,
+            } => {
+                self.set_scenario(ctx, scenario, None);
+                if show_run {
+                    self.design.set_tab(DesignTab::Run);
+                }
+                notice
+            }
+            DesignAction::AddScheme { label, scheme } => {
+                Some(self.design.add_scheme(&label, scheme))
+            }
+            DesignAction::OpenSchemeFile => {
+                self.design.files.open(ctx);
+                None
+            }
+            DesignAction::RemoveScheme(label) => {
+                self.design.remove_scheme(&label);
+                None
+            }
+        };
+        if let Some(text) = notice {
+            self.notice = Some(super::Notice {
+                text,
+                is_error: false,
+            });
+        }
+    }
+
     /// The central panel's hook: the tab strip, then the open design view. Returns whether a
     /// design view took the panel (the main view is not drawn then).
     pub(super) fn design_ui(&mut self, ui: &mut egui::Ui) -> bool {
         let ctx = ui.ctx().clone();
+        // The scheme file picker: its path window, and what it opened.
+        self.design.files.show(&ctx);
+        for event in self.design.files.poll() {
+            let (text, is_error) = match event {
+                super::files::FileEvent::Opened { name, bytes } => {
+                    match self.design.open_scheme_bytes(&name, &bytes) {
+                        Ok(text) => (text, false),
+                        Err(text) => (text, true),
+                    }
+                }
+                super::files::FileEvent::Notice(text) => {
+                    let is_error = text.contains("cannot");
+                    (text, is_error)
+                }
+            };
+            self.notice = Some(super::Notice { text, is_error });
+        }
         // Step first, so that the progress line shows where the job is after this frame.
         if self.design.update(&self.scenario) {
             ctx.request_repaint();
@@ -516,23 +818,8 @@ impl RinsApp {
             return false;
         }
         ui.separator();
-        let action = self.design.view_ui(ui, &self.scenario);
-        if let Some(DesignAction::Load {
-            scenario,
-            notice,
-            show_run,
-        }) = action
-        {
-            self.set_scenario(&ctx, scenario, None);
-            if let Some(text) = notice {
-                self.notice = Some(super::Notice {
-                    text,
-                    is_error: false,
-                });
-            }
-            if show_run {
-                self.design.set_tab(DesignTab::Run);
-            }
+        if let Some(action) = self.design.view_ui(ui, &self.scenario) {
+            self.design_action(&ctx, action);
         }
         true
     }
