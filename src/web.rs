@@ -69,6 +69,20 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
     Ok(())
 }
 
+/// What the running app is computing, as JSON ([`crate::gui::AppStatus`]; `null` before the app
+/// has started): the browser test times a slow run and the design views with it.
+#[wasm_bindgen]
+pub fn status() -> String {
+    RUNNER.with(|r| {
+        let runner = r.borrow();
+        let status = runner
+            .as_ref()
+            .and_then(|runner| runner.app_mut::<RinsApp>())
+            .map(|app| app.status());
+        serde_json::to_string(&status).unwrap_or_else(|_| "null".to_owned())
+    })
+}
+
 /// Stops the app started by [`start`] (if any) and releases its canvas.
 #[wasm_bindgen]
 pub fn stop() {

@@ -279,6 +279,17 @@ fn superseded_runs_are_stopped_and_never_pile_up() {
         h.state().is_computing_in_background(),
         "the slow runs go to a worker"
     );
+    // The readout's progress follows the worker's walk: it starts at 0 and grows (the 720 h run
+    // takes about a minute and a half, so it is far from done seconds later).
+    let progress = |h: &Harness<'_, RinsApp>| h.state().status().run_progress;
+    let first_seen = progress(&h).expect("a computing run has a progress");
+    assert!((0.0..0.5).contains(&first_seen), "{first_seen}");
+    let watching = std::time::Instant::now();
+    while progress(&h).is_some_and(|f| f <= first_seen) && watching.elapsed().as_secs() < 10 {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let later = progress(&h).expect("still computing");
+    assert!(later > first_seen && later < 1.0, "{first_seen} -> {later}");
     // A quick scenario supersedes the last slow one; its result arrives and the slow workers end.
     let text = Scenario::default().to_toml_string();
     assert!(h

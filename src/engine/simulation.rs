@@ -357,113 +357,232 @@ pub fn simulate_streaming(
     options: PropagationOptions,
     sink: &mut dyn RunObserver,
 ) -> StreamedOutput {
-    let earth = input.earth();
-    let quadrature = Quadrature {
-        scheme: &input.scheme,
-        sources: input.sources(),
-        a: error_dynamics_matrix(&earth),
-    };
-    let period_s = input.scheme.period_s();
-    let duration_s = input.duration_s.max(0.0);
-    let tolerance_s = TIME_TOLERANCE * period_s.min(duration_s.max(f64::MIN_POSITIVE));
-    let cycle = Cycle::new(&quadrature, &options);
-    let strobe = options.samples_at_cycle_ends && cycle.repeat.is_some();
-    let mut sampler = Sampler::new(duration_s, max_samples, tolerance_s);
-    let rotates = input.scheme.turns();
-    let whole_periods = if rotates {
-        // A run of exactly n periods holds n, whatever the rounding of n * period.
-        ((duration_s / period_s) * (1.0 + 1e-12)).floor() as usize
-    } else {
-        0
-    };
-    let mut recorder = PeriodRecorder {
-        sink,
-        open: Vector3::zeros(),
-        recorded: 0,
-        wanted: whole_periods,
-    };
-    let mut x = input.initial_state.to_vector();
-    sampler.offer(0.0, &x, &earth);
+    Propagation::new(input, max_samples, options).finish(sink)
+}
 
-    let mut stopped_at_s = None;
-    'cycles: for c in 0usize.. {
+/// How a [`Propagation`] ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum End {
+    /// The whole run was walked.
+    Completed,
+    /// The observer stopped the run at this time (s), before its end.
+    Stopped(f64),
+}
+
+/// A run part way through: [`simulate_streaming`] cut into slices a caller can spread out. The
+/// web app, which has no threads, walks a slow run a few milliseconds a frame with
+/// [`Propagation::advance`] (the page stays live and shows [`Propagation::fraction_done`]);
+/// [`Propagation::finish`] walks what is left and gives the run's output, the same to the bit
+/// however the run was sliced (tested).
+pub struct Propagation {
+    earth: EarthAtLatitude,
+    quadrature: Quadrature,
+    cycle: Cycle,
+    /// Samples only at cycle ends ([`PropagationOptions::samples_at_cycle_ends`], when it
+    /// applies).
+    strobe: bool,
+    exact_sample_times: bool,
+    sampler: Sampler,
+    /// `int eps^n dt` of the period being walked, rad (the general path).
+    open_period_rad: Vector3<f64>,
+    /// Periods handed to the observer so far (the general path).
+    recorded: usize,
+    /// Whole periods in the run.
+    whole_periods: usize,
+    /// The navigation error state where the walk is.
+    x: StateVector,
+    /// The next cycle to walk.
+    next_cycle: usize,
+    period_s: f64,
+    duration_s: f64,
+    tolerance_s: f64,
+    rotates: bool,
+    closed_form_period_rad: Option<Vector3<f64>>,
+    end: Option<End>,
+}
+
+impl Propagation {
+    /// The run of `input` at its start, with about `max_samples` navigation samples. Building it
+    /// cuts one cycle into pieces (and, when the scheme returns to its start, integrates that
+    /// cycle once): the cost of a few periods.
+    pub fn new(input: &SimulationInput, max_samples: usize, options: PropagationOptions) -> Self {
+        let earth = input.earth();
+        let quadrature = Quadrature {
+            scheme: input.scheme.clone(),
+            sources: input.sources(),
+            a: error_dynamics_matrix(&earth),
+        };
+        let period_s = input.scheme.period_s();
+        let duration_s = input.duration_s.max(0.0);
+        let tolerance_s = TIME_TOLERANCE * period_s.min(duration_s.max(f64::MIN_POSITIVE));
+        let cycle = Cycle::new(&quadrature, &options);
+        let strobe = options.samples_at_cycle_ends && cycle.repeat.is_some();
+        let mut sampler = Sampler::new(duration_s, max_samples, tolerance_s);
+        let rotates = input.scheme.turns();
+        let whole_periods = if rotates {
+            // A run of exactly n periods holds n, whatever the rounding of n * period.
+            ((duration_s / period_s) * (1.0 + 1e-12)).floor() as usize
+        } else {
+            0
+        };
+        let x = input.initial_state.to_vector();
+        sampler.offer(0.0, &x, &earth);
+        Self {
+            earth,
+            quadrature,
+            cycle,
+            strobe,
+            exact_sample_times: options.exact_sample_times,
+            sampler,
+            open_period_rad: Vector3::zeros(),
+            recorded: 0,
+            whole_periods,
+            x,
+            next_cycle: 0,
+            period_s,
+            duration_s,
+            tolerance_s,
+            rotates,
+            closed_form_period_rad: input.closed_form_period_integral(),
+            end: None,
+        }
+    }
+
+    /// Whether the walk has reached the run's end (or the observer stopped it).
+    pub fn is_done(&self) -> bool {
+        self.end.is_some()
+    }
+
+    /// How far the walk is, from 0 at the start to 1 at the end of the run.
+    pub fn fraction_done(&self) -> f64 {
+        if self.end.is_some() || self.duration_s <= 0.0 {
+            return 1.0;
+        }
+        (self.next_cycle as f64 * self.cycle.length_s / self.duration_s).clamp(0.0, 1.0)
+    }
+
+    /// Walks on by whole cycles until about `work` units are done (a unit is one quadrature
+    /// piece walked or one cycle jumped, each about a microsecond natively), the run ends, or
+    /// `sink` stops it; returns [`Propagation::is_done`]. A slice never ends inside a cycle, so
+    /// a slice is at least one cycle (at most [`MAX_PIECES_PER_PERIOD`] pieces when the cycle is
+    /// walked).
+    pub fn advance(&mut self, sink: &mut dyn RunObserver, work: usize) -> bool {
+        let mut done = 0usize;
+        while self.end.is_none() && done < work {
+            let c = self.next_cycle;
+            let cycle_start_s = c as f64 * self.cycle.length_s;
+            if cycle_start_s >= self.duration_s - self.tolerance_s {
+                self.end = Some(End::Completed);
+                break;
+            }
+            if !sink.keep_going() {
+                self.end = Some(End::Stopped(cycle_start_s));
+                break;
+            }
+            self.next_cycle += 1;
+            done += self.walk_cycle(c, sink);
+        }
+        self.is_done()
+    }
+
+    /// Walks cycle `c` (jumping it where its map repeats and no sample falls inside); returns
+    /// the work done. Sets [`Propagation::end`] when the run ends inside the cycle.
+    fn walk_cycle(&mut self, c: usize, sink: &mut dyn RunObserver) -> usize {
+        let cycle = &self.cycle;
         let cycle_start_s = c as f64 * cycle.length_s;
-        if cycle_start_s >= duration_s - tolerance_s {
-            break;
-        }
-        if !recorder.sink.keep_going() {
-            stopped_at_s = Some(cycle_start_s);
-            break;
-        }
         let cycle_end_s = cycle_start_s + cycle.length_s;
         if let Some(repeat) = &cycle.repeat {
-            let whole = cycle_end_s <= duration_s + tolerance_s;
-            if whole && (strobe || !sampler.wants_sample_before(cycle_end_s)) {
-                x = repeat.phi * x + repeat.offset;
-                if strobe {
-                    sampler.offer(cycle_end_s, &x, &earth);
+            let whole = cycle_end_s <= self.duration_s + self.tolerance_s;
+            if whole && (self.strobe || !self.sampler.wants_sample_before(cycle_end_s)) {
+                self.x = repeat.phi * self.x + repeat.offset;
+                if self.strobe {
+                    self.sampler.offer(cycle_end_s, &self.x, &self.earth);
                 }
-                continue;
+                return 1;
             }
         }
+        let quadrature = &self.quadrature;
         for (j, piece) in cycle.pieces.iter().enumerate() {
             let t0_s = cycle_start_s + piece.start_in_cycle_s;
-            let remaining_s = duration_s - t0_s;
-            if remaining_s <= tolerance_s {
-                break 'cycles;
+            let remaining_s = self.duration_s - t0_s;
+            if remaining_s <= self.tolerance_s {
+                self.end = Some(End::Completed);
+                return j + 1;
             }
             let period_k = (c * cycle.periods + piece.period_in_cycle) as f64;
-            if remaining_s < piece.length_s - tolerance_s {
+            if remaining_s < piece.length_s - self.tolerance_s {
                 // The run ends inside this piece: a one-off map for the part that is left.
                 let map = IntervalMap::new(&quadrature.a, remaining_s);
                 let g = quadrature.forced(&map, period_k, piece);
-                x = map.transition * x + g;
-                break 'cycles;
+                self.x = map.transition * self.x + g;
+                self.end = Some(End::Completed);
+                return j + 1;
             }
             let map = &cycle.maps[piece.map_index];
-            if options.exact_sample_times && !strobe {
+            if self.exact_sample_times && !self.strobe {
                 let t1_s = t0_s + piece.length_s;
-                while let Some(t_s) = sampler.next_grid_time_inside(t0_s, t1_s) {
+                while let Some(t_s) = self.sampler.next_grid_time_inside(t0_s, t1_s) {
                     let part = IntervalMap::new(&quadrature.a, t_s - t0_s);
-                    let x_at = part.transition * x + quadrature.forced(&part, period_k, piece);
-                    sampler.offer(t_s, &x_at, &earth);
+                    let x_at =
+                        part.transition * self.x + quadrature.forced(&part, period_k, piece);
+                    self.sampler.offer(t_s, &x_at, &self.earth);
                 }
             }
             let g = match &cycle.repeat {
                 Some(repeat) => repeat.forced[j],
                 None => {
                     let g = quadrature.forced(map, period_k, piece);
-                    recorder.add(eps_integral_part(&g), cycle.ends_period(j));
+                    // The general path: the period's integral is gathered piece by piece and
+                    // handed on as the period completes (never more than the run's whole
+                    // periods: the last piece can end a rounding past the run's end).
+                    self.open_period_rad += eps_integral_part(&g);
+                    if cycle.ends_period(j) {
+                        if self.recorded < self.whole_periods {
+                            sink.period(self.open_period_rad);
+                            self.recorded += 1;
+                        }
+                        self.open_period_rad = Vector3::zeros();
+                    }
                     g
                 }
             };
-            x = map.transition * x + g;
-            if !strobe {
-                sampler.offer(t0_s + piece.length_s, &x, &earth);
+            self.x = map.transition * self.x + g;
+            if !self.strobe {
+                self.sampler
+                    .offer(t0_s + piece.length_s, &self.x, &self.earth);
             }
         }
+        cycle.pieces.len()
     }
 
-    let final_sample = NavSample::new(stopped_at_s.unwrap_or(duration_s), &x, &earth);
-    let samples = sampler.finish(final_sample);
-    let period_count = match &cycle.repeat {
-        Some(_) if stopped_at_s.is_some() => 0,
-        Some(repeat) => {
-            recorder
-                .sink
-                .repeating(&repeat.period_integrals, whole_periods);
-            whole_periods
+    /// Walks what is left of the run and gives its output; the periods went to `sink` (the same
+    /// observer every slice was given).
+    pub fn finish(mut self, sink: &mut dyn RunObserver) -> StreamedOutput {
+        while !self.advance(sink, usize::MAX) {}
+        let stopped_at_s = match self.end {
+            Some(End::Stopped(t_s)) => Some(t_s),
+            _ => None,
+        };
+        let final_sample =
+            NavSample::new(stopped_at_s.unwrap_or(self.duration_s), &self.x, &self.earth);
+        let samples = self.sampler.finish(final_sample);
+        let period_count = match &self.cycle.repeat {
+            Some(_) if stopped_at_s.is_some() => 0,
+            Some(repeat) => {
+                sink.repeating(&repeat.period_integrals, self.whole_periods);
+                self.whole_periods
+            }
+            None => self.recorded,
+        };
+        StreamedOutput {
+            period_s: self.period_s,
+            rotation_period_s: self.rotates.then_some(self.period_s),
+            period_count,
+            stopped: stopped_at_s.is_some(),
+            closed_form_period_rad: self.closed_form_period_rad,
+            samples,
+            final_sample,
         }
-        None => recorder.recorded,
-    };
-    StreamedOutput {
-        period_s,
-        rotation_period_s: rotates.then_some(period_s),
-        period_count,
-        stopped: stopped_at_s.is_some(),
-        closed_form_period_rad: input.closed_form_period_integral(),
-        samples,
-        final_sample,
     }
 }
 
@@ -490,14 +609,14 @@ struct Piece {
 }
 
 /// The forcing of the error model over pieces: the scheme and the error sources.
-struct Quadrature<'a> {
-    scheme: &'a Scheme,
+struct Quadrature {
+    scheme: Scheme,
     sources: ErrorSources,
     /// The system matrix `A` of the error model.
     a: StateMatrix,
 }
 
-impl Quadrature<'_> {
+impl Quadrature {
     /// The forced response `int_0^h e^{A (h - s)} b(s) ds` of `piece` in period `period_k`,
     /// with the piece's map (of the piece's length, or of the part of it the run still has).
     /// Where the asymmetry's `|w|` has a kink inside the piece, the piece is split there and
@@ -652,8 +771,8 @@ struct Cycle {
 }
 
 impl Cycle {
-    fn new(quadrature: &Quadrature<'_>, options: &PropagationOptions) -> Self {
-        let scheme = quadrature.scheme;
+    fn new(quadrature: &Quadrature, options: &PropagationOptions) -> Self {
+        let scheme = &quadrature.scheme;
         let returns_after = if options.use_periodicity {
             jumps_after(scheme)
         } else {
@@ -674,8 +793,8 @@ impl Cycle {
         cycle
     }
 
-    fn build_pieces(&mut self, quadrature: &Quadrature<'_>, refinement: f64) {
-        let scheme = quadrature.scheme;
+    fn build_pieces(&mut self, quadrature: &Quadrature, refinement: f64) {
+        let scheme = &quadrature.scheme;
         for period_in_cycle in 0..self.periods {
             for (step_index, step) in scheme.steps().iter().enumerate() {
                 let duration_s = step.duration_s();
@@ -717,7 +836,7 @@ impl Cycle {
             .is_none_or(|q| q.period_in_cycle != self.pieces[j].period_in_cycle)
     }
 
-    fn repeating(&self, quadrature: &Quadrature<'_>) -> RepeatingCycle {
+    fn repeating(&self, quadrature: &Quadrature) -> RepeatingCycle {
         let forced: Vec<StateVector> = self
             .pieces
             .iter()
@@ -737,29 +856,6 @@ impl Cycle {
             phi,
             offset,
             period_integrals,
-        }
-    }
-}
-
-/// The per-period accumulations of a scheme that never returns, gathered piece by piece and
-/// handed on as each period completes (never more than the run's whole periods: the last
-/// piece can end a rounding past the run's end).
-struct PeriodRecorder<'s> {
-    sink: &'s mut dyn RunObserver,
-    open: Vector3<f64>,
-    recorded: usize,
-    wanted: usize,
-}
-
-impl PeriodRecorder<'_> {
-    fn add(&mut self, eps_integral: Vector3<f64>, ends_period: bool) {
-        self.open += eps_integral;
-        if ends_period {
-            if self.recorded < self.wanted {
-                self.sink.period(self.open);
-                self.recorded += 1;
-            }
-            self.open = Vector3::zeros();
         }
     }
 }

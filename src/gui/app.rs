@@ -198,9 +198,21 @@ impl RinsApp {
         self.runner.workers_running()
     }
 
-    /// Whether a run is on its way from a worker thread (the UI says "computing").
+    /// Whether a run is on its way from a worker thread, or in slices over the web's frames
+    /// (the UI shows its progress).
     pub fn is_computing_in_background(&self) -> bool {
         self.is_computing()
+    }
+
+    /// What the app is computing now, as plain data: what the browser test reads (through
+    /// `status()` of the web module) to time a slow run and the design views.
+    pub fn status(&self) -> AppStatus {
+        AppStatus {
+            run_progress: self.run_progress(),
+            has_run: self.run.is_some(),
+            design_tab: self.design().tab().label(),
+            design_progress: self.design().progress_text(),
+        }
     }
 
     /// The current time of the 3D view and the plot cursors, s.
@@ -336,9 +348,15 @@ impl RinsApp {
         }
     }
 
-    /// Whether a run is on a worker thread (the readout shows a spinner).
+    /// Whether a run is still computing (on a worker thread, or in slices over the web's
+    /// frames): the readout shows its progress.
     pub(super) fn is_computing(&self) -> bool {
-        self.runner.is_computing()
+        self.run_progress().is_some()
+    }
+
+    /// How far the computing run is, 0 to 1, while one computes.
+    pub(super) fn run_progress(&self) -> Option<f64> {
+        self.runner.progress()
     }
 
     fn advance_time(&mut self, ctx: &egui::Context) {
@@ -357,7 +375,26 @@ impl RinsApp {
     }
 }
 
+/// What [`RinsApp::status`] reports.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct AppStatus {
+    /// How far the computing run is (0 to 1), `None` when no run is computing.
+    pub run_progress: Option<f64>,
+    /// Whether a run's result is shown.
+    pub has_run: bool,
+    /// The open tab ("Run", "Compare", ...).
+    pub design_tab: &'static str,
+    /// The open design view's progress line while its jobs run, `None` once they are done.
+    pub design_progress: Option<String>,
+}
+
 impl eframe::App for RinsApp {
+    /// Lets the web module reach the app ([`eframe::WebRunner::app_mut`]) for `status()`.
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+
     fn auto_save_interval(&self) -> std::time::Duration {
         persistence::AUTO_SAVE_INTERVAL
     }

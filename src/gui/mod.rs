@@ -2,17 +2,20 @@
 //! the plots of what the engine computes, the lessons that walk through the paper, and files.
 //!
 //! The engine runs synchronously when the scenario changes (a 72 h run takes milliseconds); on
-//! native, once a run has taken longer than [`SLOW_RUN_MS`], the next ones go to a worker thread
-//! and the UI shows that it is computing instead of freezing.
+//! native, once a run has taken longer than [`SLOW_RUN_MS`], the next ones go to a worker thread,
+//! and on the web a slow run is walked in slices over the frames: either way the UI shows its
+//! progress instead of freezing.
 //!
 //! - `app.rs`: the app's state and what changes it ([`RinsApp`], [`Startup`]);
-//! - `runner.rs`: where the engine runs (the frame of the change, or a worker thread);
+//! - `runner.rs`: where the engine runs (the frame of the change, a worker thread, or slices
+//!   over the web's frames); `clock.rs`: wall time for the frames' time boxes;
 //! - `panels/`: how the window is laid out and drawn, a file per panel;
 //! - `persistence.rs`: what outlives a session, checked when it comes back;
 //! - `export.rs`: the PNG export and the names of saved files;
 //! - `native.rs`: the desktop entry point ([`run_native`]); the web's is `crate::web`.
 
 mod app;
+pub mod clock;
 pub mod controls;
 pub mod design;
 mod export;
@@ -29,7 +32,7 @@ pub mod render;
 mod runner;
 pub mod scene;
 
-pub use app::{RinsApp, Startup, SPEEDS};
+pub use app::{AppStatus, RinsApp, Startup, SPEEDS};
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::run_native;
 pub use panels::{Layout, LayoutMode};

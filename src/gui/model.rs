@@ -2,12 +2,12 @@
 
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::engine::simulation::{
-    cycle_periods, simulate_streaming, PeriodAccumulations, PropagationOptions, RunObserver,
-    SimulationInput, SimulationOutput,
+    cycle_periods, PeriodAccumulations, Propagation, PropagationOptions, SimulationInput,
+    SimulationOutput,
 };
 pub use crate::engine::units::{M_PER_NMI, S_PER_H};
 use crate::scenario::{FieldError, Scenario};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// Navigation samples per run: plenty for a plot, cheap to draw.
 pub const NAV_SAMPLES: usize = 2000;
@@ -39,27 +39,47 @@ impl Run {
     /// whole cycle ends (see [`PropagationOptions::samples_at_cycle_ends`]), and only when
     /// the cycle is short (see [`Run::short_cycle_s`]).
     pub fn compute(scenario: &Scenario, cycle_ends: bool) -> Result<Self, FieldError> {
-        // Nothing sets this flag, so the run is never stopped.
-        Self::compute_with(scenario, cycle_ends, &AtomicBool::new(false)).map(|(run, _)| run)
+        Ok(PendingRun::start(scenario, cycle_ends)?.finish())
     }
 
     /// [`Run::compute`], unless `stop` is set while it runs (the user changed the scenario
-    /// again): then `Ok(None)`, as soon as the engine finishes the cycle it is in.
+    /// again): then `Ok(None)`, within about a millisecond. `fraction_done` follows the walk
+    /// (the bits of an `f64` from 0 to 1), for a progress bar.
     pub fn compute_unless_stopped(
         scenario: &Scenario,
         cycle_ends: bool,
         stop: &AtomicBool,
+        fraction_done: &AtomicU64,
     ) -> Result<Option<Self>, FieldError> {
-        Self::compute_with(scenario, cycle_ends, stop)
-            .map(|(run, stopped)| (!stopped).then_some(run))
+        let mut pending = PendingRun::start(scenario, cycle_ends)?;
+        while !pending.advance(PendingRun::SLICE_WORK) {
+            if stop.load(Ordering::Relaxed) {
+                return Ok(None);
+            }
+            fraction_done.store(pending.fraction_done().to_bits(), Ordering::Relaxed);
+        }
+        Ok(Some(pending.finish()))
     }
+}
 
-    /// The run, and whether `stop` cut it short.
-    fn compute_with(
-        scenario: &Scenario,
-        cycle_ends: bool,
-        stop: &AtomicBool,
-    ) -> Result<(Self, bool), FieldError> {
+/// A [`Run`] part way through: the engine's walk ([`Propagation`]) in slices, so that a slow
+/// run can be spread over frames (the web, which has no threads here) or stopped between
+/// slices (a worker whose run was superseded), with its progress shown meanwhile.
+pub struct PendingRun {
+    input: SimulationInput,
+    short_cycle_s: Option<f64>,
+    cycle_periods: Option<usize>,
+    propagation: Propagation,
+    periods: PeriodAccumulations,
+}
+
+impl PendingRun {
+    /// Work per slice ([`Propagation::advance`]): a few milliseconds natively, well under the
+    /// browser's 50 ms frame in wasm.
+    pub const SLICE_WORK: usize = 4096;
+
+    /// The run of `scenario` at its start; `Err` names the field the engine cannot take.
+    pub fn start(scenario: &Scenario, cycle_ends: bool) -> Result<Self, FieldError> {
         let input = scenario.to_input()?;
         let short_cycle_s = short_cycle_s(&input);
         let cycle_periods = cycle_periods(&input.scheme);
@@ -67,42 +87,38 @@ impl Run {
             samples_at_cycle_ends: cycle_ends && short_cycle_s.is_some(),
             ..Default::default()
         };
-        let mut observer = Stoppable {
-            periods: PeriodAccumulations::default(),
-            stop,
-        };
-        let run = simulate_streaming(&input, NAV_SAMPLES, options, &mut observer);
-        let stopped = run.stopped;
-        let output = SimulationOutput::from_parts(run, observer.periods);
-        let whole_cycles = whole_cycles_accumulation(&output, cycle_periods.unwrap_or(1));
-        let run = Self {
-            whole_cycles,
+        let propagation = Propagation::new(&input, NAV_SAMPLES, options);
+        Ok(Self {
             input,
-            output,
             short_cycle_s,
             cycle_periods,
-        };
-        Ok((run, stopped))
-    }
-}
-
-/// Keeps the periods, and stops the run once `stop` is set.
-struct Stoppable<'a> {
-    periods: PeriodAccumulations,
-    stop: &'a AtomicBool,
-}
-
-impl RunObserver for Stoppable<'_> {
-    fn period(&mut self, eps_integral_rad: nalgebra::Vector3<f64>) {
-        self.periods.period(eps_integral_rad);
+            propagation,
+            periods: PeriodAccumulations::default(),
+        })
     }
 
-    fn repeating(&mut self, pattern: &[nalgebra::Vector3<f64>], count: usize) {
-        self.periods.repeating(pattern, count);
+    /// Walks on by about `work` units ([`Propagation::advance`]); whether the run is complete.
+    pub fn advance(&mut self, work: usize) -> bool {
+        self.propagation.advance(&mut self.periods, work)
     }
 
-    fn keep_going(&mut self) -> bool {
-        !self.stop.load(Ordering::Relaxed)
+    /// How far the run is, 0 to 1.
+    pub fn fraction_done(&self) -> f64 {
+        self.propagation.fraction_done()
+    }
+
+    /// Walks what is left and gives the run.
+    pub fn finish(mut self) -> Run {
+        let streamed = self.propagation.finish(&mut self.periods);
+        let output = SimulationOutput::from_parts(streamed, self.periods);
+        let whole_cycles = whole_cycles_accumulation(&output, self.cycle_periods.unwrap_or(1));
+        Run {
+            whole_cycles,
+            input: self.input,
+            output,
+            short_cycle_s: self.short_cycle_s,
+            cycle_periods: self.cycle_periods,
+        }
     }
 }
 

@@ -1,13 +1,16 @@
 //! Where the engine runs: the one place that knows the platforms differ. Native runs in the
 //! frame of the change until a run has taken longer than [`SLOW_RUN_MS`], then on a worker
-//! thread (the UI shows that it is computing instead of freezing); the web, which has no
-//! threads here, always runs in the frame of the change.
+//! thread (the UI shows its progress instead of freezing); the web, which has no threads here,
+//! runs in the frame of the change as far as [`WEB_FRAME_BUDGET_MS`] allows and walks the rest
+//! of a slow run in slices over the next frames ([`PendingRun`]), the page live meanwhile.
 
+#[cfg(target_arch = "wasm32")]
+use super::model::PendingRun;
 use super::model::Run;
 use crate::scenario::Scenario;
 use eframe::egui;
 #[cfg(not(target_arch = "wasm32"))]
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 #[cfg(not(target_arch = "wasm32"))]
 use std::sync::Arc;
 
@@ -17,6 +20,7 @@ pub const SLOW_RUN_MS: f64 = 30.0;
 /// What a run gives: the engine's result, or why there is none.
 pub(super) type RunResult = Result<Run, String>;
 
+#[cfg(not(target_arch = "wasm32"))]
 fn compute(scenario: &Scenario, cycle_ends: bool) -> RunResult {
     Run::compute(scenario, cycle_ends).map_err(|e| e.to_string())
 }
@@ -36,6 +40,8 @@ pub(super) struct Runner {
     stop_pending: Arc<AtomicBool>,
     /// Worker threads still running, for tests that check runs never pile up.
     workers: Arc<AtomicUsize>,
+    /// How far the worker's run is (the bits of an `f64`, 0 to 1).
+    fraction_done: Arc<AtomicU64>,
 }
 
 /// Counts a worker thread while it lives (dropped at its end, also if it unwinds).
@@ -77,12 +83,15 @@ impl Runner {
             let ctx = ctx.clone();
             let stop = Arc::new(AtomicBool::new(false));
             self.stop_pending = Arc::clone(&stop);
+            let fraction_done = Arc::new(AtomicU64::new(0.0f64.to_bits()));
+            self.fraction_done = Arc::clone(&fraction_done);
             self.workers.fetch_add(1, Ordering::Relaxed);
             let alive = Alive(Arc::clone(&self.workers));
             std::thread::spawn(move || {
                 let _alive = alive;
                 let started = std::time::Instant::now();
-                let run = Run::compute_unless_stopped(&scenario, cycle_ends, &stop);
+                let run =
+                    Run::compute_unless_stopped(&scenario, cycle_ends, &stop, &fraction_done);
                 // A stopped run is dropped unsent: a newer one is on its way.
                 let run = match run {
                     Ok(Some(run)) => Ok(run),
@@ -122,9 +131,11 @@ impl Runner {
         }
     }
 
-    /// Whether a worker thread is still computing.
-    pub(super) fn is_computing(&self) -> bool {
-        self.pending.is_some()
+    /// How far the worker's run is (0 to 1) while one computes.
+    pub(super) fn progress(&self) -> Option<f64> {
+        self.pending
+            .as_ref()
+            .map(|_| f64::from_bits(self.fraction_done.load(Ordering::Relaxed)))
     }
 
     /// Worker threads still running (the current one, and any stopped one finishing its
@@ -134,42 +145,76 @@ impl Runner {
     }
 }
 
-/// Runs the engine for the app, always in the frame of the change (the web build).
+/// Wall time a frame of the web build may spend on the engine, ms: the page keeps about 30
+/// frames a second while a slow run walks, well inside the browser's 50 ms for a task.
 #[cfg(target_arch = "wasm32")]
-#[derive(Debug)]
-pub(super) struct Runner;
+pub const WEB_FRAME_BUDGET_MS: f64 = 25.0;
+
+/// Runs the engine for the app in the frames of the web build: in the frame of the change as far
+/// as [`WEB_FRAME_BUDGET_MS`] goes, then a slice each frame (a newer change drops the old run).
+#[cfg(target_arch = "wasm32")]
+pub(super) struct Runner {
+    /// The run being walked, if one is not finished yet.
+    pending: Option<PendingRun>,
+}
 
 #[cfg(target_arch = "wasm32")]
 impl Runner {
     /// The web's runner.
     pub(super) fn new() -> Self {
-        Self
+        Self { pending: None }
     }
 
-    /// Nothing to change: the web build always runs in the frame of the change.
+    /// Nothing to change: the web build has no worker to avoid.
     pub(super) fn set_synchronous(&mut self, synchronous: bool) {
         let _ = synchronous;
     }
 
-    /// Runs `scenario` now; always the result.
+    /// Starts `scenario`: the result if it is done within this frame's budget, else `None` (the
+    /// rest comes from [`Runner::poll`] in the next frames, which `ctx` is asked to paint).
     pub(super) fn start(
         &mut self,
         ctx: &egui::Context,
         scenario: &Scenario,
         cycle_ends: bool,
     ) -> Option<RunResult> {
-        let _ = ctx;
-        Some(compute(scenario, cycle_ends))
+        match PendingRun::start(scenario, cycle_ends) {
+            Ok(run) => {
+                self.pending = Some(run);
+                let done = self.walk();
+                if done.is_none() {
+                    ctx.request_repaint();
+                }
+                done
+            }
+            Err(e) => {
+                self.pending = None;
+                Some(Err(e.to_string()))
+            }
+        }
     }
 
-    /// Nothing ever waits.
+    /// Walks the pending run for this frame's budget: the run, once it is complete.
     pub(super) fn poll(&mut self) -> Option<RunResult> {
-        None
+        self.walk()
     }
 
-    /// Never computing between frames.
-    pub(super) fn is_computing(&self) -> bool {
-        false
+    fn walk(&mut self) -> Option<RunResult> {
+        let run = self.pending.as_mut()?;
+        let started_ms = super::clock::now_ms();
+        loop {
+            if run.advance(PendingRun::SLICE_WORK) {
+                return self.pending.take().map(|run| Ok(run.finish()));
+            }
+            if super::clock::now_ms() - started_ms > WEB_FRAME_BUDGET_MS {
+                return None;
+            }
+        }
+    }
+
+    /// How far the pending run is (0 to 1) while one walks.
+    pub(super) fn progress(&self) -> Option<f64> {
+        self.pending.as_ref().map(PendingRun::fraction_done)
     }
 
     /// No worker threads on the web.

@@ -42,6 +42,35 @@ const SOAK_GROWTH_BUDGET_BYTES = 4 << 20;
 const STRICT_TIMING = process.env.RINS_STRICT_TIMING === '1';
 const VIEWPORT = { width: 1440, height: 900 };
 
+// Issue 8 and 11's limits for work the page does between frames: a task (a frame's update) at
+// most FRAME_BUDGET_MS, the whole sensitivity matrix within MATRIX_BUDGET_MS.
+const FRAME_BUDGET_MS = Number(process.env.RINS_FRAME_BUDGET_MS || 50);
+const MATRIX_BUDGET_MS = Number(process.env.RINS_MATRIX_BUDGET_MS || 3000);
+const SLOW_RUN_TIMEOUT_MS = 120_000;
+// A scheme whose net turn per period (1.414... deg) never brings the IMU back to its start:
+// 12 h at 1000 deg/s is 120,000 periods of 13 quadrature pieces, walked one by one (seconds).
+const SLOW_RUN_TOML = `name = "never returns, 1000 deg/s"
+latitude_deg = 30.0
+
+[gyro_mounting_arcsec]
+zx = 10.0
+
+[imu]
+tilt_deg = 45.0
+
+[scheme]
+preset = "custom"
+steps = [{ axis = "outer", angle_deg = 361.41421356, rate_deg_s = 1000.0 }]
+
+[run]
+duration_h = 12.0
+`;
+// Collects the page's long tasks (over 50 ms: the Long Tasks API's threshold).
+const LONG_TASKS = `window.__rinsLongTasks = [];
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) window.__rinsLongTasks.push({ start: e.startTime, ms: e.duration });
+  }).observe({ type: 'longtask', buffered: true });`;
+
 if (!BASE_URL) {
   console.error('usage: node web.test.mjs --url http://127.0.0.1:PORT/ [--out DIR]');
   process.exit(2);
@@ -305,6 +334,8 @@ const LAYOUT = {
   // Fallbacks; findLayout() measures the real ones from a screenshot.
   view3d: rect(390, 70, 700, 360),
   plots: rect(390, 445, 700, 400),
+  // The "Sensitivity matrix" tab of the central panel's tab strip.
+  sensitivityTab: { x: 590, y: 51 },
   // Where the mouse rests between actions: the empty lower part of the lessons panel.
   rest: { x: 1300, y: 860 },
   // The gyro mounting angle eta_xz's drag value in the controls panel: dragged right.
@@ -421,6 +452,28 @@ function colourful(img, r) {
     }
   }
   return n / Math.max(1, (x1 - x0) * (y1 - y0));
+}
+
+/**
+ * Reads the app's status (window.__rinsStatus, src/web.rs `status`) every 100 ms until `done`
+ * holds or `timeoutMs` passes: the readings, whether it got there, and when (ms).
+ */
+async function watchStatus(page, done, timeoutMs) {
+  const seen = [];
+  const t0 = Date.now();
+  for (;;) {
+    const s = await page.evaluate(() => (window.__rinsStatus ? window.__rinsStatus() : null));
+    seen.push(s);
+    if (done(s)) return { seen, done: true, ms: Date.now() - t0 };
+    if (Date.now() - t0 > timeoutMs) return { seen, done: false, ms: Date.now() - t0 };
+    await page.waitForTimeout(100);
+  }
+}
+
+/** The longest task the page ran after `sinceMs` (performance.now() time), and how many. */
+async function longestTaskSince(page, sinceMs) {
+  const tasks = await page.evaluate((t) => (window.__rinsLongTasks || []).filter((e) => e.start >= t), sinceMs ?? 0);
+  return { ms: tasks.reduce((m, e) => Math.max(m, e.ms), 0), count: tasks.length };
 }
 
 /** Opens a page and waits for its first frame; records a failed check when it has none. */
@@ -691,6 +744,64 @@ async function main() {
       }
     }
 
+    // 4f. A slow accepted run (a scheme that never returns to its start, walked piece by piece:
+    // millions of pieces) is walked in slices over the frames: the readout shows its progress,
+    // the page stays live (no task over FRAME_BUDGET_MS after the first frame), and the run
+    // completes.
+    {
+      const app = await openApp(browser, 'slow-run', fragmentOf(SLOW_RUN_TOML),
+        { initScript: LONG_TASKS });
+      if (app) {
+        const watched = await watchStatus(app.page, (s) => s && s.has_run && s.run_progress === null,
+          SLOW_RUN_TIMEOUT_MS);
+        const fractions = watched.seen.map((s) => s?.run_progress).filter((f) => f != null);
+        const growing = fractions.length >= 2 && fractions[fractions.length - 1] > fractions[0];
+        check('slow run: the readout shows a growing progress while it walks',
+          growing && fractions.every((f) => f >= 0 && f <= 1),
+          `${fractions.length} readings, ${fractions.map((f) => (100 * f).toFixed(0) + '%').slice(0, 6).join(' ')}` +
+          `${fractions.length > 6 ? ' ...' : ''}`);
+        check('slow run: it completes', watched.done,
+          watched.done ? `in ${(watched.ms / 1000).toFixed(1)} s` : `not within ${SLOW_RUN_TIMEOUT_MS / 1000} s`);
+        const longest = await longestTaskSince(app.page, app.first.paintedMs ?? app.first.visibleMs);
+        timings.slowRun = { ms: watched.ms, longestTaskMs: longest.ms, longTasks: longest.count };
+        check(`slow run: no task over ${FRAME_BUDGET_MS} ms while it walks`, longest.ms <= FRAME_BUDGET_MS,
+          `longest ${longest.ms.toFixed(0)} ms (${longest.count} tasks over 50 ms)`);
+        await save(app.page, 'slow-run-done');
+        await app.context.close();
+      }
+    }
+
+    // 4g. The sensitivity matrix of every error term for six schemes (72 h each), computed in
+    // the browser a time box a frame: at most MATRIX_BUDGET_MS in all, no task over
+    // FRAME_BUDGET_MS meanwhile, the tab strip showing the progress.
+    {
+      const app = await openApp(browser, 'matrix', '', { initScript: LONG_TASKS });
+      if (app) {
+        await pauseAtZero(app.page, 'matrix');
+        const before = await app.page.evaluate(() => performance.now());
+        await app.page.mouse.click(LAYOUT.sensitivityTab.x, LAYOUT.sensitivityTab.y);
+        await app.page.mouse.move(LAYOUT.rest.x, LAYOUT.rest.y);
+        const watched = await watchStatus(app.page,
+          (s) => s && s.design_tab === 'Sensitivity matrix' && s.design_progress === null, 60_000);
+        const opened = watched.seen.some((s) => s?.design_tab === 'Sensitivity matrix');
+        const progress = watched.seen.map((s) => s?.design_progress).filter(Boolean);
+        check('matrix: the tab opens and shows its progress while it computes',
+          opened && progress.length >= 1, `${progress.length} progress readings, e.g. ${JSON.stringify(progress[0] ?? null)}`);
+        check(`matrix: computed within ${MATRIX_BUDGET_MS / 1000} s`, watched.done && watched.ms <= MATRIX_BUDGET_MS,
+          watched.done ? `${(watched.ms / 1000).toFixed(2)} s` : 'not done within 60 s');
+        const longest = await longestTaskSince(app.page, before);
+        timings.matrix = { ms: watched.ms, longestTaskMs: longest.ms, longTasks: longest.count };
+        check(`matrix: no task over ${FRAME_BUDGET_MS} ms while it computes`, longest.ms <= FRAME_BUDGET_MS,
+          `longest ${longest.ms.toFixed(0)} ms (${longest.count} tasks over 50 ms)`);
+        const shot = await settle(app.page);
+        await save(app.page, 'matrix', shot.buffer);
+        const m = stats(shot.img, LAYOUT.plots);
+        check('matrix: the heatmap is drawn', colourful(shot.img, rect(390, 80, 700, 700)) > 0.05,
+          `${m.distinct} colours below the tab strip`);
+        await app.context.close();
+      }
+    }
+
     // 5. A browser with neither WebGPU nor WebGL2 gets a message, not a blank page.
     const nographics = await open(browser, 'no-graphics', '', {
       initScript: () => {
@@ -728,6 +839,9 @@ async function main() {
     const mb = (b) => ((b ?? 0) / 1048576).toFixed(2);
     console.log(`soak: ${seconds} s at 10000x: JS heap ${mb(start.js)} -> ${mb(end.js)} MB ` +
       `(at most ${mb(most.js)}), wasm memory ${mb(start.wasm)} -> ${mb(end.wasm)} MB`);
+  }
+  for (const [name, t] of [['slow run', timings.slowRun], ['sensitivity matrix', timings.matrix]]) {
+    if (t) console.log(`${name}: ${(t.ms / 1000).toFixed(2)} s, longest task ${t.longestTaskMs.toFixed(0)} ms, ${t.longTasks} tasks over 50 ms`);
   }
   if (timings.wasmBytes !== undefined) {
     console.log(`wasm: ${timings.wasmBytes} bytes, gzip -9: ${timings.wasmGzipBytes} bytes`);

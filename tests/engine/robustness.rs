@@ -314,3 +314,45 @@ proptest! {
         prop_assert!(out.samples.len() <= 51);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// A run walked in slices (as the web app walks a slow run, a few milliseconds a frame) is
+    /// the run walked at once, to the bit: the same samples, periods and final state, for every
+    /// kind of scheme and each sampling option, however small the slices; and the fraction done
+    /// only grows, reaching 1 at the end.
+    #[test]
+    fn a_run_walked_in_slices_is_the_run_walked_at_once(
+        mut s in arb_scenario(),
+        work in 1usize..40,
+        strobe in any::<bool>(),
+        exact in any::<bool>(),
+    ) {
+        use rins_explorer::engine::simulation::{
+            simulate_with, PeriodAccumulations, Propagation, PropagationOptions, SimulationOutput,
+        };
+        let input = s.to_input().unwrap();
+        let period_h = input.scheme.period_s() / 3600.0;
+        s.run.duration_h = s.run.duration_h.min(20.0 * period_h);
+        let input = s.to_input().unwrap();
+        let options = PropagationOptions {
+            samples_at_cycle_ends: strobe,
+            exact_sample_times: exact,
+            ..Default::default()
+        };
+        let at_once = simulate_with(&input, 40, options);
+        let mut periods = PeriodAccumulations::default();
+        let mut run = Propagation::new(&input, 40, options);
+        let mut last_fraction = run.fraction_done();
+        prop_assert_eq!(last_fraction, 0.0);
+        while !run.advance(&mut periods, work) {
+            let fraction = run.fraction_done();
+            prop_assert!(fraction >= last_fraction && fraction <= 1.0);
+            last_fraction = fraction;
+        }
+        prop_assert_eq!(run.fraction_done(), 1.0);
+        let sliced = SimulationOutput::from_parts(run.finish(&mut periods), periods);
+        prop_assert_eq!(sliced, at_once);
+    }
+}

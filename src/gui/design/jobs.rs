@@ -17,20 +17,7 @@ use crate::engine::navigation::NavErrorState;
 use crate::engine::simulation::SimulationOutput;
 use crate::scenario::{ErrorTerm, FieldError, Scenario};
 
-/// Wall-clock milliseconds from an arbitrary origin (`std::time::Instant` panics on wasm).
-pub fn now_ms() -> f64 {
-    #[cfg(target_arch = "wasm32")]
-    {
-        js_sys::Date::now()
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        use std::sync::OnceLock;
-        use std::time::Instant;
-        static ORIGIN: OnceLock<Instant> = OnceLock::new();
-        ORIGIN.get_or_init(Instant::now).elapsed().as_secs_f64() * 1000.0
-    }
-}
+pub use super::super::clock::now_ms;
 
 /// How far one [`Job::step`] may go.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -103,10 +103,14 @@ impl RinsApp {
             ));
             ui.add_space(3.0);
         });
-        if self.is_computing() {
+        if let Some(fraction) = self.run_progress() {
             ui.horizontal(|ui| {
                 ui.spinner();
-                ui.label("computing…");
+                ui.add(
+                    egui::ProgressBar::new(fraction as f32)
+                        .desired_width(120.0)
+                        .text(format!("computing… {:.0} %", 100.0 * fraction)),
+                );
             });
         }
     }
