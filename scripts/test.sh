@@ -29,6 +29,19 @@ apt_install() {
 # wgpu finds no adapter on a machine without a GPU unless Mesa's software Vulkan is there.
 apt_install mesa-vulkan-drivers libvulkan1
 
+# The web build (its own target folder, target/web) goes on in the background while the native
+# tests build: most of its time is the size-optimised module's single-threaded link-time
+# optimisation, which leaves a core to the native build. Its output waits in a log until the
+# browser test, which runs alone (it times frames).
+WEB_BUILD_PID=""
+WEB_BUILD_LOG="$(mktemp)"
+trap 'rm -f "$WEB_BUILD_LOG"; [[ -n "$WEB_BUILD_PID" ]] && kill "$WEB_BUILD_PID" 2>/dev/null || true' EXIT
+if [[ "${SKIP_WEB:-0}" != 1 ]]; then
+  say "web build (scripts/build-web.sh) in the background"
+  bash scripts/build-web.sh >"$WEB_BUILD_LOG" 2>&1 &
+  WEB_BUILD_PID=$!
+fi
+
 say "cargo test (engine, command line, GUI)"
 cargo test --all-targets --locked
 
@@ -41,8 +54,17 @@ NO_GUI_TARGET="${CARGO_TARGET_DIR:-$ROOT/target}/debug/rins-explorer"
   python3 -c 'import json, sys; assert json.load(sys.stdin)["period_s"] > 0'
 "$NO_GUI_TARGET" | grep "simulate" >/dev/null # without the GUI, no arguments print the help
 
-if [[ "${SKIP_WEB:-0}" != 1 ]]; then
+if [[ -n "$WEB_BUILD_PID" ]]; then
+  say "waiting for the web build"
+  web_status=0
+  wait "$WEB_BUILD_PID" || web_status=$?
+  WEB_BUILD_PID=""
+  cat "$WEB_BUILD_LOG" >&2
+  if [[ $web_status != 0 ]]; then
+    say "the web build failed (exit $web_status)"
+    exit "$web_status"
+  fi
   say "browser test"
-  bash scripts/test-web.sh
+  SKIP_BUILD=1 bash scripts/test-web.sh
 fi
 say "all tests passed"
