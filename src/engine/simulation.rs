@@ -523,8 +523,7 @@ impl Propagation {
                 let t1_s = t0_s + piece.length_s;
                 while let Some(t_s) = self.sampler.next_grid_time_inside(t0_s, t1_s) {
                     let part = IntervalMap::new(&quadrature.a, t_s - t0_s);
-                    let x_at =
-                        part.transition * self.x + quadrature.forced(&part, period_k, piece);
+                    let x_at = part.transition * self.x + quadrature.forced(&part, period_k, piece);
                     self.sampler.offer(t_s, &x_at, &self.earth);
                 }
             }
@@ -563,8 +562,11 @@ impl Propagation {
             Some(End::Stopped(t_s)) => Some(t_s),
             _ => None,
         };
-        let final_sample =
-            NavSample::new(stopped_at_s.unwrap_or(self.duration_s), &self.x, &self.earth);
+        let final_sample = NavSample::new(
+            stopped_at_s.unwrap_or(self.duration_s),
+            &self.x,
+            &self.earth,
+        );
         let samples = self.sampler.finish(final_sample);
         let period_count = match &self.cycle.repeat {
             Some(_) if stopped_at_s.is_some() => 0,

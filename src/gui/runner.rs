@@ -90,8 +90,7 @@ impl Runner {
             std::thread::spawn(move || {
                 let _alive = alive;
                 let started = std::time::Instant::now();
-                let run =
-                    Run::compute_unless_stopped(&scenario, cycle_ends, &stop, &fraction_done);
+                let run = Run::compute_unless_stopped(&scenario, cycle_ends, &stop, &fraction_done);
                 // A stopped run is dropped unsent: a newer one is on its way.
                 let run = match run {
                     Ok(Some(run)) => Ok(run),
