@@ -213,26 +213,28 @@ impl MountingArcsec {
 
     /// One angle, arcsec.
     pub fn get(&self, angle: MountingAngle) -> f64 {
-        match angle {
-            MountingAngle::Xy => self.xy,
-            MountingAngle::Xz => self.xz,
-            MountingAngle::Yx => self.yx,
-            MountingAngle::Yz => self.yz,
-            MountingAngle::Zx => self.zx,
-            MountingAngle::Zy => self.zy,
-        }
+        let Self {
+            xy,
+            xz,
+            yx,
+            yz,
+            zx,
+            zy,
+        } = *self;
+        angle.pick([xy, xz, yx, yz, zx, zy])
     }
 
     /// One angle to change, arcsec.
     pub fn get_mut(&mut self, angle: MountingAngle) -> &mut f64 {
-        match angle {
-            MountingAngle::Xy => &mut self.xy,
-            MountingAngle::Xz => &mut self.xz,
-            MountingAngle::Yx => &mut self.yx,
-            MountingAngle::Yz => &mut self.yz,
-            MountingAngle::Zx => &mut self.zx,
-            MountingAngle::Zy => &mut self.zy,
-        }
+        let Self {
+            xy,
+            xz,
+            yx,
+            yz,
+            zx,
+            zy,
+        } = self;
+        angle.pick([xy, xz, yx, yz, zx, zy])
     }
 
     /// Whether every angle is zero (such a table is left out of a written file).

@@ -68,6 +68,21 @@ impl MountingAngle {
         self as usize
     }
 
+    /// This angle's entry of `six` given in the order of [`MountingAngle::ALL`]: the one place
+    /// that ties the six angles to their places, for every set of the six (radians, the file's
+    /// arcseconds, or references to change them).
+    pub fn pick<T>(self, six: [T; 6]) -> T {
+        let [xy, xz, yx, yz, zx, zy] = six;
+        match self {
+            MountingAngle::Xy => xy,
+            MountingAngle::Xz => xz,
+            MountingAngle::Yx => yx,
+            MountingAngle::Yz => yz,
+            MountingAngle::Zx => zx,
+            MountingAngle::Zy => zy,
+        }
+    }
+
     /// The row of `dC` in eq. (8) the angle sits in: the sensor's axis (`"x"`, `"y"`, `"z"`).
     pub fn row(self) -> &'static str {
         &self.key()[..1]
@@ -122,26 +137,20 @@ impl MountingAngles {
 
     /// One angle, rad.
     pub fn get(&self, angle: MountingAngle) -> f64 {
-        match angle {
-            MountingAngle::Xy => self.xy,
-            MountingAngle::Xz => self.xz,
-            MountingAngle::Yx => self.yx,
-            MountingAngle::Yz => self.yz,
-            MountingAngle::Zx => self.zx,
-            MountingAngle::Zy => self.zy,
-        }
+        angle.pick(self.to_array())
     }
 
     /// One angle to change, rad.
     pub fn get_mut(&mut self, angle: MountingAngle) -> &mut f64 {
-        match angle {
-            MountingAngle::Xy => &mut self.xy,
-            MountingAngle::Xz => &mut self.xz,
-            MountingAngle::Yx => &mut self.yx,
-            MountingAngle::Yz => &mut self.yz,
-            MountingAngle::Zx => &mut self.zx,
-            MountingAngle::Zy => &mut self.zy,
-        }
+        let Self {
+            xy,
+            xz,
+            yx,
+            yz,
+            zx,
+            zy,
+        } = self;
+        angle.pick([xy, xz, yx, yz, zx, zy])
     }
 
     /// The angles as `[xy, xz, yx, yz, zx, zy]`, rad.
@@ -240,6 +249,17 @@ mod tests {
         }
         assert_eq!(MountingAngle::Zx.key(), "zx");
         assert_eq!(MountingAngle::Zx.row(), "z");
+    }
+
+    #[test]
+    fn each_angle_is_read_and_changed_in_its_own_place() {
+        let mut eta = MountingAngles::default();
+        for (i, a) in MountingAngle::ALL.into_iter().enumerate() {
+            assert_eq!(a.pick(MountingAngle::ALL), a);
+            *eta.get_mut(a) = i as f64 + 1.0;
+            assert_eq!(eta.get(a), i as f64 + 1.0);
+        }
+        assert_eq!(eta.to_array(), [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
     }
 
     #[test]
