@@ -389,6 +389,59 @@ impl ErrorTable {
     }
 }
 
+/// A table of error terms, whatever its layout: its terms by their index in
+/// [`ErrorTable::components`].
+trait TermTable {
+    /// Term `c`'s value.
+    fn component(&self, c: usize) -> f64;
+    /// Term `c`'s value to change.
+    fn component_mut(&mut self, c: usize) -> &mut f64;
+}
+
+impl TermTable for MountingArcsec {
+    fn component(&self, c: usize) -> f64 {
+        self.get(MountingAngle::ALL[c])
+    }
+    fn component_mut(&mut self, c: usize) -> &mut f64 {
+        self.get_mut(MountingAngle::ALL[c])
+    }
+}
+
+impl TermTable for AxesSpec {
+    fn component(&self, c: usize) -> f64 {
+        self.to_vector()[c]
+    }
+    fn component_mut(&mut self, c: usize) -> &mut f64 {
+        self.get_mut(c)
+    }
+}
+
+/// The field of the scenario `$s` that holds `$table`'s values (its 1-sigmas when `$sigma`), as
+/// a `&dyn TermTable`, or a `&mut dyn TermTable` when given `mut`: the one map from the tables
+/// to the scenario's fields, for reading and for changing (a macro, as no function is generic
+/// over `&` and `&mut`).
+macro_rules! term_table {
+    ($s:expr, $table:expr, $sigma:expr $(, $m:tt)?) => {{
+        let table: &$($m)? dyn TermTable = match ($table, $sigma) {
+            (ErrorTable::GyroMounting, false) => &$($m)? $s.gyro_mounting_arcsec,
+            (ErrorTable::GyroMounting, true) => &$($m)? $s.gyro_mounting_arcsec_sigma,
+            (ErrorTable::AccelMounting, false) => &$($m)? $s.accel_mounting_arcsec,
+            (ErrorTable::AccelMounting, true) => &$($m)? $s.accel_mounting_arcsec_sigma,
+            (ErrorTable::GyroBias, false) => &$($m)? $s.gyro_bias_deg_h,
+            (ErrorTable::GyroBias, true) => &$($m)? $s.gyro_bias_deg_h_sigma,
+            (ErrorTable::GyroScaleFactor, false) => &$($m)? $s.gyro_scale_factor_ppm,
+            (ErrorTable::GyroScaleFactor, true) => &$($m)? $s.gyro_scale_factor_ppm_sigma,
+            (ErrorTable::GyroScaleAsymmetry, false) => &$($m)? $s.gyro_scale_asymmetry_ppm,
+            (ErrorTable::GyroScaleAsymmetry, true) => &$($m)? $s.gyro_scale_asymmetry_ppm_sigma,
+            (ErrorTable::AccelBias, false) => &$($m)? $s.accel_bias_ug,
+            (ErrorTable::AccelBias, true) => &$($m)? $s.accel_bias_ug_sigma,
+            (ErrorTable::AccelScaleFactor, false) => &$($m)? $s.accel_scale_factor_ppm,
+            (ErrorTable::AccelScaleFactor, true) => &$($m)? $s.accel_scale_factor_ppm_sigma,
+        };
+        table
+    }};
+}
+
 /// One error term: a table and one key in it (e.g. `gyro_bias_deg_h.z`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ErrorTerm {
@@ -928,64 +981,22 @@ impl Scenario {
 
     /// The value of one error term, in its table's unit.
     pub fn value(&self, term: ErrorTerm) -> f64 {
-        let c = term.component;
-        match term.table {
-            ErrorTable::GyroMounting => self.gyro_mounting_arcsec.get(MountingAngle::ALL[c]),
-            ErrorTable::AccelMounting => self.accel_mounting_arcsec.get(MountingAngle::ALL[c]),
-            ErrorTable::GyroBias => self.gyro_bias_deg_h.to_vector()[c],
-            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm.to_vector()[c],
-            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm.to_vector()[c],
-            ErrorTable::AccelBias => self.accel_bias_ug.to_vector()[c],
-            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm.to_vector()[c],
-        }
+        term_table!(self, term.table, false).component(term.component)
     }
 
     /// One error term's value to change, in its table's unit.
     pub fn value_mut(&mut self, term: ErrorTerm) -> &mut f64 {
-        let c = term.component;
-        match term.table {
-            ErrorTable::GyroMounting => self.gyro_mounting_arcsec.get_mut(MountingAngle::ALL[c]),
-            ErrorTable::AccelMounting => self.accel_mounting_arcsec.get_mut(MountingAngle::ALL[c]),
-            ErrorTable::GyroBias => self.gyro_bias_deg_h.get_mut(c),
-            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm.get_mut(c),
-            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm.get_mut(c),
-            ErrorTable::AccelBias => self.accel_bias_ug.get_mut(c),
-            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm.get_mut(c),
-        }
+        term_table!(self, term.table, false, mut).component_mut(term.component)
     }
 
     /// The 1-sigma of one error term, in its table's unit.
     pub fn sigma(&self, term: ErrorTerm) -> f64 {
-        let c = term.component;
-        match term.table {
-            ErrorTable::GyroMounting => self.gyro_mounting_arcsec_sigma.get(MountingAngle::ALL[c]),
-            ErrorTable::AccelMounting => {
-                self.accel_mounting_arcsec_sigma.get(MountingAngle::ALL[c])
-            }
-            ErrorTable::GyroBias => self.gyro_bias_deg_h_sigma.to_vector()[c],
-            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm_sigma.to_vector()[c],
-            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm_sigma.to_vector()[c],
-            ErrorTable::AccelBias => self.accel_bias_ug_sigma.to_vector()[c],
-            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm_sigma.to_vector()[c],
-        }
+        term_table!(self, term.table, true).component(term.component)
     }
 
     /// One error term's 1-sigma to change, in its table's unit.
     pub fn sigma_mut(&mut self, term: ErrorTerm) -> &mut f64 {
-        let c = term.component;
-        match term.table {
-            ErrorTable::GyroMounting => self
-                .gyro_mounting_arcsec_sigma
-                .get_mut(MountingAngle::ALL[c]),
-            ErrorTable::AccelMounting => self
-                .accel_mounting_arcsec_sigma
-                .get_mut(MountingAngle::ALL[c]),
-            ErrorTable::GyroBias => self.gyro_bias_deg_h_sigma.get_mut(c),
-            ErrorTable::GyroScaleFactor => self.gyro_scale_factor_ppm_sigma.get_mut(c),
-            ErrorTable::GyroScaleAsymmetry => self.gyro_scale_asymmetry_ppm_sigma.get_mut(c),
-            ErrorTable::AccelBias => self.accel_bias_ug_sigma.get_mut(c),
-            ErrorTable::AccelScaleFactor => self.accel_scale_factor_ppm_sigma.get_mut(c),
-        }
+        term_table!(self, term.table, true, mut).component_mut(term.component)
     }
 
     /// Every error term set to zero (the sigmas kept): the IMU without its errors.
