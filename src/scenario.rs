@@ -590,6 +590,47 @@ impl StepSpec {
     }
 }
 
+/// A file step as the engine's: degrees to radians. The file's words and units for a step
+/// live here, both ways.
+impl From<StepSpec> for Step {
+    fn from(step: StepSpec) -> Self {
+        match step {
+            StepSpec::Rotate {
+                axis,
+                angle_deg,
+                rate_deg_s,
+            } => Step::Rotate {
+                axis,
+                angle_rad: angle_deg.to_radians(),
+                speed_rad_s: rate_deg_s.to_radians(),
+            },
+            StepSpec::Dwell { dwell_s } => Step::Dwell {
+                duration_s: dwell_s,
+            },
+        }
+    }
+}
+
+/// An engine step as the file writes it (a preset's steps seed the custom editor).
+impl From<Step> for StepSpec {
+    fn from(step: Step) -> Self {
+        match step {
+            Step::Rotate {
+                axis,
+                angle_rad,
+                speed_rad_s,
+            } => StepSpec::Rotate {
+                axis,
+                angle_deg: angle_rad.to_degrees(),
+                rate_deg_s: speed_rad_s.to_degrees(),
+            },
+            Step::Dwell { duration_s } => StepSpec::Dwell {
+                dwell_s: duration_s,
+            },
+        }
+    }
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawStep {
@@ -1038,25 +1079,7 @@ impl Scenario {
             SchemePreset::DualAxis8 => Scheme::dual_axis_8(rate, s.dwell_s),
             SchemePreset::DualAxis16 => Scheme::dual_axis_16(rate, s.dwell_s),
             SchemePreset::Static => Ok(Scheme::stationary()),
-            SchemePreset::Custom => Scheme::new(
-                s.steps
-                    .iter()
-                    .map(|st| match *st {
-                        StepSpec::Rotate {
-                            axis,
-                            angle_deg,
-                            rate_deg_s,
-                        } => Step::Rotate {
-                            axis,
-                            angle_rad: angle_deg.to_radians(),
-                            speed_rad_s: rate_deg_s.to_radians(),
-                        },
-                        StepSpec::Dwell { dwell_s } => Step::Dwell {
-                            duration_s: dwell_s,
-                        },
-                    })
-                    .collect(),
-            ),
+            SchemePreset::Custom => Scheme::new(s.steps.iter().copied().map(Step::from).collect()),
         }
     }
 

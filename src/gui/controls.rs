@@ -8,7 +8,7 @@
 
 use crate::engine::earth::EarthModel;
 use crate::engine::mounting::{split_orthogonal_skew, MountingAngle, ARCSEC_PER_RAD};
-use crate::engine::scheme::{GimbalAxis, Step};
+use crate::engine::scheme::GimbalAxis;
 use crate::scenario::{
     ErrorTable, ErrorTerm, Scenario, SchemePreset, Spelling, StepSpec, MAX_DURATION_H, MAX_DWELL_S,
     MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
@@ -601,24 +601,7 @@ fn mounting_split_ui(ui: &mut egui::Ui, scenario: &Scenario) {
 /// The current scheme's steps as file steps (for seeding the custom editor).
 fn steps_of(scenario: &Scenario) -> Vec<StepSpec> {
     match scenario.build_scheme() {
-        Ok(scheme) => scheme
-            .steps()
-            .iter()
-            .map(|s| match *s {
-                Step::Rotate {
-                    axis,
-                    angle_rad,
-                    speed_rad_s,
-                } => StepSpec::Rotate {
-                    axis,
-                    angle_deg: angle_rad.to_degrees(),
-                    rate_deg_s: speed_rad_s.to_degrees(),
-                },
-                Step::Dwell { duration_s } => StepSpec::Dwell {
-                    dwell_s: duration_s,
-                },
-            })
-            .collect(),
+        Ok(scheme) => scheme.steps().iter().copied().map(StepSpec::from).collect(),
         Err(_) => Vec::new(),
     }
 }
