@@ -219,6 +219,34 @@ fn symbol_label(ui: &mut egui::Ui, text: &str) -> egui::Response {
     .inner
 }
 
+/// Where a [`NumberField`]'s number lives in the scenario.
+#[derive(Clone, Copy)]
+enum Slot {
+    /// A scalar of its own, read by `get` and written by `set`.
+    Scalar {
+        get: fn(&Scenario) -> f64,
+        set: fn(&mut Scenario, f64),
+    },
+    /// An error term's value ([`Scenario::value`]).
+    Term(ErrorTerm),
+}
+
+impl Slot {
+    fn get(self, scenario: &Scenario) -> f64 {
+        match self {
+            Slot::Scalar { get, .. } => get(scenario),
+            Slot::Term(term) => scenario.value(term),
+        }
+    }
+
+    fn set(self, scenario: &mut Scenario, v: f64) {
+        match self {
+            Slot::Scalar { set, .. } => set(scenario, v),
+            Slot::Term(term) => *scenario.value_mut(term) = v,
+        }
+    }
+}
+
 /// One numeric value of the scenario as the panel shows it: its symbol (with tooltip), the
 /// value and its unit, and its refusal message under it.
 struct NumberField<'a> {
@@ -231,22 +259,17 @@ struct NumberField<'a> {
     /// Drag speed, value units per point.
     speed: f64,
     limit: Limit,
+    /// Where the value is read and written.
+    slot: Slot,
 }
 
 impl NumberField<'_> {
     /// Draws the row; returns whether the scenario changed.
-    fn show(
-        &self,
-        ui: &mut egui::Ui,
-        scenario: &mut Scenario,
-        errors: &mut FieldErrors,
-        get: impl Fn(&Scenario) -> f64,
-        set: impl FnOnce(&mut Scenario, f64),
-    ) -> bool {
+    fn show(&self, ui: &mut egui::Ui, scenario: &mut Scenario, errors: &mut FieldErrors) -> bool {
         let mut changed = false;
         ui.horizontal(|ui| {
             let label = symbol_label(ui, self.symbol).on_hover_text(self.tooltip);
-            let old = get(scenario);
+            let old = self.slot.get(scenario);
             if let Some(commit) = committed_value(
                 ui,
                 VALUE_WIDTH,
@@ -256,7 +279,7 @@ impl NumberField<'_> {
                 Some(label.id),
                 self.tooltip,
             ) {
-                changed = self.apply(scenario, errors, &commit, set);
+                changed = self.apply(scenario, errors, &commit);
             }
         });
         if let Some(message) = errors.get(self.key) {
@@ -265,13 +288,7 @@ impl NumberField<'_> {
         changed
     }
 
-    fn apply(
-        &self,
-        scenario: &mut Scenario,
-        errors: &mut FieldErrors,
-        commit: &Commit,
-        set: impl FnOnce(&mut Scenario, f64),
-    ) -> bool {
+    fn apply(&self, scenario: &mut Scenario, errors: &mut FieldErrors, commit: &Commit) -> bool {
         let shown = commit.shown();
         if commit.typed.is_some() && parse_number(&shown).is_none() {
             errors.insert(
@@ -284,9 +301,127 @@ impl NumberField<'_> {
             errors.insert(self.key.to_owned(), format!("`{shown}` is {why}"));
             return false;
         }
-        try_edit(scenario, errors, self.key, &shown, |s| set(s, commit.value))
+        try_edit(scenario, errors, self.key, &shown, |s| {
+            self.slot.set(s, commit.value)
+        })
     }
 }
+
+/// Draws `fields` one under the other; returns whether the scenario changed.
+fn number_fields(
+    ui: &mut egui::Ui,
+    scenario: &mut Scenario,
+    errors: &mut FieldErrors,
+    fields: &[NumberField<'_>],
+) -> bool {
+    let mut changed = false;
+    for field in fields {
+        changed |= field.show(ui, scenario, errors);
+    }
+    changed
+}
+
+/// The IMU's attitude on the inner gimbal, eq. (9) and (19).
+const IMU_FIELDS: [NumberField<'static>; 3] = [
+    NumberField {
+        key: "imu.heading_deg",
+        symbol: "theta0",
+        tooltip: "θ0: initial heading of body x from East toward North (eq. 19), deg.",
+        unit: "°",
+        speed: 0.5,
+        limit: Limit::Finite,
+        slot: Slot::Scalar {
+            get: |s| s.imu.heading_deg,
+            set: |s, v| s.imu.heading_deg = v,
+        },
+    },
+    NumberField {
+        key: "imu.tilt_deg",
+        symbol: "theta",
+        tooltip: "θ: tilt between body z and the rotation axis, deg, from 0 to 90. Zero \
+                  is the aligned case of sec. 3.2 (eq. 20); small tilts give eq. (21).",
+        unit: "°",
+        speed: 0.1,
+        limit: Limit::Between(0.0, 90.0),
+        slot: Slot::Scalar {
+            get: |s| s.imu.tilt_deg,
+            set: |s, v| s.imu.tilt_deg = v,
+        },
+    },
+    NumberField {
+        key: "imu.tilt_azimuth_deg",
+        symbol: "psi",
+        tooltip: "ψ: azimuth, from body x, of the body-horizontal axis a = [cos ψ, sin ψ, \
+                  0] the tilt turns about, deg.",
+        unit: "°",
+        speed: 0.5,
+        limit: Limit::Finite,
+        slot: Slot::Scalar {
+            get: |s| s.imu.tilt_azimuth_deg,
+            set: |s, v| s.imu.tilt_azimuth_deg = v,
+        },
+    },
+];
+
+/// The site and the run's length (the Earth model, a menu, is drawn after them).
+const SITE_AND_RUN_FIELDS: [NumberField<'static>; 2] = [
+    NumberField {
+        key: "latitude_deg",
+        symbol: "L",
+        tooltip: "L: latitude, deg, within ±89.9. Sets ω_ie^n = [0, ω_ie cos L, ω_ie sin \
+                  L] (ω_ieN, ω_ieU in the paper).",
+        unit: "°",
+        speed: 0.5,
+        limit: Limit::Within(MAX_LATITUDE_DEG),
+        slot: Slot::Scalar {
+            get: |s| s.latitude_deg,
+            set: |s, v| s.latitude_deg = v,
+        },
+    },
+    NumberField {
+        key: "run.duration_h",
+        symbol: "run length",
+        tooltip: "How long the navigation error is propagated, h, more than 0 and at \
+                  most 720.",
+        unit: "h",
+        speed: 0.5,
+        limit: Limit::PositiveAtMost(MAX_DURATION_H),
+        slot: Slot::Scalar {
+            get: |s| s.run.duration_h,
+            set: |s, v| s.run.duration_h = v,
+        },
+    },
+];
+
+/// The rotation rate of a preset that turns.
+const RATE_FIELD: NumberField<'static> = NumberField {
+    key: "scheme.rate_deg_s",
+    symbol: "omega",
+    tooltip: "ω: rotation rate, deg/s, nonzero, |ω| at most 1000. The sign is the \
+              direction: + turns counter-clockwise about U seen from above. Eq. (17)'s \
+              2π·sign(ω)·Δ'33 term follows it.",
+    unit: "°/s",
+    speed: 0.1,
+    limit: Limit::NonzeroWithin(MAX_RATE_DEG_S),
+    slot: Slot::Scalar {
+        get: |s| s.scheme.rate_deg_s,
+        set: |s, v| s.scheme.rate_deg_s = v,
+    },
+};
+
+/// The stop at each position of a preset that stops.
+const DWELL_FIELD: NumberField<'static> = NumberField {
+    key: "scheme.dwell_s",
+    symbol: "dwell",
+    tooltip: "How long the IMU stops at each position, s, from 0 to 86400.",
+    unit: "s",
+    speed: 1.0,
+    limit: Limit::Between(0.0, MAX_DWELL_S),
+    slot: Slot::Scalar {
+        get: |s| s.scheme.dwell_s,
+        set: |s, v| s.scheme.dwell_s = v,
+    },
+};
 
 /// The error tables beside mounting, in panel order, each with its group title and what its
 /// terms mean (the tooltips say the symbol, the unit, the range and the model's term).
@@ -339,14 +474,9 @@ fn error_term_row(
         unit: table.unit(),
         speed: table.unit_size() / 10.0,
         limit: Limit::Within(table.max_abs()),
+        slot: Slot::Term(term),
     }
-    .show(
-        ui,
-        scenario,
-        errors,
-        |s| s.value(term),
-        |s, v| *s.value_mut(term) = v,
-    )
+    .show(ui, scenario, errors)
 }
 
 /// The groups of the bias, scale-factor and asymmetry terms; a group with a nonzero term opens.
@@ -452,53 +582,7 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
     egui::CollapsingHeader::new("IMU attitude  M = Rz(θ0)·Rot(a, θ) (eq. 9, 19)")
         .default_open(true)
         .show(ui, |ui| {
-            changed |= NumberField {
-                key: "imu.heading_deg",
-                symbol: "theta0",
-                tooltip: "θ0: initial heading of body x from East toward North (eq. 19), deg.",
-                unit: "°",
-                speed: 0.5,
-                limit: Limit::Finite,
-            }
-            .show(
-                ui,
-                scenario,
-                errors,
-                |s| s.imu.heading_deg,
-                |s, v| s.imu.heading_deg = v,
-            );
-            changed |= NumberField {
-                key: "imu.tilt_deg",
-                symbol: "theta",
-                tooltip: "θ: tilt between body z and the rotation axis, deg, from 0 to 90. Zero \
-                          is the aligned case of sec. 3.2 (eq. 20); small tilts give eq. (21).",
-                unit: "°",
-                speed: 0.1,
-                limit: Limit::Between(0.0, 90.0),
-            }
-            .show(
-                ui,
-                scenario,
-                errors,
-                |s| s.imu.tilt_deg,
-                |s, v| s.imu.tilt_deg = v,
-            );
-            changed |= NumberField {
-                key: "imu.tilt_azimuth_deg",
-                symbol: "psi",
-                tooltip: "ψ: azimuth, from body x, of the body-horizontal axis a = [cos ψ, sin ψ, \
-                          0] the tilt turns about, deg.",
-                unit: "°",
-                speed: 0.5,
-                limit: Limit::Finite,
-            }
-            .show(
-                ui,
-                scenario,
-                errors,
-                |s| s.imu.tilt_azimuth_deg,
-                |s, v| s.imu.tilt_azimuth_deg = v,
-            );
+            changed |= number_fields(ui, scenario, errors, &IMU_FIELDS);
         });
 
     egui::CollapsingHeader::new("Rotation scheme")
@@ -511,38 +595,7 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
     egui::CollapsingHeader::new("Site and run")
         .default_open(true)
         .show(ui, |ui| {
-            changed |= NumberField {
-                key: "latitude_deg",
-                symbol: "L",
-                tooltip: "L: latitude, deg, within ±89.9. Sets ω_ie^n = [0, ω_ie cos L, ω_ie sin \
-                          L] (ω_ieN, ω_ieU in the paper).",
-                unit: "°",
-                speed: 0.5,
-                limit: Limit::Within(MAX_LATITUDE_DEG),
-            }
-            .show(
-                ui,
-                scenario,
-                errors,
-                |s| s.latitude_deg,
-                |s, v| s.latitude_deg = v,
-            );
-            changed |= NumberField {
-                key: "run.duration_h",
-                symbol: "run length",
-                tooltip: "How long the navigation error is propagated, h, more than 0 and at \
-                          most 720.",
-                unit: "h",
-                speed: 0.5,
-                limit: Limit::PositiveAtMost(MAX_DURATION_H),
-            }
-            .show(
-                ui,
-                scenario,
-                errors,
-                |s| s.run.duration_h,
-                |s, v| s.run.duration_h = v,
-            );
+            changed |= number_fields(ui, scenario, errors, &SITE_AND_RUN_FIELDS);
             ui.horizontal(|ui| {
                 let label = symbol_label(ui, "Earth model").on_hover_text(
                     "wgs84: meridian and prime-vertical radii and normal gravity at L; \
@@ -658,23 +711,7 @@ fn scheme_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsSta
         }
     });
     if scenario.scheme.preset.has_rate() {
-        changed |= NumberField {
-            key: "scheme.rate_deg_s",
-            symbol: "omega",
-            tooltip: "ω: rotation rate, deg/s, nonzero, |ω| at most 1000. The sign is the \
-                      direction: + turns counter-clockwise about U seen from above. Eq. (17)'s \
-                      2π·sign(ω)·Δ'33 term follows it.",
-            unit: "°/s",
-            speed: 0.1,
-            limit: Limit::NonzeroWithin(MAX_RATE_DEG_S),
-        }
-        .show(
-            ui,
-            scenario,
-            &mut state.errors,
-            |s| s.scheme.rate_deg_s,
-            |s, v| s.scheme.rate_deg_s = v,
-        );
+        changed |= RATE_FIELD.show(ui, scenario, &mut state.errors);
         ui.horizontal(|ui| {
             symbol_label(ui, "direction");
             let positive = scenario.scheme.rate_deg_s > 0.0;
@@ -693,21 +730,7 @@ fn scheme_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsSta
             }
         });
         if scenario.scheme.preset.has_stops() {
-            changed |= NumberField {
-                key: "scheme.dwell_s",
-                symbol: "dwell",
-                tooltip: "How long the IMU stops at each position, s, from 0 to 86400.",
-                unit: "s",
-                speed: 1.0,
-                limit: Limit::Between(0.0, MAX_DWELL_S),
-            }
-            .show(
-                ui,
-                scenario,
-                &mut state.errors,
-                |s| s.scheme.dwell_s,
-                |s, v| s.scheme.dwell_s = v,
-            );
+            changed |= DWELL_FIELD.show(ui, scenario, &mut state.errors);
         }
     }
     if scenario.scheme.preset == SchemePreset::Custom {
