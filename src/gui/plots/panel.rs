@@ -1,0 +1,465 @@
+//! The plots panel: `eps^n` over a few periods, the accumulation per period beside eq. (17),
+//! and the navigation error over the run. The run-wide plots share their time axis; every plot
+//! draws a cursor at the current time, and a click on a plot moves the time there.
+
+use super::{
+    dense_series, legend_row, plot, x_axis, y_axis, Dash, LegendEntry, SeriesStyle, BAND_LEGEND,
+    ENU_COLORS, ENU_LIGHT,
+};
+use crate::gui::model::{Plotted, M_PER_NMI, S_PER_H};
+use eframe::egui::{self, Color32};
+use egui_plot::{
+    AxisHints, Bar, BarChart, HLine, HPlacement, Line, LineStyle, PlotPoints, PlotUi, VLine,
+};
+
+const CURSOR: Color32 = Color32::from_rgb(250, 220, 90);
+const POSITION: Color32 = Color32::from_rgb(230, 170, 80);
+const ENU: [&str; 3] = ["E", "N", "U"];
+
+/// The time axis of the run-wide plots, in hours; where the plot drew an envelope its label
+/// says what the band and the line are (there, not in the legend above: no extra line of
+/// height on a small window).
+fn hours_axis(band: bool) -> AxisHints<'static> {
+    if band {
+        x_axis(&format!("t (h) · {BAND_LEGEND}"), false)
+    } else {
+        x_axis("t (h)", false)
+    }
+}
+
+/// Whether a plot drew an envelope last frame (its axis label, made before the plot draws,
+/// says so this frame: one frame late at worst, when a zoom crosses the threshold).
+fn band_drawn(ui: &egui::Ui, id: egui::Id) -> bool {
+    ui.data(|d| d.get_temp::<bool>(id)).unwrap_or(false)
+}
+
+fn set_band_drawn(ui: &egui::Ui, id: egui::Id, drawn: bool) {
+    ui.data_mut(|d| d.insert_temp(id, drawn));
+}
+
+/// Component `c` (0 E, 1 N, 2 U) of `[t, E, N, U]` rows as `[t, value]`.
+fn component(points: &[[f64; 4]], c: usize) -> Vec<[f64; 2]> {
+    points.iter().map(|p| [p[0], p[c + 1]]).collect()
+}
+
+fn series(points: &[[f64; 4]], c: usize) -> PlotPoints<'static> {
+    points.iter().map(|p| [p[0], p[c + 1]]).collect()
+}
+
+/// Scheme periods in the window of the run-wide plots' envelopes.
+pub const ENVELOPE_PERIODS: f64 = 2.0;
+
+/// A staircase: each period's value held across the period, so it reads as steps.
+fn steps(points: &[[f64; 4]], c: usize, stride: usize) -> PlotPoints<'static> {
+    let half = 0.5 * stride as f64;
+    points
+        .iter()
+        .flat_map(|p| [[p[0] - half, p[c + 1]], [p[0] + half, p[c + 1]]])
+        .collect()
+}
+
+/// An English ordinal: `1st`, `2nd`, `3rd`, `4th`, `11th`, `12th`, `13th`, `21st`, `29th`.
+pub fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
+}
+
+/// The smallest half-span of the period plot's y axis, arcsec.
+const MIN_PERIOD_SPAN_ARCSEC: f64 = 1e-5;
+
+/// The unit the position plot uses: metres below a nautical mile, nautical miles above, so
+/// that the ticks are round numbers of the unit shown.
+pub fn position_unit(peak_m: f64) -> (&'static str, f64) {
+    if peak_m.is_finite() && peak_m >= M_PER_NMI {
+        ("nmi", M_PER_NMI)
+    } else {
+        ("m", 1.0)
+    }
+}
+
+/// Draws the time cursor at `cursor_x` (none: no cursor) and gives the time (s) a click on the
+/// plot asks for, `x_to_s` turning the plot's x into seconds: every plot does both.
+fn time_cursor(
+    p: &mut PlotUi<'_>,
+    cursor_x: Option<f64>,
+    x_to_s: impl Fn(f64) -> f64,
+) -> Option<f64> {
+    if let Some(x) = cursor_x {
+        p.vline(
+            VLine::new("", x)
+                .color(CURSOR)
+                .style(LineStyle::dashed_dense()),
+        );
+    }
+    p.response()
+        .clicked()
+        .then(|| p.pointer_coordinate())
+        .flatten()
+        .map(|c| x_to_s(c.x))
+}
+
+/// What [`plots_ui`] reports back.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlotsOutcome {
+    /// A time (s) the user clicked, if any.
+    pub clicked_s: Option<f64>,
+    /// Whether the `eps^n` plot was panned or zoomed away from the cursor's window.
+    pub eps_detached: bool,
+    /// The user asked the `eps^n` plot to follow the cursor again.
+    pub follow_requested: bool,
+}
+
+/// Draws the four plots in `ui`, two by two, or one per row when `one_column`.
+/// `follow_eps` puts the `eps^n` plot back on the cursor's window (on Play, or when the window
+/// moved) after a drag or zoom detached it.
+pub fn plots_ui(
+    ui: &mut egui::Ui,
+    plotted: &Plotted,
+    t_s: f64,
+    duration_s: f64,
+    follow_eps: bool,
+    one_column: bool,
+) -> PlotsOutcome {
+    let mut out = PlotsOutcome::default();
+    let link = egui::Id::unique("run_time_axis");
+    let spacing = ui.spacing().item_spacing;
+    let legend_h = 20.0;
+    let (width, height) = if one_column {
+        (ui.available_width().max(120.0), 220.0)
+    } else {
+        (
+            ((ui.available_width() - spacing.x) / 2.0).max(120.0),
+            ((ui.available_height() - spacing.y) / 2.0 - legend_h).max(100.0),
+        )
+    };
+    let t_h = t_s / S_PER_H;
+    // An envelope's window: two scheme periods. Whole periods, so that the mean averages the
+    // swing within a period out; two, because the run's samples catch only some of a period's
+    // stops (2000 samples over 72 h are one every 130 s) and a window of one would leave the
+    // band's height to chance. A static IMU's series are smooth lines.
+    let cycle_h = (plotted.rotates && plotted.period_s > 0.0)
+        .then(|| ENVELOPE_PERIODS * plotted.period_s / S_PER_H);
+    let row = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
+        if one_column {
+            add(ui);
+        } else {
+            ui.horizontal_top(|ui| add(ui));
+        }
+    };
+    let cell = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
+        ui.allocate_ui_with_layout(
+            egui::vec2(width, height + legend_h),
+            egui::Layout::top_down(egui::Align::Min),
+            |ui| {
+                ui.set_width(width);
+                add(ui)
+            },
+        );
+    };
+
+    row(ui, &mut |ui| {
+        cell(ui, &mut |ui| {
+            // eps^n over the window, time in s.
+            let entries: Vec<_> = (0..3)
+                .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("ε_{}", ENU[c])))
+                .collect();
+            legend_row(ui, &entries);
+            // Zero and the data's extremes in view: a constant drift (a bias on a static IMU)
+            // must read as its value, not as a line in a range egui picks for a flat series.
+            let (eps_lo, eps_hi) = plotted
+                .eps_n_deg_h
+                .iter()
+                .flat_map(|v| v[1..].iter().copied())
+                .filter(|v| v.is_finite())
+                .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+            let resp = plot("plot_eps", width, ui.available_height().max(80.0), false)
+                .include_y(eps_lo * 1.1)
+                .include_y(eps_hi * 1.1)
+                .custom_x_axes(vec![x_axis("t (s)", false)])
+                .custom_y_axes(vec![y_axis("ε^n (°/h)")])
+                .show(ui, |p| {
+                    if follow_eps {
+                        p.set_auto_bounds(true);
+                    }
+                    for c in 0..3 {
+                        p.line(
+                            Line::new(
+                                format!("ε_{} (°/h)", ENU[c]),
+                                series(&plotted.eps_n_deg_h, c),
+                            )
+                            .color(ENU_COLORS[c]),
+                        );
+                    }
+                    let clicked = time_cursor(p, Some(t_s), |x_s| x_s);
+                    (clicked, !p.auto_bounds().any())
+                });
+            out.clicked_s = out.clicked_s.or(resp.inner.0);
+            out.eps_detached = resp.inner.1;
+            if out.eps_detached {
+                // Say the view left the cursor, with the way back, over the plot's corner.
+                let r = resp.response.rect;
+                let size = egui::vec2(250.0f32.min(r.width() - 8.0), 18.0);
+                let at =
+                    egui::Rect::from_min_size(r.right_top() + egui::vec2(-size.x - 4.0, 4.0), size);
+                let button = egui::Button::new(
+                    egui::RichText::new("view detached from the cursor: follow")
+                        .small()
+                        .color(CURSOR),
+                );
+                if ui
+                    .put(at, button)
+                    .on_hover_text(
+                        "The plot was dragged or zoomed away from the current time. Click \
+                         (or Play, or double-click the plot) to follow the cursor again.",
+                    )
+                    .clicked()
+                {
+                    out.follow_requested = true;
+                }
+            }
+        });
+
+        cell(ui, &mut |ui| {
+            // Accumulation per period.
+            let mut entries: Vec<_> = (0..3)
+                .map(|c| {
+                    LegendEntry::new(
+                        ENU_COLORS[c],
+                        Dash::Bar,
+                        format!("∫ε_{} dt per period", ENU[c]),
+                    )
+                })
+                .collect();
+            if plotted.closed_form_arcsec.is_some() {
+                entries.push(LegendEntry::many(
+                    &ENU_LIGHT,
+                    Dash::Dashed,
+                    "eq. (17), E N U",
+                ));
+            }
+            if !plotted.rotates {
+                // A static IMU has no period: say so where the bars would be.
+                entries = vec![LegendEntry::new(
+                    Color32::GRAY,
+                    Dash::Bar,
+                    "static IMU: no rotation period, nothing accumulates per period",
+                )];
+            }
+            legend_row(ui, &entries);
+            let (lo, hi) = plotted
+                .period_accumulation_arcsec
+                .iter()
+                .flat_map(|v| v[1..].iter().copied())
+                .chain(plotted.closed_form_arcsec.into_iter().flatten())
+                .filter(|v| v.is_finite())
+                .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+            // A floor on the span: where the accumulations cancel (eq. 24) they are rounding,
+            // ~1e-13 arcsec, and must read as zero, not fill the plot. Real residues are
+            // larger (eq. 22's is ~1e-4 arcsec per 60 s period).
+            let (lo, hi) = if hi - lo < MIN_PERIOD_SPAN_ARCSEC {
+                (-MIN_PERIOD_SPAN_ARCSEC, MIN_PERIOD_SPAN_ARCSEC)
+            } else {
+                (lo * 1.05, hi * 1.05)
+            };
+            let x_label = if plotted.period_stride > 1 {
+                format!("period k (every {} shown)", ordinal(plotted.period_stride))
+            } else {
+                "period k".to_owned()
+            };
+            let resp = plot("plot_periods", width, ui.available_height().max(80.0), true)
+                .include_y(lo)
+                .include_y(hi)
+                .custom_x_axes(vec![x_axis(&x_label, true)])
+                .custom_y_axes(vec![y_axis("per period (arcsec)")])
+                .show(ui, |p| {
+                    let n = plotted.period_accumulation_arcsec.len();
+                    let bar_width = 0.28 * plotted.period_stride as f64;
+                    for c in 0..3 {
+                        let name = format!("∫ε_{} dt over period k", ENU[c]);
+                        if n <= 60 {
+                            let offset = (c as f64 - 1.0) * bar_width;
+                            let bars: Vec<Bar> = plotted
+                                .period_accumulation_arcsec
+                                .iter()
+                                .map(|v| Bar::new(v[0] + offset, v[c + 1]).width(bar_width))
+                                .collect();
+                            p.bar_chart(BarChart::new(name, bars).color(ENU_COLORS[c]));
+                        } else {
+                            let points = steps(
+                                &plotted.period_accumulation_arcsec,
+                                c,
+                                plotted.period_stride,
+                            );
+                            p.line(Line::new(name, points).color(ENU_COLORS[c]));
+                        }
+                    }
+                    if let Some(cf) = plotted.closed_form_arcsec {
+                        for c in 0..3 {
+                            p.hline(
+                                HLine::new(format!("eq. (17) closed form, {}", ENU[c]), cf[c])
+                                    .color(ENU_LIGHT[c])
+                                    .style(LineStyle::dashed_loose()),
+                            );
+                        }
+                    }
+                    // The period the time is in, numbered from 1.
+                    let k_now =
+                        (plotted.period_s > 0.0).then(|| (t_s / plotted.period_s).floor() + 1.0);
+                    time_cursor(p, k_now, |k| (k - 0.5).max(0.0) * plotted.period_s)
+                });
+            out.clicked_s = out.clicked_s.or(resp.inner);
+        });
+    });
+
+    row(ui, &mut |ui| {
+        cell(ui, &mut |ui| {
+            let mut entries: Vec<_> = (0..3)
+                .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("φ_{}", ENU[c])))
+                .collect();
+            entries.push(
+                LegendEntry::many(&ENU_LIGHT, Dash::Dashed, "∫ε^n dt E N U").hover(
+                    "The paper's accumulated error angle, light shades of the same colours \
+                     (φ grows like −∫ε^n dt at first).",
+                ),
+            );
+            let band_id = egui::Id::unique("plot_phi_band");
+            legend_row(ui, &entries);
+            let resp = plot("plot_phi", width, ui.available_height().max(80.0), false)
+                .link_axis(link, [true, false])
+                .link_cursor(link, [true, false])
+                .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
+                .custom_y_axes(vec![y_axis("angle (arcsec)")])
+                .include_x(0.0)
+                .include_x(duration_s / S_PER_H)
+                .show(ui, |p| {
+                    let mut band = false;
+                    // The companions first, under the solid lines they are drawn beside.
+                    for c in 0..3 {
+                        band |= dense_series(
+                            p,
+                            &format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
+                            &component(&plotted.accumulated_arcsec, c),
+                            SeriesStyle::dashed(ENU_LIGHT[c], 1.0),
+                            cycle_h,
+                        );
+                    }
+                    for c in 0..3 {
+                        band |= dense_series(
+                            p,
+                            &format!("φ_{}: navigation error", ENU[c]),
+                            &component(&plotted.phi_arcsec, c),
+                            SeriesStyle::solid(ENU_COLORS[c], 2.0),
+                            cycle_h,
+                        );
+                    }
+                    let clicked = time_cursor(p, Some(t_h), |x_h| x_h * S_PER_H);
+                    (clicked, band)
+                });
+            set_band_drawn(ui, band_id, resp.inner.1);
+            out.clicked_s = out.clicked_s.or(resp.inner.0);
+        });
+
+        cell(ui, &mut |ui| {
+            let peak_m = plotted
+                .position_error_m
+                .iter()
+                .map(|v| v[1])
+                .filter(|v| v.is_finite())
+                .fold(0.0f64, f64::max);
+            let (unit, m_per_unit) = position_unit(peak_m);
+            let band_id = egui::Id::unique("plot_position_band");
+            legend_row(
+                ui,
+                &[LegendEntry::new(
+                    POSITION,
+                    Dash::Solid,
+                    format!("position error ({unit})"),
+                )],
+            );
+            let resp = plot(
+                "plot_position",
+                width,
+                ui.available_height().max(80.0),
+                false,
+            )
+            .link_axis(link, [true, false])
+            .link_cursor(link, [true, false])
+            .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
+            .custom_y_axes(vec![
+                y_axis(&format!("position error ({unit})")).placement(HPlacement::Left)
+            ])
+            .label_formatter(|hover| {
+                let v = match hover {
+                    egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
+                    egui_plot::HoverPosition::Elsewhere { position } => position,
+                };
+                let m = v.y * m_per_unit;
+                Some(format!(
+                    "t = {:.3} h\n{:.2} m = {:.4} nmi",
+                    v.x,
+                    m,
+                    m / M_PER_NMI
+                ))
+            })
+            .include_y(0.0)
+            .include_x(0.0)
+            .include_x(duration_s / S_PER_H)
+            .show(ui, |p| {
+                let points: Vec<[f64; 2]> = plotted
+                    .position_error_m
+                    .iter()
+                    .map(|v| [v[0], v[1] / m_per_unit])
+                    .collect();
+                let band = dense_series(
+                    p,
+                    &format!("position error ({unit})"),
+                    &points,
+                    SeriesStyle::solid(POSITION, 1.5),
+                    cycle_h,
+                );
+                let clicked = time_cursor(p, Some(t_h), |x_h| x_h * S_PER_H);
+                (clicked, band)
+            });
+            set_band_drawn(ui, band_id, resp.inner.1);
+            out.clicked_s = out.clicked_s.or(resp.inner.0);
+        });
+    });
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gui::plots::axes::labelled;
+    use crate::gui::plots::Y_LABEL_PX;
+
+    #[test]
+    fn ordinals_read_as_english() {
+        let got: Vec<String> = [1, 2, 3, 4, 11, 12, 13, 21, 22, 23, 29, 101, 111, 112]
+            .into_iter()
+            .map(ordinal)
+            .collect();
+        assert_eq!(
+            got,
+            [
+                "1st", "2nd", "3rd", "4th", "11th", "12th", "13th", "21st", "22nd", "23rd", "29th",
+                "101st", "111th", "112th"
+            ]
+        );
+    }
+
+    #[test]
+    fn the_position_axis_is_in_round_units() {
+        // Issue 10.14: nautical-mile ticks like 10.799 came from metre ticks.
+        assert_eq!(position_unit(900.0), ("m", 1.0));
+        assert_eq!(position_unit(5700.0), ("nmi", M_PER_NMI));
+        let labels = labelled((0.0, 5700.0 / M_PER_NMI), 150.0, Y_LABEL_PX, false);
+        assert!(labels.iter().all(|l| l.len() <= 3), "{labels:?}");
+    }
+}
