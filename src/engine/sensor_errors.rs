@@ -41,7 +41,7 @@ impl GyroErrors {
 
     /// `dK_g + dC`: the part of the rate error linear in the rate, rad/rad.
     pub fn linear_matrix(&self) -> Matrix3<f64> {
-        Matrix3::from_diagonal(&self.scale_factor) + self.mounting.matrix()
+        scale_and_mounting(&self.scale_factor, &self.mounting)
     }
 
     /// Whether the asymmetry term is on (its `|w|` has kinks the quadrature must respect).
@@ -80,13 +80,19 @@ impl AccelErrors {
 
     /// `dK_a + dA`, m/s^2 per m/s^2.
     pub fn linear_matrix(&self) -> Matrix3<f64> {
-        Matrix3::from_diagonal(&self.scale_factor) + self.mounting.matrix()
+        scale_and_mounting(&self.scale_factor, &self.mounting)
     }
 
     /// The force error `df^b = b_a + (dK_a + dA) f` for the true specific force `f_b`, m/s^2.
     pub fn force_error_b(&self, f_b: &Vector3<f64>) -> Vector3<f64> {
         self.bias_mps2 + self.linear_matrix() * f_b
     }
+}
+
+/// `dK + dC`: a triad's error linear in what it senses, the same for the gyros and the
+/// accelerometers (a diagonal scale-factor error plus eq. (8)'s mounting matrix).
+fn scale_and_mounting(scale_factor: &Vector3<f64>, mounting: &MountingAngles) -> Matrix3<f64> {
+    Matrix3::from_diagonal(scale_factor) + mounting.matrix()
 }
 
 #[cfg(test)]

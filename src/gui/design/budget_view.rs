@@ -241,28 +241,24 @@ fn sigma_editor(
     let mut edited: Option<Scenario> = None;
     ui.label(RichText::new("1-sigma of each term").strong())
         .on_hover_text("The scenario's [<table>_sigma] tables; zero: the term is known exactly.");
+    // Buttons that set every sigma at once, each from the term.
+    let every_sigma: [(&str, &str, fn(ErrorTerm) -> f64); 2] = [
+        (
+            "all at unit size",
+            "Every sigma at the matrix's unit size: 1\", 0.01 °/h, 10 ppm, 10 µg.",
+            |t| t.table.unit_size(),
+        ),
+        ("clear", "Every sigma zero.", |_| 0.0),
+    ];
     ui.horizontal(|ui| {
-        if ui
-            .small_button("all at unit size")
-            .on_hover_text("Every sigma at the matrix's unit size: 1\", 0.01 °/h, 10 ppm, 10 µg.")
-            .clicked()
-        {
-            let mut s = scenario.clone();
-            for t in ErrorTerm::all() {
-                *s.sigma_mut(t) = t.table.unit_size();
+        for (label, tooltip, sigma_of) in every_sigma {
+            if ui.small_button(label).on_hover_text(tooltip).clicked() {
+                let mut s = scenario.clone();
+                for t in ErrorTerm::all() {
+                    *s.sigma_mut(t) = sigma_of(t);
+                }
+                edited = Some(s);
             }
-            edited = Some(s);
-        }
-        if ui
-            .small_button("clear")
-            .on_hover_text("Every sigma zero.")
-            .clicked()
-        {
-            let mut s = scenario.clone();
-            for t in ErrorTerm::all() {
-                *s.sigma_mut(t) = 0.0;
-            }
-            edited = Some(s);
         }
     });
     if let Some(e) = &state.sigma_error {
