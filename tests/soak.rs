@@ -13,8 +13,14 @@
 // A failed unwrap is the test's report, in helpers as in `#[test]` functions.
 #![allow(clippy::unwrap_used)]
 
+// The GUI tests' way to open the app; this binary uses only some of it.
+#[allow(dead_code)]
+#[path = "gui/harness.rs"]
+mod harness;
+
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use harness::WINDOW;
 use rand::{RngExt, SeedableRng};
 use rins_explorer::engine::scheme::GimbalAxis;
 use rins_explorer::engine::simulation::{
@@ -154,10 +160,7 @@ fn frames() -> usize {
 fn a_long_session_neither_panics_nor_grows() {
     let _one = MEASURE.lock().unwrap_or_else(|e| e.into_inner());
     let frames = frames();
-    let mut h = Harness::builder()
-        .with_size(eframe::egui::vec2(1600.0, 1000.0))
-        .build_eframe(|cc| RinsApp::new(cc, Startup::default()));
-    h.state_mut().set_playing(false);
+    let mut h = harness::paused(Harness::builder().with_size(WINDOW), Startup::default());
     h.run();
     h.get_by_label("speed").click();
     h.run();
@@ -208,10 +211,7 @@ fn a_long_session_neither_panics_nor_grows() {
                         rng.random_range(1.0..60.0),
                         rng.random_range(-100.0..100.0),
                     );
-                    let ctx = h.ctx.clone();
-                    assert!(h
-                        .state_mut()
-                        .open_scenario_bytes(&ctx, "soak", text.as_bytes()));
+                    harness::accept_file(&mut h, "soak", text.as_bytes());
                 }
                 _ => {
                     let t_s = rng.random_range(0.0..300_000.0);
@@ -247,30 +247,20 @@ fn superseded_runs_are_stopped_and_never_pile_up() {
     let _one = MEASURE.lock().unwrap_or_else(|e| e.into_inner());
     // A first run slow enough (tens of ms) that the next ones go to a worker thread.
     let first = never_returning(1.0);
-    let mut h = Harness::builder()
-        .with_size(eframe::egui::vec2(1600.0, 1000.0))
-        .build_eframe(move |cc| {
-            RinsApp::new(
-                cc,
-                Startup {
-                    scenario: Some(first),
-                    ..Default::default()
-                },
-            )
-        });
-    h.state_mut().set_playing(false);
+    let startup = Startup {
+        scenario: Some(first),
+        ..Default::default()
+    };
+    // Not synchronous: the slow runs must go to worker threads.
+    let mut h = harness::paused(Harness::builder().with_size(WINDOW), startup);
     h.step();
     // Runs that would take minutes each (720 h of a scheme that never returns), changed every
     // frame: each change stops the run before it.
-    let ctx = h.ctx.clone();
     let mut most = 0;
     for k in 0..40 {
         let mut s = never_returning(720.0);
         s.gyro_mounting_arcsec.zy = k as f64;
-        let text = s.to_toml_string();
-        assert!(h
-            .state_mut()
-            .open_scenario_bytes(&ctx, "slow", text.as_bytes()));
+        harness::accept_scenario(&mut h, "slow", &s);
         h.step();
         most = most.max(h.state().workers_running());
         std::thread::sleep(std::time::Duration::from_millis(20));
@@ -291,10 +281,7 @@ fn superseded_runs_are_stopped_and_never_pile_up() {
     let later = progress(&h).expect("still computing");
     assert!(later > first_seen && later < 1.0, "{first_seen} -> {later}");
     // A quick scenario supersedes the last slow one; its result arrives and the slow workers end.
-    let text = Scenario::default().to_toml_string();
-    assert!(h
-        .state_mut()
-        .open_scenario_bytes(&ctx, "quick", text.as_bytes()));
+    harness::accept_scenario(&mut h, "quick", &Scenario::default());
     let started = std::time::Instant::now();
     while (h.state().is_computing_in_background() || h.state().workers_running() > 0)
         && started.elapsed().as_secs() < 60

@@ -1,6 +1,7 @@
 //! The app, driven through its controls as a user would (egui_kittest, no GPU): the plots must
 //! show what the engine computes, and bad input must be refused visibly.
 
+use crate::harness::{accept_file, lesson_scenario, open, open_at, open_with, WINDOW};
 use eframe::egui::Key;
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
@@ -9,31 +10,6 @@ use rins_explorer::engine::simulation::simulate;
 use rins_explorer::gui::model::NAV_SAMPLES;
 use rins_explorer::gui::{RinsApp, Startup};
 use rins_explorer::scenario::Scenario;
-
-fn harness(scenario: Scenario) -> Harness<'static, RinsApp> {
-    let mut h = Harness::builder()
-        .with_size(eframe::egui::vec2(1600.0, 1000.0))
-        .build_eframe(move |cc| {
-            RinsApp::new(
-                cc,
-                Startup {
-                    scenario: Some(scenario),
-                    ..Default::default()
-                },
-            )
-        });
-    h.state_mut().set_playing(false);
-    h.state_mut().set_synchronous(true);
-    h.run();
-    h
-}
-
-fn lesson_scenario(file: &str) -> Scenario {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/scenarios")
-        .join(file);
-    Scenario::from_file(&path).expect("lesson scenario parses")
-}
 
 /// The plotted series agree with a direct engine run of the app's scenario.
 fn assert_plots_match_engine(app: &RinsApp) {
@@ -66,7 +42,7 @@ fn assert_plots_match_engine(app: &RinsApp) {
 
 #[test]
 fn changing_a_mounting_angle_changes_the_plots_as_the_engine_says() {
-    let mut h = harness(lesson_scenario("sec3_2_aligned_axis.toml"));
+    let mut h = open(lesson_scenario("sec3_2_aligned_axis.toml"));
     assert_plots_match_engine(h.state());
     let before = h.state().plotted().period_accumulation_arcsec[0];
 
@@ -84,7 +60,7 @@ fn changing_a_mounting_angle_changes_the_plots_as_the_engine_says() {
 
 #[test]
 fn changing_rate_latitude_and_heading_recomputes() {
-    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    let mut h = open(lesson_scenario("sec3_1_one_direction.toml"));
     h.get_by_label("omega").set_value_accesskit(-12.0);
     h.run();
     assert_eq!(h.state().scenario().scheme.rate_deg_s, -12.0);
@@ -103,30 +79,29 @@ fn changing_rate_latitude_and_heading_recomputes() {
     assert_plots_match_engine(h.state());
 }
 
+/// The message that refuses the last edit of `key`, the scenario still `before`.
+fn refusal(h: &Harness<'static, RinsApp>, before: &Scenario, key: &str) -> String {
+    assert_eq!(h.state().scenario(), before);
+    h.state()
+        .field_error(key)
+        .unwrap_or_else(|| panic!("a message for {key}"))
+        .to_owned()
+}
+
 #[test]
 fn bad_values_are_refused_with_a_visible_message() {
-    let mut h = harness(Scenario::default());
+    let mut h = open(Scenario::default());
     let before = h.state().scenario().clone();
 
     h.get_by_label("L").set_value_accesskit(f64::NAN);
     h.run();
-    assert_eq!(h.state().scenario(), &before);
-    let msg = h
-        .state()
-        .field_error("latitude_deg")
-        .expect("a message")
-        .to_owned();
+    let msg = refusal(&h, &before, "latitude_deg");
     assert!(msg.ends_with("is not a finite number"), "{msg}");
     h.get_by_label_contains("is not a finite number");
 
     h.get_by_label("L").set_value_accesskit(95.0);
     h.run();
-    assert_eq!(h.state().scenario(), &before);
-    let msg = h
-        .state()
-        .field_error("latitude_deg")
-        .expect("a message")
-        .to_owned();
+    let msg = refusal(&h, &before, "latitude_deg");
     assert_eq!(
         msg, "`95` is out of range: L must be within ±89.9°",
         "words, not `..=`"
@@ -134,18 +109,12 @@ fn bad_values_are_refused_with_a_visible_message() {
 
     h.get_by_label("eta_zy").set_value_accesskit(5000.0);
     h.run();
-    assert_eq!(h.state().scenario(), &before);
-    assert!(h.state().field_error("gyro_mounting_arcsec.zy").is_some());
+    refusal(&h, &before, "gyro_mounting_arcsec.zy");
     h.get_by_label_contains("`5000` is out of range: eta_zy must be within ±3600 arcsec");
 
     h.get_by_label("omega").set_value_accesskit(0.0);
     h.run();
-    assert_eq!(h.state().scenario(), &before);
-    assert!(h
-        .state()
-        .field_error("scheme.rate_deg_s")
-        .unwrap_or("")
-        .contains("nonzero"));
+    assert!(refusal(&h, &before, "scheme.rate_deg_s").contains("nonzero"));
 
     // A good value clears the message.
     h.get_by_label("L").set_value_accesskit(45.0);
@@ -181,19 +150,14 @@ fn type_and_enter(h: &mut Harness<'static, RinsApp>, label: &str, text: &str) {
 
 #[test]
 fn a_typed_value_applies_on_enter_and_a_refused_one_keeps_the_old_value() {
-    let mut h = harness(lesson_scenario("sec3_2_aligned_axis.toml"));
+    let mut h = open(lesson_scenario("sec3_2_aligned_axis.toml"));
     let before = h.state().scenario().clone();
     let width = h.state().layout().controls_width;
     assert!(width > 200.0, "{width}");
 
     // Issue 10.1: 3700 is out of range; the "370" typed on the way there must not stick.
     type_and_enter(&mut h, "eta_xy", "3700");
-    assert_eq!(h.state().scenario(), &before);
-    let msg = h
-        .state()
-        .field_error("gyro_mounting_arcsec.xy")
-        .expect("a message")
-        .to_owned();
+    let msg = refusal(&h, &before, "gyro_mounting_arcsec.xy");
     assert_eq!(
         msg,
         "`3700` is out of range: eta_xy must be within ±3600 arcsec"
@@ -205,21 +169,11 @@ fn a_typed_value_applies_on_enter_and_a_refused_one_keeps_the_old_value() {
     type_and_enter(&mut h, "L", "95");
     assert_eq!(h.state().scenario(), &before);
     type_and_enter(&mut h, "run length", "100000");
-    assert_eq!(h.state().scenario(), &before);
-    assert!(h
-        .state()
-        .field_error("run.duration_h")
-        .unwrap_or("")
-        .starts_with(
-            "`100000` is out of range: run length must be more than 0 h and at most 720 h"
-        ));
+    assert!(refusal(&h, &before, "run.duration_h").starts_with(
+        "`100000` is out of range: run length must be more than 0 h and at most 720 h"
+    ));
     type_and_enter(&mut h, "eta_yx", "1e9");
-    assert_eq!(h.state().scenario(), &before);
-    assert!(h
-        .state()
-        .field_error("gyro_mounting_arcsec.yx")
-        .unwrap_or("")
-        .starts_with("`1e9` is out of range"));
+    assert!(refusal(&h, &before, "gyro_mounting_arcsec.yx").starts_with("`1e9` is out of range"));
     assert_eq!(h.state().layout().controls_width, width);
 
     // A good value applies on Enter and clears the field's message.
@@ -231,28 +185,18 @@ fn a_typed_value_applies_on_enter_and_a_refused_one_keeps_the_old_value() {
 
 #[test]
 fn text_that_is_not_a_number_is_named_in_the_message() {
-    let mut h = harness(Scenario::default());
+    let mut h = open(Scenario::default());
     let before = h.state().scenario().clone();
     let width = h.state().layout().controls_width;
 
     // Issue 10.2: `abc` used to revert silently, `nan` to say "inf".
     type_and_enter(&mut h, "eta_xz", "abc");
-    assert_eq!(h.state().scenario(), &before);
-    let msg = h
-        .state()
-        .field_error("gyro_mounting_arcsec.xz")
-        .expect("a message for abc")
-        .to_owned();
+    let msg = refusal(&h, &before, "gyro_mounting_arcsec.xz");
     assert!(msg.starts_with("`abc` is not a number"), "{msg}");
     h.get_by_label_contains("`abc` is not a number");
 
     type_and_enter(&mut h, "L", "nan");
-    assert_eq!(h.state().scenario(), &before);
-    let msg = h
-        .state()
-        .field_error("latitude_deg")
-        .expect("a message for nan")
-        .to_owned();
+    let msg = refusal(&h, &before, "latitude_deg");
     assert_eq!(msg, "`nan` is not a finite number");
 
     // A long refusal wraps: the panel keeps its width.
@@ -267,7 +211,7 @@ fn text_that_is_not_a_number_is_named_in_the_message() {
 
 #[test]
 fn a_typed_value_applies_when_the_field_loses_focus() {
-    let mut h = harness(Scenario::default());
+    let mut h = open(Scenario::default());
     type_keys(&mut h, "L", "12.5");
     assert_eq!(
         h.state().scenario().latitude_deg,
@@ -287,18 +231,13 @@ fn custom_step_errors_name_the_row_the_user_sees_and_the_last_step_stays() {
     s.scheme.steps = (0..17)
         .map(|_| rins_explorer::scenario::StepSpec::Dwell { dwell_s: 10.0 })
         .collect();
-    let mut h = harness(s.clone());
+    let mut h = open(s.clone());
     // The 17th row's dwell, the last of the drag values labelled "s" in the steps list.
     let nodes: Vec<_> = h.query_all_by_value("10 s").collect();
     assert_eq!(nodes.len(), 17);
     nodes[16].set_value_accesskit(-5.0);
     h.run();
-    assert_eq!(h.state().scenario(), &s);
-    let msg = h
-        .state()
-        .field_error("scheme.steps[16].dwell_s")
-        .expect("a message")
-        .to_owned();
+    let msg = refusal(&h, &s, "scheme.steps[16].dwell_s");
     assert!(msg.contains("-5"), "{msg}");
     let shown = h.get_by_label_contains("step 17, dwell_s:");
     assert!(!shown
@@ -327,7 +266,7 @@ fn custom_step_errors_name_the_row_the_user_sees_and_the_last_step_stays() {
     let mut one = Scenario::default();
     one.scheme.preset = rins_explorer::scenario::SchemePreset::Custom;
     one.scheme.steps = vec![rins_explorer::scenario::StepSpec::Dwell { dwell_s: 10.0 }];
-    let mut h = harness(one.clone());
+    let mut h = open(one.clone());
     let remove = h.get_by_label("x");
     assert!(remove.accesskit_node().is_disabled());
     remove.hover();
@@ -338,7 +277,7 @@ fn custom_step_errors_name_the_row_the_user_sees_and_the_last_step_stays() {
 
 #[test]
 fn a_broken_scenario_file_is_refused_and_the_current_one_kept() {
-    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    let mut h = open(lesson_scenario("sec3_1_one_direction.toml"));
     let before = h.state().scenario().clone();
     let ctx = h.ctx.clone();
     let accepted = h.state_mut().open_scenario_bytes(
@@ -366,7 +305,7 @@ fn a_broken_scenario_file_is_refused_and_the_current_one_kept() {
 #[test]
 fn a_notice_is_an_error_by_its_kind_not_its_words() {
     use rins_explorer::gui::notice::NoticeKind;
-    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    let mut h = open(lesson_scenario("sec3_1_one_direction.toml"));
     assert_eq!(h.state().notice_kind(), None);
     let ctx = h.ctx.clone();
     assert!(!h
@@ -384,14 +323,14 @@ fn a_notice_is_an_error_by_its_kind_not_its_words() {
 
 #[test]
 fn without_a_gpu_the_3d_view_says_so_instead_of_panicking() {
-    let h = harness(Scenario::default());
+    let h = open(Scenario::default());
     assert!(!h.state().has_3d_view());
     h.get_by_label_contains("needs a GPU");
 }
 
 #[test]
 fn the_time_scrubber_moves_the_eps_window_and_cursor() {
-    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    let mut h = open(lesson_scenario("sec3_1_one_direction.toml"));
     assert_eq!(h.state().plotted().eps_n_deg_h[0][0], 0.0);
     h.state_mut().set_time_s(3600.0);
     h.run();
@@ -404,7 +343,7 @@ fn the_time_scrubber_moves_the_eps_window_and_cursor() {
 #[test]
 fn whole_cycles_samples_the_hours_plots_where_the_imu_is_back_at_its_start() {
     // Continuous 6 deg/s: the IMU is back every 60 s, well within an eighth of Schuler.
-    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    let mut h = open(lesson_scenario("sec3_1_one_direction.toml"));
     let period_s = h.state().plotted().period_s;
     let spread = h.state().plotted().phi_arcsec.clone();
     h.get_by_label("whole cycles").click();
@@ -428,21 +367,11 @@ fn whole_cycles_samples_the_hours_plots_where_the_imu_is_back_at_its_start() {
     }
 
     // Dual-axis-16 takes 1280 s to come back, too long: the box is off limits, the series even.
-    let mut h = harness(lesson_scenario("sec3_3_skew_dual_axis.toml"));
+    let mut h = open(lesson_scenario("sec3_3_skew_dual_axis.toml"));
     let before = h.state().plotted().phi_arcsec.clone();
     h.get_by_label("whole cycles").click();
     h.run();
     assert_eq!(before, h.state().plotted().phi_arcsec);
-}
-
-fn harness_with(startup: Startup, size: eframe::egui::Vec2) -> Harness<'static, RinsApp> {
-    let mut h = Harness::builder()
-        .with_size(size)
-        .build_eframe(move |cc| RinsApp::new(cc, startup));
-    h.state_mut().set_playing(false);
-    h.state_mut().set_synchronous(true);
-    h.run();
-    h
 }
 
 #[test]
@@ -454,13 +383,13 @@ fn a_link_with_a_lesson_opens_the_lesson_and_an_edit_keeps_its_text_marked_modif
         .expect("the skew lesson");
     let own = lesson.scenario().expect("lesson parses");
     // Issue 10.7: the link's scenario and its lesson id.
-    let mut h = harness_with(
+    let mut h = open_with(
         Startup {
             scenario: Some(own.clone()),
             lesson: Some(lesson.id().to_owned()),
             ..Default::default()
         },
-        eframe::egui::vec2(1600.0, 1000.0),
+        WINDOW,
     );
     assert_eq!(h.state().lesson_id(), Some(lesson.id()));
     assert!(!h.state().lesson_modified());
@@ -488,13 +417,13 @@ fn a_link_with_an_unknown_lesson_opens_its_scenario_with_a_notice() {
         latitude_deg: 12.0,
         ..Default::default()
     };
-    let h = harness_with(
+    let h = open_with(
         Startup {
             scenario: Some(s.clone()),
             lesson: Some("no-such-lesson".into()),
             ..Default::default()
         },
-        eframe::egui::vec2(1600.0, 1000.0),
+        WINDOW,
     );
     assert_eq!(h.state().scenario(), &s);
     assert_eq!(h.state().lesson_id(), None);
@@ -503,15 +432,12 @@ fn a_link_with_an_unknown_lesson_opens_its_scenario_with_a_notice() {
 
 #[test]
 fn a_lesson_file_opens_its_lesson() {
-    let mut h = harness(Scenario::default());
+    let mut h = open(Scenario::default());
     assert_eq!(h.state().lesson_id(), None);
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("assets/scenarios/sec4_four_position.toml");
     let bytes = std::fs::read(path).expect("lesson file");
-    let ctx = h.ctx.clone();
-    assert!(h
-        .state_mut()
-        .open_scenario_bytes(&ctx, "sec4_four_position.toml", &bytes));
+    accept_file(&mut h, "sec4_four_position.toml", &bytes);
     h.run();
     assert_eq!(h.state().lesson_id(), Some("sec4_four_position"));
     assert!(!h.state().lesson_modified());
@@ -519,7 +445,7 @@ fn a_lesson_file_opens_its_lesson() {
 
 #[test]
 fn reset_view_resets_the_playback_speed() {
-    let mut h = harness(Scenario::default());
+    let mut h = open(Scenario::default());
     h.get_by_label("speed").click();
     h.run();
     h.get_by_label("1000×").click();
@@ -546,13 +472,7 @@ fn at_1024x700_every_control_and_plot_is_on_screen() {
     // Issue 10.5: the lessons panel covered the period and position plots, Reset view, the
     // time field and "whole cycles".
     let size = eframe::egui::vec2(1024.0, 700.0);
-    let mut h = harness_with(
-        Startup {
-            scenario: Some(lesson_scenario("sec3_1_one_direction.toml")),
-            ..Default::default()
-        },
-        size,
-    );
+    let mut h = open_at(lesson_scenario("sec3_1_one_direction.toml"), size);
     let layout = h.state().layout();
     assert_eq!(layout.mode, LayoutMode::Medium);
     for label in [
@@ -599,7 +519,7 @@ fn at_1024x700_every_control_and_plot_is_on_screen() {
 #[test]
 fn the_side_panels_keep_their_width_when_a_lesson_changes() {
     use rins_explorer::gui::lessons::LESSONS;
-    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
+    let mut h = open(lesson_scenario("sec3_1_one_direction.toml"));
     let before = h.state().layout();
     assert!(h.state().layout().time_slider_width > 700.0, "{:?}", before);
     for lesson in &LESSONS {
@@ -623,13 +543,7 @@ fn the_side_panels_keep_their_width_when_a_lesson_changes() {
 fn a_phone_gets_one_column_with_the_view_and_plots_below() {
     use rins_explorer::gui::LayoutMode;
     let size = eframe::egui::vec2(390.0, 844.0);
-    let mut h = harness_with(
-        Startup {
-            scenario: Some(lesson_scenario("sec3_1_one_direction.toml")),
-            ..Default::default()
-        },
-        size,
-    );
+    let mut h = open_at(lesson_scenario("sec3_1_one_direction.toml"), size);
     assert_eq!(h.state().layout().mode, LayoutMode::Narrow);
     for label in ["Play", "time t", "Scenario", "Lessons and readout"] {
         assert!(on_screen(&h, label, size), "{label} is off screen");
@@ -651,16 +565,8 @@ fn a_phone_gets_one_column_with_the_view_and_plots_below() {
     assert!(on_screen(&h, "eta_xy", size));
 }
 
-#[test]
-fn a_dragged_eps_plot_says_it_is_detached_and_follows_again_on_play() {
-    // Issue 10.13: after a drag the eps plot stayed on the old window, blank, on Play.
-    let mut h = harness(lesson_scenario("sec3_1_one_direction.toml"));
-    assert!(!h.state().layout().eps_detached);
-    let plots = h.state().layout().plots;
-    // The eps plot is the top-left cell: drag across its middle.
-    let from = plots.left_top() + eframe::egui::vec2(plots.width() * 0.25, plots.height() * 0.25);
-    h.hover_at(from);
-    h.run();
+/// Drags from `from` 100 points to the left in five moves, and lets the app settle.
+fn drag_left(h: &mut Harness<'static, RinsApp>, from: eframe::egui::Pos2) {
     h.drag_at(from);
     h.run();
     for i in 1..=5 {
@@ -670,6 +576,19 @@ fn a_dragged_eps_plot_says_it_is_detached_and_follows_again_on_play() {
     h.drop_at(from + eframe::egui::vec2(-100.0, 0.0));
     h.run();
     h.run();
+}
+
+#[test]
+fn a_dragged_eps_plot_says_it_is_detached_and_follows_again_on_play() {
+    // Issue 10.13: after a drag the eps plot stayed on the old window, blank, on Play.
+    let mut h = open(lesson_scenario("sec3_1_one_direction.toml"));
+    assert!(!h.state().layout().eps_detached);
+    let plots = h.state().layout().plots;
+    // The eps plot is the top-left cell: drag across its middle.
+    let from = plots.left_top() + eframe::egui::vec2(plots.width() * 0.25, plots.height() * 0.25);
+    h.hover_at(from);
+    h.run();
+    drag_left(&mut h, from);
     assert!(
         h.state().layout().eps_detached,
         "the drag detaches the view"
@@ -689,15 +608,7 @@ fn a_dragged_eps_plot_says_it_is_detached_and_follows_again_on_play() {
     h.get_by_label("Pause").click();
     h.run_steps(2);
     h.run();
-    h.drag_at(from);
-    h.run();
-    for i in 1..=5 {
-        h.hover_at(from + eframe::egui::vec2(-20.0 * i as f32, 0.0));
-        h.run();
-    }
-    h.drop_at(from + eframe::egui::vec2(-100.0, 0.0));
-    h.run();
-    h.run();
+    drag_left(&mut h, from);
     assert!(h.state().layout().eps_detached);
     h.get_by_label_contains("view detached from the cursor")
         .click();
@@ -713,7 +624,7 @@ fn a_dragged_eps_plot_says_it_is_detached_and_follows_again_on_play() {
 fn a_static_imu_says_it_has_no_period_and_shows_its_bias() {
     let mut s = lesson_scenario("intro_1_auto_compensation_static.toml");
     s.name = "static".into();
-    let mut h = harness(s);
+    let mut h = open(s);
     h.run();
     assert!(h.query_by_label("none: static IMU").is_some());
     assert!(h

@@ -5,6 +5,7 @@
 //! loaded, schemes of lessons and files join the comparison and the matrix, and every view
 //! renders at the usual window sizes.
 
+use crate::harness::{accept_scenario, open, open_at, WINDOW};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use rins_explorer::design::budget::budget;
@@ -19,7 +20,7 @@ use rins_explorer::gui::design::matrix_view::{self, colormap, LogColorScale};
 use rins_explorer::gui::design::{
     compare_key, compare_view, scheme_label, DesignTab, CUSTOM_LABEL, MONTE_CARLO_SEED,
 };
-use rins_explorer::gui::{RinsApp, Startup};
+use rins_explorer::gui::RinsApp;
 use rins_explorer::scenario::{ErrorTerm, Scenario, SchemePreset};
 
 /// A short run (the engine is unoptimised in test builds) with errors of every kind, sigmas on
@@ -180,24 +181,6 @@ fn the_log_colour_scale_is_monotonic_and_its_legend_ends_are_the_extremes() {
     assert!(LogColorScale::from_values([0.0, f64::NAN]).is_none());
 }
 
-fn harness(scenario: Scenario, size: (f32, f32)) -> Harness<'static, RinsApp> {
-    let mut h = Harness::builder()
-        .with_size(eframe::egui::vec2(size.0, size.1))
-        .build_eframe(move |cc| {
-            RinsApp::new(
-                cc,
-                Startup {
-                    scenario: Some(scenario),
-                    ..Default::default()
-                },
-            )
-        });
-    h.state_mut().set_playing(false);
-    h.state_mut().set_synchronous(true);
-    h.run();
-    h
-}
-
 /// Steps frames until the open tab's jobs are done.
 fn finish(h: &mut Harness<'static, RinsApp>) {
     for _ in 0..2000 {
@@ -226,7 +209,7 @@ fn frames_settled(h: &Harness<'static, RinsApp>) -> bool {
 
 #[test]
 fn a_changed_scenario_cancels_the_job_and_a_ranked_row_sets_the_scheme() {
-    let mut h = harness(scenario(), (1600.0, 1000.0));
+    let mut h = open(scenario());
     h.state_mut().design_mut().set_tab(DesignTab::Compare);
     h.state_mut().design_mut().set_step_limit(StepLimit {
         max_runs: 1,
@@ -242,13 +225,9 @@ fn a_changed_scenario_cancels_the_job_and_a_ranked_row_sets_the_scheme() {
     let restarts = h.state().design().restarts();
 
     // A new IMU: the half-done job is dropped and a new one starts from zero.
-    let ctx = h.ctx.clone();
     let mut other = scenario();
     other.gyro_bias_deg_h.y = 0.01;
-    let text = other.to_toml_string();
-    assert!(h
-        .state_mut()
-        .open_scenario_bytes(&ctx, "other.toml", text.as_bytes()));
+    accept_scenario(&mut h, "other.toml", &other);
     h.step();
     let d = h.state().design();
     assert_eq!(d.restarts(), restarts + 1);
@@ -290,8 +269,8 @@ fn a_changed_scenario_cancels_the_job_and_a_ranked_row_sets_the_scheme() {
 
 #[test]
 fn the_views_render_at_both_window_sizes() {
-    for size in [(1600.0, 1000.0), (1024.0, 700.0)] {
-        let mut h = harness(scenario(), size);
+    for size in [WINDOW, eframe::egui::vec2(1024.0, 700.0)] {
+        let mut h = open_at(scenario(), size);
         for tab in [
             DesignTab::Compare,
             DesignTab::Sensitivity,
@@ -325,7 +304,7 @@ fn the_views_render_at_both_window_sizes() {
 /// A sigma edited in the budget view is the scenario's, validated; the budget restarts on it.
 #[test]
 fn a_sigma_edit_changes_the_scenario_and_restarts_the_budget() {
-    let mut h = harness(scenario(), (1600.0, 1000.0));
+    let mut h = open(scenario());
     h.state_mut().design_mut().set_tab(DesignTab::Budget);
     h.state_mut().design_mut().set_draws(20);
     finish(&mut h);
@@ -386,7 +365,7 @@ fn the_custom_column_stays_after_a_preset_cell_is_loaded() {
         .scheme;
     assert_eq!(custom.preset, SchemePreset::Custom);
     s.scheme = custom.clone();
-    let mut h = harness(s.clone(), (1600.0, 1000.0));
+    let mut h = open(s.clone());
     h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
     finish(&mut h);
     let before = matrix_labels(&h);
@@ -451,7 +430,7 @@ fn the_custom_column_stays_after_a_preset_cell_is_loaded() {
 #[test]
 fn schemes_of_lessons_and_files_are_added_to_compare_and_the_matrix() {
     let s = scenario();
-    let mut h = harness(s.clone(), (1600.0, 1000.0));
+    let mut h = open(s.clone());
     h.state_mut().design_mut().set_tab(DesignTab::Compare);
     finish(&mut h);
     let forward_reverse = lesson("sec3_1_forward_reverse.toml");

@@ -2,11 +2,11 @@
 //! everything it shows is finite. A control set past its range is clamped or refused with a
 //! message, never taken.
 
+use crate::harness::{accept_scenario, open};
 use eframe::egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT, Queryable};
-use egui_kittest::Harness;
 use rins_explorer::engine::scheme::GimbalAxis;
-use rins_explorer::gui::{RinsApp, Startup};
+use rins_explorer::gui::RinsApp;
 use rins_explorer::scenario::{Scenario, SchemePreset, StepSpec};
 
 fn all_finite(app: &RinsApp) -> Result<(), String> {
@@ -50,21 +50,7 @@ fn all_finite(app: &RinsApp) -> Result<(), String> {
 
 #[test]
 fn every_numeric_control_at_its_ends_for_every_scheme_keeps_the_app_drawing() {
-    let mut h = Harness::builder()
-        .with_size(eframe::egui::vec2(1600.0, 1000.0))
-        .build_eframe(|cc| {
-            RinsApp::new(
-                cc,
-                Startup {
-                    scenario: Some(Scenario::default()),
-                    ..Default::default()
-                },
-            )
-        });
-    h.state_mut().set_playing(false);
-    h.state_mut().set_synchronous(true);
-    h.run();
-    let ctx = h.ctx.clone();
+    let mut h = open(Scenario::default());
     let mut changed = 0;
     for preset in SchemePreset::ALL {
         let mut s = Scenario::default();
@@ -85,10 +71,7 @@ fn every_numeric_control_at_its_ends_for_every_scheme_keeps_the_app_drawing() {
             ];
         }
         s.run.duration_h = 24.0;
-        let text = s.to_toml_string();
-        assert!(h
-            .state_mut()
-            .open_scenario_bytes(&ctx, "extremes", text.as_bytes()));
+        accept_scenario(&mut h, "extremes", &s);
         h.run();
         let count = h.query_all_by_role(Role::SpinButton).count();
         assert!(count >= 10, "{preset:?}: only {count} numeric controls");

@@ -8,6 +8,7 @@
 mod app;
 mod design;
 mod extremes;
+mod harness;
 mod lessons;
 mod scene;
 mod shaders;

@@ -2,32 +2,17 @@
 //! The tolerance absorbs rasterisation differences between drivers, not a missing 3D view or
 //! missing plots: those change tens of thousands of pixels.
 
-use egui_kittest::{Harness, SnapshotOptions};
-use rins_explorer::gui::{RinsApp, Startup};
-use rins_explorer::scenario::Scenario;
+use crate::harness::{lesson_scenario, rendered, WINDOW};
+use egui_kittest::SnapshotOptions;
+use rins_explorer::gui::Startup;
 
 #[test]
 fn the_whole_window_matches_the_reference() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("assets/scenarios/sec3_3_skew_dual_axis.toml");
-    let scenario = Scenario::from_file(&path).expect("lesson scenario");
-    let mut h = Harness::builder()
-        .with_size(eframe::egui::vec2(1600.0, 1000.0))
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(move |cc| {
-            RinsApp::new(
-                cc,
-                Startup {
-                    scenario: Some(scenario),
-                    ..Default::default()
-                },
-            )
-        });
-    h.state_mut().set_playing(false);
-    h.state_mut().set_synchronous(true);
-    h.state_mut().set_time_s(1000.0);
-    h.run();
+    let startup = Startup {
+        scenario: Some(lesson_scenario("sec3_3_skew_dual_axis.toml")),
+        ..Default::default()
+    };
+    let mut h = rendered(startup, WINDOW, 1000.0);
     assert!(
         h.state().has_3d_view(),
         "the wgpu harness provides a render state"
@@ -64,24 +49,12 @@ fn screenshots_at_the_sizes_of_issue_10() {
         (390.0, 844.0, "390x844"),
     ] {
         let scenario = skew.scenario().expect("lesson scenario");
-        let mut harness = Harness::builder()
-            .with_size(eframe::egui::vec2(w, h))
-            .with_pixels_per_point(1.0)
-            .wgpu()
-            .build_eframe(move |cc| {
-                RinsApp::new(
-                    cc,
-                    Startup {
-                        scenario: Some(scenario),
-                        lesson: Some("sec3_3_skew_dual_axis".into()),
-                        ..Default::default()
-                    },
-                )
-            });
-        harness.state_mut().set_playing(false);
-        harness.state_mut().set_synchronous(true);
-        harness.state_mut().set_time_s(1000.0);
-        harness.run();
+        let startup = Startup {
+            scenario: Some(scenario),
+            lesson: Some("sec3_3_skew_dual_axis".into()),
+            ..Default::default()
+        };
+        let mut harness = rendered(startup, eframe::egui::vec2(w, h), 1000.0);
         let image = harness.render().expect("render");
         image
             .save(dir.join(format!("app-{name}.png")))
