@@ -29,6 +29,11 @@ fn input_with(gyro: GyroErrors, accel: AccelErrors, scheme: Scheme, hours: f64) 
     input
 }
 
+/// A run with the given gyro errors only.
+fn gyro_run(gyro: GyroErrors, scheme: Scheme, hours: f64) -> SimulationInput {
+    input_with(gyro, AccelErrors::default(), scheme, hours)
+}
+
 /// The numerical `int eps^n dt` over the first period.
 fn first_period(input: &SimulationInput) -> Vector3<f64> {
     let mut one = input.clone();
@@ -65,8 +70,7 @@ proptest! {
             scale_asymmetry: Vector3::zeros(),
             mounting: MountingAngles::from_arcsec(eta[0], eta[1], eta[2], eta[3], eta[4], eta[5]),
         };
-        let mut input = input_with(gyro, AccelErrors::default(),
-            Scheme::continuous(rate_deg_s.to_radians()).unwrap(), 1.0);
+        let mut input = gyro_run(gyro, Scheme::continuous(rate_deg_s.to_radians()).unwrap(), 1.0);
         input.imu = ImuMounting {
             heading_rad: heading.to_radians(),
             tilt_rad: tilt.to_radians(),
@@ -94,12 +98,7 @@ fn rotation_modulates_the_horizontal_bias_away_and_keeps_the_vertical() {
         bias_rad_s: Vector3::new(b, b, b),
         ..Default::default()
     };
-    let turning = input_with(
-        gyro,
-        AccelErrors::default(),
-        Scheme::continuous(rate()).unwrap(),
-        24.0,
-    );
+    let turning = gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 24.0);
     let p = first_period(&turning);
     let period_s = turning.scheme.period_s();
     assert!(
@@ -109,7 +108,7 @@ fn rotation_modulates_the_horizontal_bias_away_and_keeps_the_vertical() {
     assert_relative_eq!(p.z, b * period_s, max_relative = 1e-12);
 
     // Side by side over 24 h: the static IMU's position error is far larger.
-    let still = input_with(gyro, AccelErrors::default(), Scheme::stationary(), 24.0);
+    let still = gyro_run(gyro, Scheme::stationary(), 24.0);
     let e_static = simulate(&still, 500).final_sample.position_error_m;
     let e_turning = simulate(&turning, 500).final_sample.position_error_m;
     assert!(
@@ -128,12 +127,7 @@ fn the_bias_along_the_rotation_axis_survives_single_axis_rotation_only() {
         bias_rad_s: Vector3::new(0.0, 0.0, b),
         ..Default::default()
     };
-    let mut tilted = input_with(
-        gyro,
-        AccelErrors::default(),
-        Scheme::continuous(rate()).unwrap(),
-        1.0,
-    );
+    let mut tilted = gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 1.0);
     tilted.imu.tilt_rad = 30f64.to_radians();
     let p = first_period(&tilted);
     assert_relative_eq!(
@@ -141,12 +135,7 @@ fn the_bias_along_the_rotation_axis_survives_single_axis_rotation_only() {
         b * 30f64.to_radians().cos() * tilted.scheme.period_s(),
         max_relative = 1e-12
     );
-    let dual = input_with(
-        gyro,
-        AccelErrors::default(),
-        Scheme::dual_axis_16(rate(), 0.0).unwrap(),
-        1.0,
-    );
+    let dual = gyro_run(gyro, Scheme::dual_axis_16(rate(), 0.0).unwrap(), 1.0);
     let d = first_period(&dual);
     assert!(d.norm() < 1e-9 * b * dual.scheme.period_s(), "{d:?}");
 }
@@ -161,12 +150,7 @@ fn scale_factor_times_rotation_rate_and_reversing_cancels_it() {
         scale_factor: Vector3::new(0.0, 0.0, k),
         ..Default::default()
     };
-    let one_way = input_with(
-        gyro,
-        AccelErrors::default(),
-        Scheme::continuous(rate()).unwrap(),
-        1.0,
-    );
+    let one_way = gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 1.0);
     let w_u = one_way.earth().w_ie_n().z;
     let period_s = one_way.scheme.period_s();
     let p = first_period(&one_way);
@@ -174,12 +158,7 @@ fn scale_factor_times_rotation_rate_and_reversing_cancels_it() {
     let drift_deg_h = rad_s_to_deg_h(k * TAU / period_s);
     assert_relative_eq!(drift_deg_h, 0.216, max_relative = 1e-3);
 
-    let reversing = input_with(
-        gyro,
-        AccelErrors::default(),
-        Scheme::reversing(rate()).unwrap(),
-        1.0,
-    );
+    let reversing = gyro_run(gyro, Scheme::reversing(rate()).unwrap(), 1.0);
     let r = first_period(&reversing);
     // Over the two turns only the Earth-rate part is left: dK_z w_ieU T for each.
     assert_relative_eq!(
@@ -198,17 +177,9 @@ fn asymmetry_adds_two_pi_per_turn_in_either_direction() {
         scale_asymmetry: Vector3::new(0.0, 0.0, a),
         ..Default::default()
     };
-    let w_u = input_with(gyro, AccelErrors::default(), Scheme::stationary(), 1.0)
-        .earth()
-        .w_ie_n()
-        .z;
+    let w_u = gyro_run(gyro, Scheme::stationary(), 1.0).earth().w_ie_n().z;
     for rate_rad_s in [rate(), -rate()] {
-        let input = input_with(
-            gyro,
-            AccelErrors::default(),
-            Scheme::continuous(rate_rad_s).unwrap(),
-            1.0,
-        );
+        let input = gyro_run(gyro, Scheme::continuous(rate_rad_s).unwrap(), 1.0);
         let period_s = input.scheme.period_s();
         let p = first_period(&input);
         // |w_z| = |w + w_ieU| = |w| + sign(w) w_ieU.
@@ -219,12 +190,7 @@ fn asymmetry_adds_two_pi_per_turn_in_either_direction() {
         );
         assert_eq!(input.closed_form_period_integral(), None);
     }
-    let reversing = input_with(
-        gyro,
-        AccelErrors::default(),
-        Scheme::reversing(rate()).unwrap(),
-        1.0,
-    );
+    let reversing = gyro_run(gyro, Scheme::reversing(rate()).unwrap(), 1.0);
     let r = first_period(&reversing);
     assert_relative_eq!(r.z, 2.0 * a * TAU, max_relative = 1e-9);
 }
@@ -239,12 +205,7 @@ fn asymmetry_kinks_are_integrated_accurately() {
         scale_asymmetry: Vector3::new(a, -0.5 * a, 0.3 * a),
         ..Default::default()
     };
-    let mut input = input_with(
-        gyro,
-        AccelErrors::default(),
-        Scheme::continuous(rate()).unwrap(),
-        1.0,
-    );
+    let mut input = gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 1.0);
     input.imu = ImuMounting {
         heading_rad: 0.4,
         tilt_rad: 0.3,
@@ -339,7 +300,7 @@ fn a_static_drift_gives_the_secular_longitude_error() {
         bias_rad_s: eps,
         ..Default::default()
     };
-    let mut input = input_with(gyro, AccelErrors::default(), Scheme::stationary(), 1.0);
+    let mut input = gyro_run(gyro, Scheme::stationary(), 1.0);
     input.duration_s = 3.0 * TAU / EARTH_RATE_RAD_S;
     let lat = input.latitude_rad;
     let dlon = simulate(&input, 2).final_sample.state.dlon_rad;

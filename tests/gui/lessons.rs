@@ -126,6 +126,19 @@ fn one_way_rate_term_24h() -> f64 {
     24.0 * 3600.0 / 60.0 * std::f64::consts::TAU * 1e-6
 }
 
+/// Lesson `f` compares itself with the one-way turn: the engine's arcseconds, the rate term's
+/// degrees (as in its lesson).
+fn shows_the_one_way_turn(f: &str) {
+    let one_way = run(ONE_WAY).final_sample.state.eps_integral_n.z;
+    shows(arcsec(one_way), f, "one_way_acc_24h_u_arcsec");
+    shows(
+        one_way_rate_term_24h().to_degrees(),
+        f,
+        "one_way_acc_24h_u_deg",
+    );
+    assert!((one_way - one_way_rate_term_24h()).to_degrees().abs() < 0.001);
+}
+
 #[test]
 fn sec3_1_one_direction_accumulates_half_a_degree_about_u() {
     let f = ONE_WAY;
@@ -166,15 +179,7 @@ fn sec3_1_forward_reverse_removes_it() {
         f,
         "one_way_per_turn_u_arcsec",
     );
-    // The one-way turn: the engine's arcseconds, the rate term's degrees (as in its lesson).
-    let one_way = run(ONE_WAY).final_sample.state.eps_integral_n.z;
-    shows(arcsec(one_way), f, "one_way_acc_24h_u_arcsec");
-    shows(
-        one_way_rate_term_24h().to_degrees(),
-        f,
-        "one_way_acc_24h_u_deg",
-    );
-    assert!((one_way - one_way_rate_term_24h()).to_degrees().abs() < 0.001);
+    shows_the_one_way_turn(f);
 }
 
 #[test]
@@ -281,15 +286,7 @@ fn four_position_avoids_the_rate_term() {
     shows(acc.z, f, "acc_24h_u_arcsec");
     let p1 = out.periods.get(0).expect("period") * ARCSEC_PER_RAD;
     shows(p1.z, f, "per_period_u_arcsec");
-    // The one-way turn: the engine's arcseconds, the rate term's degrees (as in its lesson).
-    let one_way = run(ONE_WAY).final_sample.state.eps_integral_n.z;
-    shows(arcsec(one_way), f, "one_way_acc_24h_u_arcsec");
-    shows(
-        one_way_rate_term_24h().to_degrees(),
-        f,
-        "one_way_acc_24h_u_deg",
-    );
-    assert!((one_way - one_way_rate_term_24h()).to_degrees().abs() < 0.001);
+    shows_the_one_way_turn(f);
 }
 
 #[test]
