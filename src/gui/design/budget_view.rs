@@ -233,6 +233,9 @@ pub fn budget_ui(
     action
 }
 
+/// Each term's sigma, from the term (a button that sets them all).
+type SigmaOf = fn(ErrorTerm) -> f64;
+
 fn sigma_editor(
     ui: &mut egui::Ui,
     state: &mut BudgetUi,
@@ -242,7 +245,7 @@ fn sigma_editor(
     ui.label(RichText::new("1-sigma of each term").strong())
         .on_hover_text("The scenario's [<table>_sigma] tables; zero: the term is known exactly.");
     // Buttons that set every sigma at once, each from the term.
-    let every_sigma: [(&str, &str, fn(ErrorTerm) -> f64); 2] = [
+    let every_sigma: [(&str, &str, SigmaOf); 2] = [
         (
             "all at unit size",
             "Every sigma at the matrix's unit size: 1\", 0.01 °/h, 10 ppm, 10 µg.",
