@@ -213,28 +213,19 @@ impl MountingArcsec {
 
     /// One angle, arcsec.
     pub fn get(&self, angle: MountingAngle) -> f64 {
-        let Self {
-            xy,
-            xz,
-            yx,
-            yz,
-            zx,
-            zy,
-        } = *self;
-        angle.pick([xy, xz, yx, yz, zx, zy])
+        angle.pick([self.xy, self.xz, self.yx, self.yz, self.zx, self.zy])
     }
 
     /// One angle to change, arcsec.
     pub fn get_mut(&mut self, angle: MountingAngle) -> &mut f64 {
-        let Self {
-            xy,
-            xz,
-            yx,
-            yz,
-            zx,
-            zy,
-        } = self;
-        angle.pick([xy, xz, yx, yz, zx, zy])
+        angle.pick([
+            &mut self.xy,
+            &mut self.xz,
+            &mut self.yx,
+            &mut self.yz,
+            &mut self.zx,
+            &mut self.zy,
+        ])
     }
 
     /// Whether every angle is zero (such a table is left out of a written file).

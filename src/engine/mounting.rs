@@ -142,15 +142,14 @@ impl MountingAngles {
 
     /// One angle to change, rad.
     pub fn get_mut(&mut self, angle: MountingAngle) -> &mut f64 {
-        let Self {
-            xy,
-            xz,
-            yx,
-            yz,
-            zx,
-            zy,
-        } = self;
-        angle.pick([xy, xz, yx, yz, zx, zy])
+        angle.pick([
+            &mut self.xy,
+            &mut self.xz,
+            &mut self.yx,
+            &mut self.yz,
+            &mut self.zx,
+            &mut self.zy,
+        ])
     }
 
     /// The angles as `[xy, xz, yx, yz, zx, zy]`, rad.
