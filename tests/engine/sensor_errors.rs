@@ -34,6 +34,11 @@ fn gyro_run(gyro: GyroErrors, scheme: Scheme, hours: f64) -> SimulationInput {
     input_with(gyro, AccelErrors::default(), scheme, hours)
 }
 
+/// An hour of the one-way turn at [`rate`] with the given gyro errors only.
+fn one_way_hour(gyro: GyroErrors) -> SimulationInput {
+    gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 1.0)
+}
+
 /// The numerical `int eps^n dt` over the first period.
 fn first_period(input: &SimulationInput) -> Vector3<f64> {
     let mut one = input.clone();
@@ -127,7 +132,7 @@ fn the_bias_along_the_rotation_axis_survives_single_axis_rotation_only() {
         bias_rad_s: Vector3::new(0.0, 0.0, b),
         ..Default::default()
     };
-    let mut tilted = gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 1.0);
+    let mut tilted = one_way_hour(gyro);
     tilted.imu.tilt_rad = 30f64.to_radians();
     let p = first_period(&tilted);
     assert_relative_eq!(
@@ -150,7 +155,7 @@ fn scale_factor_times_rotation_rate_and_reversing_cancels_it() {
         scale_factor: Vector3::new(0.0, 0.0, k),
         ..Default::default()
     };
-    let one_way = gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 1.0);
+    let one_way = one_way_hour(gyro);
     let w_u = one_way.earth().w_ie_n().z;
     let period_s = one_way.scheme.period_s();
     let p = first_period(&one_way);
@@ -205,7 +210,7 @@ fn asymmetry_kinks_are_integrated_accurately() {
         scale_asymmetry: Vector3::new(a, -0.5 * a, 0.3 * a),
         ..Default::default()
     };
-    let mut input = gyro_run(gyro, Scheme::continuous(rate()).unwrap(), 1.0);
+    let mut input = one_way_hour(gyro);
     input.imu = ImuMounting {
         heading_rad: 0.4,
         tilt_rad: 0.3,
