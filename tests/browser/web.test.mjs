@@ -615,35 +615,25 @@ async function main() {
       }
     }
 
-    // 4. A broken link: the default scenario and a notice, no error.
-    const broken = await openApp(browser, 'broken-link', BROKEN_FRAGMENT);
-    if (broken) {
-      const img = await pausedShot(broken, 'broken-link');
+    // 4. A broken link: the default scenario and a notice, no error. 4b. An empty scenario
+    // (#s=) is a broken link too (issue 10.11): the default and a notice, not an all-zero
+    // scenario.
+    for (const [name, fragment, what] of [
+      ['broken-link', BROKEN_FRAGMENT, 'broken link'],
+      ['empty-link', 's=', 'empty link (#s=)'],
+    ]) {
+      const opened = await openApp(browser, name, fragment);
+      if (!opened) continue;
+      const img = await pausedShot(opened, name);
       if (defImg) {
         const notice = diff(defImg, img, LAYOUT.topBar);
-        check('broken link: a notice shows in the top bar', notice > 0.01,
+        check(`${what}: a notice shows in the top bar`, notice > 0.01,
           `${fmtPct(notice)} of the top bar differs from the default's`);
         const plots = diff(defImg, img, LAYOUT.plots);
-        check('broken link: the default scenario is open', plots < 0.002,
+        check(`${what}: the default scenario is open`, plots < 0.002,
           `${fmtPct(plots)} of the plot pixels differ from the default's`);
       }
-      await broken.context.close();
-    }
-
-    // 4b. An empty scenario (#s=) is a broken link too (issue 10.11): the default and a
-    // notice, not an all-zero scenario.
-    const empty = await openApp(browser, 'empty-link', 's=');
-    if (empty) {
-      const img = await pausedShot(empty, 'empty-link');
-      if (defImg) {
-        const notice = diff(defImg, img, LAYOUT.topBar);
-        check('empty link (#s=): a notice shows in the top bar', notice > 0.01,
-          `${fmtPct(notice)} of the top bar differs from the default's`);
-        const plots = diff(defImg, img, LAYOUT.plots);
-        check('empty link (#s=): the default scenario is open', plots < 0.002,
-          `${fmtPct(plots)} of the plot pixels differ from the default's`);
-      }
-      await empty.context.close();
+      await opened.context.close();
     }
 
     // 4d. A corrupted or foreign stored state (issue 11.6): the first start's scenario and a
