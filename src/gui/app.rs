@@ -55,6 +55,8 @@ pub struct RinsApp {
     pub(super) design: design::DesignViews,
     pub(super) png: PngExport,
     pub(super) runner: Runner,
+    /// Where the frames' time went (for the browser test's frame budget).
+    pub(super) frame_times: super::clock::FrameTimes,
 }
 
 impl RinsApp {
@@ -118,6 +120,7 @@ impl RinsApp {
             design: design::DesignViews::default(),
             png: PngExport::default(),
             runner: Runner::new(),
+            frame_times: Default::default(),
         };
         app.recompute(&cc.egui_ctx);
         app
@@ -212,6 +215,7 @@ impl RinsApp {
             has_run: self.run.is_some(),
             design_tab: self.design().tab().label(),
             design_progress: self.design().progress_text(),
+            frame_times: self.frame_times,
         }
     }
 
@@ -290,7 +294,11 @@ impl RinsApp {
     /// Runs the engine on the current scenario (the result now, or from a worker later).
     pub(super) fn recompute(&mut self, ctx: &egui::Context) {
         persistence::remember_in_url(&self.scenario, self.view.lesson.as_deref());
-        if let Some(run) = self.runner.start(ctx, &self.scenario, self.view.cycle_ends) {
+        let started_ms = super::clock::now_ms();
+        let run = self.runner.start(ctx, &self.scenario, self.view.cycle_ends);
+        self.frame_times
+            .add_engine_ms(super::clock::now_ms() - started_ms);
+        if let Some(run) = run {
             self.apply_run(run);
         }
     }
@@ -343,7 +351,11 @@ impl RinsApp {
             }
             None => {}
         }
-        if let Some(run) = self.runner.poll() {
+        let started_ms = super::clock::now_ms();
+        let run = self.runner.poll();
+        self.frame_times
+            .add_engine_ms(super::clock::now_ms() - started_ms);
+        if let Some(run) = run {
             self.apply_run(run);
         }
     }
@@ -386,6 +398,8 @@ pub struct AppStatus {
     pub design_tab: &'static str,
     /// The open design view's progress line while its jobs run, `None` once they are done.
     pub design_progress: Option<String>,
+    /// Where the frames' time went so far.
+    pub frame_times: super::clock::FrameTimes,
 }
 
 impl eframe::App for RinsApp {
@@ -401,6 +415,7 @@ impl eframe::App for RinsApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        let started_ms = super::clock::now_ms();
         self.poll(&ctx);
         self.advance_time(&ctx);
         if self.is_computing() {
@@ -408,6 +423,8 @@ impl eframe::App for RinsApp {
         }
         self.panels(ui);
         self.files.show(&ctx);
+        self.frame_times
+            .end_frame(super::clock::now_ms() - started_ms);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

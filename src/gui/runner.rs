@@ -149,19 +149,33 @@ impl Runner {
 #[cfg(target_arch = "wasm32")]
 pub const WEB_FRAME_BUDGET_MS: f64 = 25.0;
 
+/// Wall time one slice of a walk aims at, ms: small enough that a frame ends close to its
+/// budget, large enough that reading the clock costs nothing.
+#[cfg(target_arch = "wasm32")]
+const WEB_SLICE_MS: f64 = 4.0;
+
 /// Runs the engine for the app in the frames of the web build: in the frame of the change as far
 /// as [`WEB_FRAME_BUDGET_MS`] goes, then a slice each frame (a newer change drops the old run).
 #[cfg(target_arch = "wasm32")]
 pub(super) struct Runner {
     /// The run being walked, if one is not finished yet.
     pending: Option<PendingRun>,
+    /// Work units ([`crate::engine::simulation::Propagation::advance`]) per ms, as last
+    /// measured: slices are sized from it, so a slow machine (or code the browser has not
+    /// optimised yet) still ends its frame near the budget.
+    units_per_ms: f64,
 }
 
 #[cfg(target_arch = "wasm32")]
 impl Runner {
     /// The web's runner.
     pub(super) fn new() -> Self {
-        Self { pending: None }
+        Self {
+            pending: None,
+            // A cautious first guess (a slice then takes well under WEB_SLICE_MS even in the
+            // browser's baseline compiler); measured from the first slice on.
+            units_per_ms: 64.0,
+        }
     }
 
     /// Nothing to change: the web build has no worker to avoid.
@@ -202,10 +216,22 @@ impl Runner {
         let run = self.pending.as_mut()?;
         let started_ms = super::clock::now_ms();
         loop {
-            if run.advance(PendingRun::SLICE_WORK) {
+            let work = (self.units_per_ms * WEB_SLICE_MS).clamp(16.0, 1e6) as usize;
+            let slice_started_ms = super::clock::now_ms();
+            let done = run.advance(work);
+            let now_ms = super::clock::now_ms();
+            // A slice that ran at the clock's resolution (1 ms on the web) says little: only
+            // larger ones update the rate.
+            let slice_ms = now_ms - slice_started_ms;
+            if slice_ms >= 1.0 {
+                self.units_per_ms = work as f64 / slice_ms;
+            } else if !done {
+                self.units_per_ms *= 2.0;
+            }
+            if done {
                 return self.pending.take().map(|run| Ok(run.finish()));
             }
-            if super::clock::now_ms() - started_ms > WEB_FRAME_BUDGET_MS {
+            if now_ms - started_ms + WEB_SLICE_MS > WEB_FRAME_BUDGET_MS {
                 return None;
             }
         }

@@ -804,7 +804,11 @@ impl RinsApp {
             self.notice = Some(notice);
         }
         // Step first, so that the progress line shows where the job is after this frame.
-        if self.design.update(&self.scenario) {
+        let started_ms = super::clock::now_ms();
+        let busy = self.design.update(&self.scenario);
+        self.frame_times
+            .add_engine_ms(super::clock::now_ms() - started_ms);
+        if busy {
             ctx.request_repaint();
         }
         self.design.tab_strip(ui);
