@@ -215,6 +215,7 @@ impl RinsApp {
             has_run: self.run.is_some(),
             design_tab: self.design().tab().label(),
             design_progress: self.design().progress_text(),
+            design_finished: self.design().is_open_view_finished(),
             frame_times: self.frame_times,
         }
     }
@@ -398,6 +399,8 @@ pub struct AppStatus {
     pub design_tab: &'static str,
     /// The open design view's progress line while its jobs run, `None` once they are done.
     pub design_progress: Option<String>,
+    /// Whether the open tab's results are complete (see `DesignViews::is_open_view_finished`).
+    pub design_finished: bool,
     /// Where the frames' time went so far.
     pub frame_times: super::clock::FrameTimes,
 }

@@ -833,7 +833,7 @@ async function main() {
         await app.page.mouse.click(LAYOUT.sensitivityTab.x, LAYOUT.sensitivityTab.y);
         await app.page.mouse.move(LAYOUT.rest.x, LAYOUT.rest.y);
         const watched = await watchStatus(app.page,
-          (s) => s && s.design_tab === 'Sensitivity matrix' && s.design_progress === null, 60_000);
+          (s) => s && s.design_tab === 'Sensitivity matrix' && s.design_finished, 60_000);
         const opened = watched.seen.some((s) => s?.design_tab === 'Sensitivity matrix');
         const progress = watched.seen.map((s) => s?.design_progress).filter(Boolean);
         check('matrix: the tab opens and shows its progress while it computes',

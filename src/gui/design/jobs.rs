@@ -68,6 +68,9 @@ pub struct Job<L: RunList> {
     result: Option<L::Result>,
     /// Smoothed wall time per run within a batch, ms (parallel batches included).
     run_ms: Option<f64>,
+    /// Runs in the last batch: the next is at most twice as many, so a batch sized from cheap
+    /// runs (a static IMU's) cannot swallow a list of dear ones (dual-axis) in one go.
+    last_batch: usize,
 }
 
 impl<L: RunList> Job<L> {
@@ -79,6 +82,7 @@ impl<L: RunList> Job<L> {
             error: None,
             result: None,
             run_ms: None,
+            last_batch: 0,
         }
     }
 
@@ -138,8 +142,17 @@ impl<L: RunList> Job<L> {
                 Some(_) => usize::MAX,
                 None => 1,
             };
+            // On the web a batch's runs go one after another anyway: a batch of one, the clock
+            // read after each run, keeps the frame in its box however the runs' costs vary.
+            #[cfg(target_arch = "wasm32")]
+            let fit = fit.min(1);
             let left = self.list.len() - self.outputs.len();
-            let batch = fit.max(1).min(left).min(limit.max_runs - ran);
+            let batch = fit
+                .max(1)
+                .min(2 * self.last_batch.max(1))
+                .min(left)
+                .min(limit.max_runs - ran);
+            self.last_batch = batch;
             let first = self.outputs.len();
             let indices: Vec<usize> = (first..first + batch).collect();
             let batch_started = now_ms();

@@ -534,6 +534,20 @@ impl DesignViews {
         }
     }
 
+    /// Whether the open tab shows finished results: its jobs exist (they start in the first frame
+    /// the tab is open) and have all run. Always true for the Run tab.
+    pub fn is_open_view_finished(&self) -> bool {
+        fn finished<L: RunList>(k: &Option<Keyed<L>>) -> bool {
+            k.as_ref().is_some_and(|k| k.job.is_finished())
+        }
+        match self.tab {
+            DesignTab::Run => true,
+            DesignTab::Compare => finished(&self.compare),
+            DesignTab::Sensitivity => finished(&self.sensitivity),
+            DesignTab::Budget => finished(&self.budget) && finished(&self.monte_carlo),
+        }
+    }
+
     /// The tab strip, with the running job's progress.
     pub fn tab_strip(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
