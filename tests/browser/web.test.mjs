@@ -799,6 +799,7 @@ async function main() {
         { initScript: LONG_TASKS });
       if (app) {
         const baseline = await app.page.evaluate(() => (window.__rinsStatus ? window.__rinsStatus() : null));
+        await save(app.page, 'slow-run-computing'); // the readout's progress bar, mid-run
         const watched = await watchStatus(app.page, (s) => s && s.has_run && s.run_progress === null,
           SLOW_RUN_TIMEOUT_MS);
         const fractions = watched.seen.map((s) => s?.run_progress).filter((f) => f != null);

@@ -15,6 +15,17 @@ impl RinsApp {
         if let Some(e) = &self.run_error {
             ui.colored_label(ui.visuals().error_fg_color, e);
         }
+        // Above the numbers, so that it shows for the first run too (before there are any).
+        if let Some(fraction) = self.run_progress() {
+            ui.horizontal(|ui| {
+                ui.spinner();
+                ui.add(
+                    egui::ProgressBar::new(fraction as f32)
+                        .desired_width(120.0)
+                        .text(format!("computing… {:.0} %", 100.0 * fraction)),
+                );
+            });
+        }
         let Some(run) = &self.run else {
             return;
         };
@@ -103,16 +114,6 @@ impl RinsApp {
             ));
             ui.add_space(3.0);
         });
-        if let Some(fraction) = self.run_progress() {
-            ui.horizontal(|ui| {
-                ui.spinner();
-                ui.add(
-                    egui::ProgressBar::new(fraction as f32)
-                        .desired_width(120.0)
-                        .text(format!("computing… {:.0} %", 100.0 * fraction)),
-                );
-            });
-        }
     }
 }
 
