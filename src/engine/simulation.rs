@@ -135,8 +135,9 @@ impl NavSample {
 /// known: a scheme that never returns to its start completes them one by one as the walk goes
 /// ([`Self::period`]); one that returns gives its cycle's pattern once, with how many periods
 /// the run holds ([`Self::repeating`]). [`PeriodAccumulations`] keeps them; the command line
-/// writes them out as they come, so its memory does not grow with the number of periods. And
-/// it may stop the run ([`Self::keep_going`]): the app stops a run the user has superseded.
+/// writes them out as they come, so its memory does not grow with the number of periods. (A
+/// caller that wants to stop a run walks it in slices, [`Propagation::advance`], and stops
+/// calling.)
 pub trait RunObserver {
     /// `int eps^n dt` over the next whole period, rad.
     fn period(&mut self, eps_integral_rad: Vector3<f64>);
@@ -150,12 +151,6 @@ pub trait RunObserver {
         for k in 0..count {
             self.period(pattern[k % pattern.len()]);
         }
-    }
-
-    /// Asked before each cycle (each period, for a scheme that never returns): `false` stops
-    /// the run there ([`StreamedOutput::stopped`]).
-    fn keep_going(&mut self) -> bool {
-        true
     }
 }
 
@@ -211,10 +206,6 @@ pub struct StreamedOutput {
     pub rotation_period_s: Option<f64>,
     /// How many whole periods went to the observer.
     pub period_count: usize,
-    /// Whether the observer stopped the run before its end: the run is then incomplete, its
-    /// samples and final sample end where it stopped and `period_count` counts the periods
-    /// passed to the observer until then.
-    pub stopped: bool,
     /// The closed form where it applies, rad ([`SimulationInput::closed_form_period_integral`]).
     pub closed_form_period_rad: Option<Vector3<f64>>,
     /// The navigation error at about the resolution asked for, from `t = 0` to the end.
@@ -360,15 +351,6 @@ pub fn simulate_streaming(
     Propagation::new(input, max_samples, options).finish(sink)
 }
 
-/// How a [`Propagation`] ended.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum End {
-    /// The whole run was walked.
-    Completed,
-    /// The observer stopped the run at this time (s), before its end.
-    Stopped(f64),
-}
-
 /// A run part way through: [`simulate_streaming`] cut into slices a caller can spread out. The
 /// web app, which has no threads, walks a slow run a few milliseconds a frame with
 /// [`Propagation::advance`] (the page stays live and shows [`Propagation::fraction_done`]);
@@ -398,7 +380,8 @@ pub struct Propagation {
     tolerance_s: f64,
     rotates: bool,
     closed_form_period_rad: Option<Vector3<f64>>,
-    end: Option<End>,
+    /// Whether the walk has reached the run's end.
+    done: bool,
 }
 
 impl Propagation {
@@ -444,39 +427,35 @@ impl Propagation {
             tolerance_s,
             rotates,
             closed_form_period_rad: input.closed_form_period_integral(),
-            end: None,
+            done: false,
         }
     }
 
-    /// Whether the walk has reached the run's end (or the observer stopped it).
+    /// Whether the walk has reached the run's end.
     pub fn is_done(&self) -> bool {
-        self.end.is_some()
+        self.done
     }
 
     /// How far the walk is, from 0 at the start to 1 at the end of the run.
     pub fn fraction_done(&self) -> f64 {
-        if self.end.is_some() || self.duration_s <= 0.0 {
+        if self.done || self.duration_s <= 0.0 {
             return 1.0;
         }
         (self.next_cycle as f64 * self.cycle.length_s / self.duration_s).clamp(0.0, 1.0)
     }
 
     /// Walks on by whole cycles until about `work` units are done (a unit is one quadrature
-    /// piece walked or one cycle jumped, each about a microsecond natively), the run ends, or
-    /// `sink` stops it; returns [`Propagation::is_done`]. A slice never ends inside a cycle, so
+    /// piece walked or one cycle jumped, each about a microsecond natively) or the run ends;
+    /// returns [`Propagation::is_done`]. A slice never ends inside a cycle, so
     /// a slice is at least one cycle (at most [`MAX_PIECES_PER_PERIOD`] pieces when the cycle is
     /// walked).
     pub fn advance(&mut self, sink: &mut dyn RunObserver, work: usize) -> bool {
         let mut done = 0usize;
-        while self.end.is_none() && done < work {
+        while !self.done && done < work {
             let c = self.next_cycle;
             let cycle_start_s = c as f64 * self.cycle.length_s;
             if cycle_start_s >= self.duration_s - self.tolerance_s {
-                self.end = Some(End::Completed);
-                break;
-            }
-            if !sink.keep_going() {
-                self.end = Some(End::Stopped(cycle_start_s));
+                self.done = true;
                 break;
             }
             self.next_cycle += 1;
@@ -486,7 +465,7 @@ impl Propagation {
     }
 
     /// Walks cycle `c` (jumping it where its map repeats and no sample falls inside); returns
-    /// the work done. Sets [`Propagation::end`] when the run ends inside the cycle.
+    /// the work done. Sets [`Propagation::done`] when the run ends inside the cycle.
     fn walk_cycle(&mut self, c: usize, sink: &mut dyn RunObserver) -> usize {
         let cycle = &self.cycle;
         let cycle_start_s = c as f64 * cycle.length_s;
@@ -506,7 +485,7 @@ impl Propagation {
             let t0_s = cycle_start_s + piece.start_in_cycle_s;
             let remaining_s = self.duration_s - t0_s;
             if remaining_s <= self.tolerance_s {
-                self.end = Some(End::Completed);
+                self.done = true;
                 return j + 1;
             }
             let period_k = (c * cycle.periods + piece.period_in_cycle) as f64;
@@ -515,7 +494,7 @@ impl Propagation {
                 let map = IntervalMap::new(&quadrature.a, remaining_s);
                 let g = quadrature.forced(&map, period_k, piece);
                 self.x = map.transition * self.x + g;
-                self.end = Some(End::Completed);
+                self.done = true;
                 return j + 1;
             }
             let map = &cycle.maps[piece.map_index];
@@ -558,18 +537,9 @@ impl Propagation {
     /// observer every slice was given).
     pub fn finish(mut self, sink: &mut dyn RunObserver) -> StreamedOutput {
         while !self.advance(sink, usize::MAX) {}
-        let stopped_at_s = match self.end {
-            Some(End::Stopped(t_s)) => Some(t_s),
-            _ => None,
-        };
-        let final_sample = NavSample::new(
-            stopped_at_s.unwrap_or(self.duration_s),
-            &self.x,
-            &self.earth,
-        );
+        let final_sample = NavSample::new(self.duration_s, &self.x, &self.earth);
         let samples = self.sampler.finish(final_sample);
         let period_count = match &self.cycle.repeat {
-            Some(_) if stopped_at_s.is_some() => 0,
             Some(repeat) => {
                 sink.repeating(&repeat.period_integrals, self.whole_periods);
                 self.whole_periods
@@ -580,7 +550,6 @@ impl Propagation {
             period_s: self.period_s,
             rotation_period_s: self.rotates.then_some(self.period_s),
             period_count,
-            stopped: stopped_at_s.is_some(),
             closed_form_period_rad: self.closed_form_period_rad,
             samples,
             final_sample,

@@ -195,8 +195,8 @@ impl RinsApp {
         self.runner.set_synchronous(synchronous);
     }
 
-    /// Engine runs on worker threads still going: a superseded one is stopped at its next
-    /// cycle, so this stays at one or two however fast the user changes things.
+    /// Engine runs on worker threads still going: a superseded one is stopped after the slice
+    /// it is in (about a millisecond), so this stays at one or two however fast the user changes things.
     pub fn workers_running(&self) -> usize {
         self.runner.workers_running()
     }

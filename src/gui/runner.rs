@@ -36,7 +36,7 @@ pub(super) struct Runner {
     /// A run on a worker thread, with how long it took (ms).
     pending: Option<std::sync::mpsc::Receiver<(RunResult, f64)>>,
     /// Set to stop the worker's run: a newer change supersedes it, so that at most one
-    /// worker computes (the one stopped ends at its next cycle, milliseconds later).
+    /// worker computes (the one stopped ends after its current slice, about a millisecond later).
     stop_pending: Arc<AtomicBool>,
     /// Worker threads still running, for tests that check runs never pile up.
     workers: Arc<AtomicUsize>,
@@ -138,7 +138,7 @@ impl Runner {
     }
 
     /// Worker threads still running (the current one, and any stopped one finishing its
-    /// cycle).
+    /// slice).
     pub(super) fn workers_running(&self) -> usize {
         self.workers.load(Ordering::Relaxed)
     }
