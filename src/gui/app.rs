@@ -295,10 +295,9 @@ impl RinsApp {
     /// Runs the engine on the current scenario (the result now, or from a worker later).
     pub(super) fn recompute(&mut self, ctx: &egui::Context) {
         persistence::remember_in_url(&self.scenario, self.view.lesson.as_deref());
-        let started_ms = super::clock::now_ms();
-        let run = self.runner.start(ctx, &self.scenario, self.view.cycle_ends);
-        self.frame_times
-            .add_engine_ms(super::clock::now_ms() - started_ms);
+        let run = self
+            .frame_times
+            .time_engine(|| self.runner.start(ctx, &self.scenario, self.view.cycle_ends));
         if let Some(run) = run {
             self.apply_run(run);
         }
@@ -352,10 +351,7 @@ impl RinsApp {
             }
             None => {}
         }
-        let started_ms = super::clock::now_ms();
-        let run = self.runner.poll();
-        self.frame_times
-            .add_engine_ms(super::clock::now_ms() - started_ms);
+        let run = self.frame_times.time_engine(|| self.runner.poll());
         if let Some(run) = run {
             self.apply_run(run);
         }

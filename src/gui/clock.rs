@@ -39,9 +39,12 @@ pub struct FrameTimes {
 }
 
 impl FrameTimes {
-    /// Counts `ms` of engine work in the frame being built.
-    pub fn add_engine_ms(&mut self, ms: f64) {
-        self.engine_ms_open += ms;
+    /// Runs `work` (engine work) and counts its wall time in the frame being built.
+    pub fn time_engine<T>(&mut self, work: impl FnOnce() -> T) -> T {
+        let started_ms = now_ms();
+        let out = work();
+        self.engine_ms_open += now_ms() - started_ms;
+        out
     }
 
     /// Ends a frame whose update took `update_ms`.

@@ -17,7 +17,7 @@ use crate::engine::navigation::NavErrorState;
 use crate::engine::simulation::SimulationOutput;
 use crate::scenario::{ErrorTerm, FieldError, Scenario};
 
-pub use super::super::clock::now_ms;
+use super::super::clock::now_ms;
 
 /// How far one [`Job::step`] may go.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -502,9 +502,9 @@ impl DesignViews {
                     self.restarts += 1;
                 }
                 // The analytic budget first (a few dozen runs), then the draws.
-                let started = jobs::now_ms();
+                let started = super::clock::now_ms();
                 let budget_running = step(&mut self.budget, limit);
-                let spent = jobs::now_ms() - started;
+                let spent = super::clock::now_ms() - started;
                 let rest = StepLimit {
                     budget_ms: (limit.budget_ms - spent).max(0.0),
                     ..limit
@@ -818,10 +818,9 @@ impl RinsApp {
             self.notice = Some(notice);
         }
         // Step first, so that the progress line shows where the job is after this frame.
-        let started_ms = super::clock::now_ms();
-        let busy = self.design.update(&self.scenario);
-        self.frame_times
-            .add_engine_ms(super::clock::now_ms() - started_ms);
+        let busy = self
+            .frame_times
+            .time_engine(|| self.design.update(&self.scenario));
         if busy {
             ctx.request_repaint();
         }
