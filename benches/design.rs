@@ -13,36 +13,9 @@ use rins_explorer::design::sensitivity::{sensitivity_matrix, UnitSizes};
 use rins_explorer::design::SchemeChoice;
 use rins_explorer::scenario::Scenario;
 
-const FILE: &str = r#"
-latitude_deg = 40.0
-[gyro_bias_deg_h_sigma]
-x = 0.005
-y = 0.005
-z = 0.005
-[gyro_scale_factor_ppm_sigma]
-x = 5.0
-y = 5.0
-z = 5.0
-[gyro_mounting_arcsec_sigma]
-xy = 2.0
-xz = 2.0
-yx = 2.0
-yz = 2.0
-zx = 2.0
-zy = 2.0
-[accel_bias_ug_sigma]
-x = 20.0
-y = 20.0
-z = 20.0
-[imu]
-tilt_deg = 2.0
-[scheme]
-preset = "four-position"
-rate_deg_s = 10.0
-dwell_s = 300.0
-[run]
-duration_h = 72.0
-"#;
+/// 72 h of four-position rotate-stop with 15 terms carrying a sigma (the browser test times the
+/// same scenario's matrix).
+const FILE: &str = include_str!("design.toml");
 
 fn design(c: &mut Criterion) {
     let Ok(scenario) = Scenario::from_toml_str(FILE, "bench") else {

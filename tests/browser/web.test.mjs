@@ -66,37 +66,9 @@ steps = [{ axis = "outer", angle_deg = 361.41421356, rate_deg_s = 1000.0 }]
 [run]
 duration_h = 2.0
 `;
-// The benches' design scenario (benches/design.rs): 72 h of four-position rotate-stop with 15
+// The benches' design scenario (benches/design.toml): 72 h of four-position rotate-stop with 15
 // terms carrying a sigma; its matrix is 27 terms x 6 schemes, 162 runs of 72 h.
-const MATRIX_TOML = `latitude_deg = 40.0
-[gyro_bias_deg_h_sigma]
-x = 0.005
-y = 0.005
-z = 0.005
-[gyro_scale_factor_ppm_sigma]
-x = 5.0
-y = 5.0
-z = 5.0
-[gyro_mounting_arcsec_sigma]
-xy = 2.0
-xz = 2.0
-yx = 2.0
-yz = 2.0
-zx = 2.0
-zy = 2.0
-[accel_bias_ug_sigma]
-x = 20.0
-y = 20.0
-z = 20.0
-[imu]
-tilt_deg = 2.0
-[scheme]
-preset = "four-position"
-rate_deg_s = 10.0
-dwell_s = 300.0
-[run]
-duration_h = 72.0
-`;
+const MATRIX_TOML = fs.readFileSync(path.join(ROOT, 'benches', 'design.toml'), 'utf8');
 // Collects the page's long tasks (over 50 ms: the Long Tasks API's threshold).
 const LONG_TASKS = `window.__rinsLongTasks = [];
   new PerformanceObserver((list) => {
@@ -774,7 +746,6 @@ async function main() {
         const status = await app.page.evaluate(() => (window.__rinsStatus ? window.__rinsStatus() : null));
         const tasks = await longestTaskSince(app.page, 0);
         if (status?.frame_times) {
-          timings.soakFrames = { frames: status.frame_times.frames, seconds: SOAK_S, tasks };
           console.log(`soak: ${status.frame_times.frames} frames in about ${SOAK_S + 5} s, ` +
             frameDetail(status.frame_times, tasks));
         }
@@ -854,9 +825,10 @@ async function main() {
           over === 0, `${over} frames over; ${frameDetail(times, longest)}`);
         const shot = await settle(app.page);
         await save(app.page, 'matrix', shot.buffer);
-        const m = stats(shot.img, LAYOUT.plots);
-        check('matrix: the heatmap is drawn', colourful(shot.img, rect(390, 80, 700, 700)) > 0.05,
-          `${m.distinct} colours below the tab strip`);
+        const heatmap = rect(390, 80, 700, 700);
+        const coloured = colourful(shot.img, heatmap);
+        check('matrix: the heatmap is drawn', coloured > 0.05,
+          `${fmtPct(coloured)} of the area below the tab strip coloured`);
         await app.context.close();
       }
     }
