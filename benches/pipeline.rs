@@ -32,6 +32,7 @@ fn input(scheme: Scheme) -> SimulationInput {
         latitude_rad: 40f64.to_radians(),
         earth_model: EarthModel::Wgs84,
         scheme,
+        vehicle: Default::default(),
         duration_s: 72.0 * 3600.0,
         initial_state: Default::default(),
     }

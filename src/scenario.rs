@@ -1092,6 +1092,7 @@ impl Scenario {
             latitude_rad: self.latitude_deg.to_radians(),
             earth_model: self.earth,
             scheme,
+            vehicle: Default::default(),
             duration_s: self.run.duration_h * S_PER_H,
             initial_state: Default::default(),
         })

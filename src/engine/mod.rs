@@ -18,7 +18,9 @@
 //!    `C_b^n = L(t) R(t) M`;
 //! 4. [`scheme`]: gimbal angles and rates at any time from a list of steps;
 //! 5. [`drift`]: `eps^n(t)` and `nabla^n(t)` (eq. 14), and the closed forms (eq. 17-25);
-//! 6. [`navigation`] and [`simulation`]: the stationary error model over the run.
+//! 6. [`vehicle`]: the vehicle's attitude (sway, course changes, heading isolation) under the
+//!    gimbals, `C_b^n = C_v^n L(t) R(t) M`;
+//! 7. [`navigation`] and [`simulation`]: the error model at a fixed site over the run.
 //!
 //! [`earth`] holds the Earth's rate, radii and gravity, [`units`] every conversion factor.
 //! The engine knows nothing of a GUI, a file format or a clock.
@@ -32,3 +34,4 @@ pub mod scheme;
 pub mod sensor_errors;
 pub mod simulation;
 pub mod units;
+pub mod vehicle;

@@ -25,6 +25,7 @@ use super::navigation::{
 };
 use super::scheme::{Scheme, Step};
 use super::sensor_errors::{AccelErrors, GyroErrors};
+use super::vehicle::VehicleMotion;
 use nalgebra::Vector3;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -54,6 +55,8 @@ pub struct SimulationInput {
     pub earth_model: EarthModel,
     /// The rotation scheme.
     pub scheme: Scheme,
+    /// The vehicle's attitude under the gimbals (the default: at rest, level, heading North).
+    pub vehicle: VehicleMotion,
     /// Run length, s.
     pub duration_s: f64,
     /// The navigation error state at `t = 0` (zero in scenario files: the errors of a perfect

@@ -22,6 +22,7 @@ pub fn gyro_input(
         latitude_rad: latitude_deg.to_radians(),
         earth_model: EarthModel::Sphere,
         scheme,
+        vehicle: Default::default(),
         duration_s,
         initial_state: Default::default(),
     }

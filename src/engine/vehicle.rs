@@ -1,0 +1,397 @@
+//! The vehicle's angular motion at a fixed site (`docs/model.md`, "The moving vehicle").
+//!
+//! The site stays put (no translation, no lever arm: `f^n = [0, 0, g]` and the navigation error
+//! equations are those of a vehicle at rest); only the vehicle's attitude moves, and the
+//! gimbals stand on it. The vehicle frame `v` has x starboard, y forward, z up; at zero attitude
+//! x = East, y = North, z = Up, and
+//!
+//! ```text
+//! C_v^n = Rz(psi) Rx(theta) Ry(gamma)            (PSINS's yaw-pitch-roll order)
+//! psi(t)   = psi0 + A_yaw sin(2 pi t / T_yaw) + the course changes' progress
+//! theta(t) = A_pitch sin(2 pi t / T_pitch),     gamma(t) = A_roll sin(2 pi t / T_roll)
+//! w_nv^n   = psi' U + theta' Rz(psi) [1, 0, 0] + gamma' Rz(psi) Rx(theta) [0, 1, 0]
+//! ```
+//!
+//! With heading isolation the outer gimbal also turns by `-(psi(t) - psi0)`, so on a level
+//! vehicle the IMU moves in `n` by the scheme alone, whatever the vehicle's yaw does.
+
+use super::attitude::{rot_x, rot_z, GimbalState};
+use nalgebra::{Matrix3, Vector3};
+use std::f64::consts::{PI, TAU};
+
+/// A sinusoidal sway of one attitude angle: `A sin(2 pi t / T)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sway {
+    /// `A`, rad (0 for no sway).
+    pub amplitude_rad: f64,
+    /// `T`, s (> 0).
+    pub period_s: f64,
+}
+
+impl Default for Sway {
+    fn default() -> Self {
+        Self {
+            amplitude_rad: 0.0,
+            period_s: 10.0,
+        }
+    }
+}
+
+impl Sway {
+    /// Whether the angle moves at all.
+    pub fn is_still(&self) -> bool {
+        self.amplitude_rad == 0.0
+    }
+
+    /// The angle and its rate at `t_s`: `(A sin(w t), A w cos(w t))`, rad and rad/s.
+    pub fn angle_and_rate(&self, t_s: f64) -> (f64, f64) {
+        if self.is_still() {
+            return (0.0, 0.0);
+        }
+        let w = TAU / self.period_s;
+        let (s, c) = (w * t_s).sin_cos();
+        (self.amplitude_rad * s, self.amplitude_rad * w * c)
+    }
+}
+
+/// A course change: from `start_s`, the heading turns by the signed `angle_rad` at a constant
+/// `|rate|`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CourseChange {
+    /// When the turn starts, s from the run's start.
+    pub start_s: f64,
+    /// Signed turn angle, rad (positive: counterclockwise about U, as `psi`).
+    pub angle_rad: f64,
+    /// Turn rate magnitude, rad/s (> 0).
+    pub speed_rad_s: f64,
+}
+
+impl CourseChange {
+    /// How long the turn lasts, s.
+    pub fn duration_s(&self) -> f64 {
+        self.angle_rad.abs() / self.speed_rad_s
+    }
+
+    /// When the turn ends, s.
+    pub fn end_s(&self) -> f64 {
+        self.start_s + self.duration_s()
+    }
+
+    /// The heading turned so far and the turn's rate at `t_s`, rad and rad/s (the rate of the
+    /// turn that starts at a boundary, none at its end).
+    pub fn progress_and_rate(&self, t_s: f64) -> (f64, f64) {
+        if t_s < self.start_s {
+            (0.0, 0.0)
+        } else if t_s >= self.end_s() {
+            (self.angle_rad, 0.0)
+        } else {
+            let rate = self.speed_rad_s.copysign(self.angle_rad);
+            (rate * (t_s - self.start_s), rate)
+        }
+    }
+}
+
+/// The vehicle's attitude over the run. The default is a vehicle at rest, level, heading North:
+/// the paper's case.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct VehicleMotion {
+    /// `psi0`: the initial yaw, counterclockwise about U from North, rad.
+    pub heading_rad: f64,
+    /// Roll `gamma(t)`, about the forward axis.
+    pub roll: Sway,
+    /// Pitch `theta(t)`, about the starboard axis.
+    pub pitch: Sway,
+    /// Yaw sway, added to `psi(t)`.
+    pub yaw: Sway,
+    /// Course changes, in time order, not overlapping.
+    pub turns: Vec<CourseChange>,
+    /// The outer gimbal takes out the vehicle's change of yaw `psi(t) - psi0`.
+    pub isolate_heading: bool,
+}
+
+/// The vehicle's attitude and rate at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VehicleState {
+    /// `C_v^n`, vehicle to navigation frame.
+    pub c_v_n: Matrix3<f64>,
+    /// `w_nv^n`, the vehicle's rate relative to `n` in `n` components, rad/s.
+    pub w_nv_n: Vector3<f64>,
+    /// `psi(t) - psi0`, rad.
+    pub yaw_change_rad: f64,
+    /// `psi'(t)`, rad/s.
+    pub yaw_rate_rad_s: f64,
+}
+
+/// The IMU body's attitude and rate at one instant: what the sensor errors are taken of.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ImuMotion {
+    /// `C_b^n`, body to navigation frame.
+    pub c_b_n: Matrix3<f64>,
+    /// `w_nb^n`, the body's rate relative to `n`, in `n` components, rad/s.
+    pub w_nb_n: Vector3<f64>,
+}
+
+impl ImuMotion {
+    /// The IMU on gimbals that stand on a vehicle at rest, level and heading North (the paper's
+    /// case): `C_b^n = Rz(alpha) Rx(beta) M`, `w_nb^n = alpha' U + beta' Rz(alpha) [1, 0, 0]`.
+    pub fn on_level_ground(gimbals: &GimbalState, m: &Matrix3<f64>) -> Self {
+        Self {
+            c_b_n: gimbals.c_b_n(m),
+            w_nb_n: gimbals.w_nb_n(),
+        }
+    }
+}
+
+impl VehicleMotion {
+    /// A vehicle at rest, level, with yaw `heading_rad`.
+    pub fn at_rest(heading_rad: f64) -> Self {
+        Self {
+            heading_rad,
+            ..Self::default()
+        }
+    }
+
+    /// Whether the attitude changes over time (any sway or course change). A vehicle that does
+    /// not move leaves the forcing periodic with the scheme.
+    pub fn is_moving(&self) -> bool {
+        !(self.roll.is_still() && self.pitch.is_still() && self.yaw.is_still())
+            || !self.turns.is_empty()
+    }
+
+    /// Whether the vehicle is the paper's: at rest, level, heading North (every output then is
+    /// computed exactly as without a vehicle, to the bit).
+    pub fn is_paper_case(&self) -> bool {
+        !self.is_moving() && self.heading_rad == 0.0
+    }
+
+    /// The vehicle's attitude and rate at `t_s`.
+    pub fn state_at(&self, t_s: f64) -> VehicleState {
+        let (yaw_sway, yaw_sway_rate) = self.yaw.angle_and_rate(t_s);
+        let (mut turned, mut turn_rate) = (0.0, 0.0);
+        for turn in &self.turns {
+            let (progress, rate) = turn.progress_and_rate(t_s);
+            turned += progress;
+            turn_rate += rate;
+        }
+        let yaw_change_rad = yaw_sway + turned;
+        let yaw_rate_rad_s = yaw_sway_rate + turn_rate;
+        let psi = self.heading_rad + yaw_change_rad;
+        let (theta, theta_rate) = self.pitch.angle_and_rate(t_s);
+        let (gamma, gamma_rate) = self.roll.angle_and_rate(t_s);
+        let yaw = rot_z(psi);
+        let yaw_pitch = yaw * rot_x(theta);
+        let c_v_n = yaw_pitch * rot_y(gamma);
+        let w_nv_n = Vector3::z() * yaw_rate_rad_s
+            + yaw.column(0) * theta_rate
+            + yaw_pitch.column(1) * gamma_rate;
+        VehicleState {
+            c_v_n,
+            w_nv_n,
+            yaw_change_rad,
+            yaw_rate_rad_s,
+        }
+    }
+
+    /// The IMU's attitude and rate at `t_s` for gimbals in `gimbals` (the scheme's state then)
+    /// and the initial attitude `M`:
+    /// `C_b^n = C_v^n Rz(alpha) Rx(beta) M`,
+    /// `w_nb^n = w_nv^n + C_v^n (alpha' [0, 0, 1] + beta' Rz(alpha) [1, 0, 0])`,
+    /// with `alpha` less the change of yaw under heading isolation.
+    pub fn imu_motion(&self, gimbals: &GimbalState, t_s: f64, m: &Matrix3<f64>) -> ImuMotion {
+        if self.is_paper_case() {
+            return ImuMotion::on_level_ground(gimbals, m);
+        }
+        let vehicle = self.state_at(t_s);
+        let mut on_deck = *gimbals;
+        if self.isolate_heading {
+            on_deck.angles.outer_rad -= vehicle.yaw_change_rad;
+            on_deck.outer_rate_rad_s -= vehicle.yaw_rate_rad_s;
+        }
+        ImuMotion {
+            c_b_n: vehicle.c_v_n * on_deck.c_b_n(m),
+            w_nb_n: vehicle.w_nv_n + vehicle.c_v_n * on_deck.w_nb_n(),
+        }
+    }
+
+    /// Times strictly inside `(t0_s, t1_s)` where the vehicle's rate jumps (a course change
+    /// starts or ends), sorted: a quadrature interval must not straddle one.
+    pub fn rate_jumps_inside(&self, t0_s: f64, t1_s: f64) -> Vec<f64> {
+        let mut jumps: Vec<f64> = self
+            .turns
+            .iter()
+            .flat_map(|turn| [turn.start_s, turn.end_s()])
+            .filter(|&t| t > t0_s && t < t1_s)
+            .collect();
+        jumps.sort_by(f64::total_cmp);
+        jumps.dedup();
+        jumps
+    }
+
+    /// The longest quadrature piece the motion allows, s, or `None` when the vehicle does not
+    /// move: an eighth of the shortest sway period, and 30 deg of the fastest course change
+    /// (the same travel per piece as a gimbal's).
+    pub fn max_piece_s(&self) -> Option<f64> {
+        let sway = [self.roll, self.pitch, self.yaw]
+            .into_iter()
+            .filter(|s| !s.is_still())
+            .map(|s| s.period_s / SWAY_PIECES_PER_PERIOD);
+        let turns = self
+            .turns
+            .iter()
+            .map(|turn| (PI / 6.0) / turn.speed_rad_s);
+        sway.chain(turns).reduce(f64::min)
+    }
+}
+
+/// Quadrature pieces per sway period. 8-point Gauss-Legendre over an eighth of a period of a
+/// sinusoid (and of the few harmonics a 45 deg sway makes of it through the attitude) is exact
+/// to far below the model's own accuracy; a test checks the run against halved pieces.
+pub const SWAY_PIECES_PER_PERIOD: f64 = 8.0;
+
+/// Right-handed rotation by `angle_rad` about the y axis.
+pub fn rot_y(angle_rad: f64) -> Matrix3<f64> {
+    let (s, c) = angle_rad.sin_cos();
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::attitude::GimbalAngles;
+    use approx::assert_relative_eq;
+
+    fn swaying() -> VehicleMotion {
+        VehicleMotion {
+            heading_rad: 0.3,
+            roll: Sway {
+                amplitude_rad: 0.2,
+                period_s: 9.0,
+            },
+            pitch: Sway {
+                amplitude_rad: 0.1,
+                period_s: 7.0,
+            },
+            yaw: Sway {
+                amplitude_rad: 0.05,
+                period_s: 13.0,
+            },
+            turns: vec![CourseChange {
+                start_s: 2.0,
+                angle_rad: -0.5,
+                speed_rad_s: 0.05,
+            }],
+            isolate_heading: false,
+        }
+    }
+
+    #[test]
+    fn vehicle_rate_is_the_derivative_of_its_attitude() {
+        // w_nv^n x = C' C^T: compare with a central difference of C_v^n.
+        let v = swaying();
+        for t in [0.7, 3.3, 8.1] {
+            let h = 1e-5;
+            let dc = (v.state_at(t + h).c_v_n - v.state_at(t - h).c_v_n) / (2.0 * h);
+            let c = v.state_at(t).c_v_n;
+            let omega = dc * c.transpose();
+            let w = v.state_at(t).w_nv_n;
+            assert_relative_eq!(omega[(2, 1)], w.x, epsilon = 1e-8);
+            assert_relative_eq!(omega[(0, 2)], w.y, epsilon = 1e-8);
+            assert_relative_eq!(omega[(1, 0)], w.z, epsilon = 1e-8);
+        }
+    }
+
+    #[test]
+    fn imu_rate_is_the_derivative_of_its_attitude_on_a_moving_deck() {
+        let v = VehicleMotion {
+            isolate_heading: true,
+            ..swaying()
+        };
+        let m = rot_x(0.2) * rot_z(0.4);
+        let gimbals_at = |t: f64| GimbalState {
+            angles: GimbalAngles {
+                outer_rad: 0.1 * t,
+                inner_rad: -0.03 * t,
+            },
+            outer_rate_rad_s: 0.1,
+            inner_rate_rad_s: -0.03,
+        };
+        for t in [2.5, 6.0] {
+            let h = 1e-5;
+            let c_at = |t: f64| v.imu_motion(&gimbals_at(t), t, &m).c_b_n;
+            let omega = (c_at(t + h) - c_at(t - h)) / (2.0 * h) * c_at(t).transpose();
+            let w = v.imu_motion(&gimbals_at(t), t, &m).w_nb_n;
+            assert_relative_eq!(
+                Vector3::new(omega[(2, 1)], omega[(0, 2)], omega[(1, 0)]),
+                w,
+                epsilon = 1e-8
+            );
+        }
+    }
+
+    #[test]
+    fn zero_attitude_is_east_north_up_and_yaw_turns_forward_toward_west() {
+        let v = VehicleMotion::at_rest(PI / 2.0);
+        let forward_n = v.state_at(0.0).c_v_n * Vector3::y();
+        assert_relative_eq!(forward_n, -Vector3::x(), epsilon = 1e-15);
+        let roll_only = VehicleMotion {
+            roll: Sway {
+                amplitude_rad: 0.3,
+                period_s: 4.0,
+            },
+            ..VehicleMotion::default()
+        };
+        // A quarter period in, the roll is at its amplitude, about the forward (North) axis.
+        let c = roll_only.state_at(1.0).c_v_n;
+        assert_relative_eq!(c * Vector3::y(), Vector3::y(), epsilon = 1e-15);
+        assert_relative_eq!((c * Vector3::x()).z, -(0.3_f64.sin()), epsilon = 1e-15);
+    }
+
+    #[test]
+    fn a_turn_progresses_linearly_and_stops_at_its_angle() {
+        let turn = CourseChange {
+            start_s: 10.0,
+            angle_rad: -1.0,
+            speed_rad_s: 0.1,
+        };
+        assert_eq!(turn.progress_and_rate(5.0), (0.0, 0.0));
+        assert_relative_eq!(turn.progress_and_rate(15.0).0, -0.5, epsilon = 1e-15);
+        assert_eq!(turn.progress_and_rate(15.0).1, -0.1);
+        assert_eq!(turn.progress_and_rate(25.0), (-1.0, 0.0));
+        let v = VehicleMotion {
+            turns: vec![turn],
+            ..VehicleMotion::default()
+        };
+        assert_eq!(v.rate_jumps_inside(0.0, 100.0), vec![10.0, 20.0]);
+        assert_eq!(v.rate_jumps_inside(10.0, 15.0), Vec::<f64>::new());
+    }
+
+    #[test]
+    fn isolation_leaves_a_yawing_level_vehicle_as_the_vehicle_at_rest() {
+        let yawing = VehicleMotion {
+            heading_rad: 0.4,
+            yaw: Sway {
+                amplitude_rad: 0.3,
+                period_s: 11.0,
+            },
+            turns: swaying().turns,
+            isolate_heading: true,
+            ..VehicleMotion::default()
+        };
+        let at_rest = VehicleMotion::at_rest(0.4);
+        let m = rot_x(0.1);
+        let gimbals = GimbalState {
+            angles: GimbalAngles {
+                outer_rad: 1.2,
+                inner_rad: 0.4,
+            },
+            outer_rate_rad_s: 0.2,
+            inner_rate_rad_s: 0.0,
+        };
+        for t in [0.0, 3.0, 7.5, 30.0] {
+            let a = yawing.imu_motion(&gimbals, t, &m);
+            let b = at_rest.imu_motion(&gimbals, t, &m);
+            assert_relative_eq!(a.c_b_n, b.c_b_n, epsilon = 1e-14);
+            assert_relative_eq!(a.w_nb_n, b.w_nb_n, epsilon = 1e-15);
+        }
+    }
+}
