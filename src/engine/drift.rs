@@ -2,31 +2,12 @@
 //! `nabla^n` (eq. 3, 4, 14, 15 and the whole budget of [`super::sensor_errors`]), and the
 //! closed forms of one period of continuous rotation (eq. 17, 18, 20, 24, 25).
 
-use super::attitude::GimbalState;
 use super::earth::EarthAtLatitude;
 use super::mounting::MountingAngles;
 use super::sensor_errors::{AccelErrors, GyroErrors};
+use super::vehicle::ImuMotion;
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::TAU;
-
-/// Platform drift `eps^n = C_b^n dC C_n^b w_ib^n` (eq. 14), rad/s, East-North-Up.
-pub fn platform_drift_eps_n(
-    c_b_n: &Matrix3<f64>,
-    dc_gyro: &Matrix3<f64>,
-    w_ib_n: &Vector3<f64>,
-) -> Vector3<f64> {
-    c_b_n * (dc_gyro * (c_b_n.transpose() * w_ib_n))
-}
-
-/// Force error `nabla^n = C_b^n dA C_n^b f^n` (eq. 4 with the accelerometer matrix of eq. 8's
-/// layout), m/s^2, East-North-Up.
-pub fn force_error_nabla_n(
-    c_b_n: &Matrix3<f64>,
-    da_accel: &Matrix3<f64>,
-    f_n: &Vector3<f64>,
-) -> Vector3<f64> {
-    c_b_n * (da_accel * (c_b_n.transpose() * f_n))
-}
 
 /// `Delta' = M dC M^T`, the mounting matrix seen in the frame of the rotation axes (eq. 15).
 pub fn delta_prime(m: &Matrix3<f64>, dc_gyro: &Matrix3<f64>) -> Matrix3<f64> {
@@ -174,13 +155,14 @@ impl ErrorSources {
         }
     }
 
-    /// `eps^n = C_b^n dw^b` (rad/s) and `nabla^n = C_b^n df^b` (m/s^2) for a gimbal state, with
-    /// the true `w_ib^b = C_n^b (w_ie^n + w_nb^n)` and `f^b = C_n^b f^n`. With mounting errors
-    /// only, this is eq. (14).
-    pub fn eps_and_nabla_n(&self, state: &GimbalState) -> (Vector3<f64>, Vector3<f64>) {
-        let c_b_n = state.c_b_n(&self.m);
+    /// `eps^n = C_b^n dw^b` (rad/s) and `nabla^n = C_b^n df^b` (m/s^2) for the IMU's attitude
+    /// and rate, with the true `w_ib^b = C_n^b (w_ie^n + w_nb^n)` and `f^b = C_n^b f^n`. With
+    /// mounting errors only, this is eq. (14), `eps^n = C_b^n dC C_n^b w_ib^n` and
+    /// `nabla^n = C_b^n dA C_n^b f^n`: its one home.
+    pub fn eps_and_nabla_n(&self, motion: &ImuMotion) -> (Vector3<f64>, Vector3<f64>) {
+        let c_b_n = &motion.c_b_n;
         let c_n_b = c_b_n.transpose();
-        let w_ib_b = c_n_b * (self.w_ie_n + state.w_nb_n());
+        let w_ib_b = c_n_b * (self.w_ie_n + motion.w_nb_n);
         let f_b = c_n_b * self.f_n;
         (
             c_b_n * self.gyro.rate_error_b(&w_ib_b),
@@ -189,8 +171,8 @@ impl ErrorSources {
     }
 
     /// The true body rate `w_ib^b`, rad/s: what the asymmetry's `|w|` is taken of.
-    pub fn w_ib_b(&self, state: &GimbalState) -> Vector3<f64> {
-        state.c_b_n(&self.m).transpose() * (self.w_ie_n + state.w_nb_n())
+    pub fn w_ib_b(&self, motion: &ImuMotion) -> Vector3<f64> {
+        motion.c_b_n.transpose() * (self.w_ie_n + motion.w_nb_n)
     }
 }
 

@@ -3,20 +3,21 @@
 //! sentences:
 //!
 //! 1. **Quadrature.** The run is cut into [`Piece`]s short enough for 8-point Gauss-Legendre
-//!    quadrature to be exact to rounding (at most 30 deg of gimbal travel or 120 s each), never
-//!    straddling a step boundary; over each piece the linear error model is propagated exactly
-//!    ([`IntervalMap`]). The asymmetry term `dKa_g |w|` has kinks where a body rate crosses
-//!    zero; a piece that holds such a crossing is split there (the crossings are found in
-//!    closed form, see [`Quadrature::rate_sign_changes`]), so every quadrature interval sees a
-//!    smooth forcing.
+//!    quadrature to be exact to rounding (at most 30 deg of gimbal travel or 120 s each, and on
+//!    a moving vehicle at most an eighth of the shortest sway period and 30 deg of a course
+//!    change), never straddling a step boundary; over each piece the linear error model is
+//!    propagated exactly ([`IntervalMap`]). Where the forcing has a kink inside a piece, the
+//!    piece is split there: the asymmetry term `dKa_g |w|` where a body rate crosses zero (found
+//!    in closed form on a vehicle at rest, see [`Quadrature::rate_sign_changes`], and bracketed
+//!    numerically on a moving one), and a course change's start and end.
 //! 2. **Cycles.** When the IMU returns to its starting attitude after `m` periods (a
 //!    [`Cycle`]), the forcing repeats with the cycle, so the cycle's affine map `x -> Phi x + g`
-//!    is computed once and the run jumps a cycle at a time; a scheme that never returns takes
-//!    the general path, piece by piece.
+//!    is computed once and the run jumps a cycle at a time; a scheme that never returns, or a
+//!    vehicle that moves, takes the general path, piece by piece.
 //! 3. **Sampling.** The pieces are walked only where the [`Sampler`] wants a sample and for the
 //!    final part cycle; samples fall on the grid `k * duration / (n - 1)` (to rounding).
 
-use super::attitude::ImuMounting;
+use super::attitude::{rot_z, GimbalState, ImuMounting};
 use super::drift::{bias_period_integral, closed_form_period_integral, delta_prime, ErrorSources};
 use super::earth::{EarthAtLatitude, EarthModel};
 use super::navigation::{
@@ -25,7 +26,7 @@ use super::navigation::{
 };
 use super::scheme::{Scheme, Step};
 use super::sensor_errors::{AccelErrors, GyroErrors};
-use super::vehicle::VehicleMotion;
+use super::vehicle::{ImuMotion, VehicleMotion};
 use nalgebra::Vector3;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -84,19 +85,31 @@ impl SimulationInput {
     /// uniform turn about the outer axis: eq. (17) with `Delta' = M (dK_g + dC) M^T`, plus the
     /// bias term `[0, 0, (M b_g)_U T]`. `None` otherwise, and `None` when the gyro asymmetry is
     /// on (its `|w|` has no closed form in general).
+    ///
+    /// A vehicle at rest with heading `psi0` turns the whole gimbal stand about U, and `Rz(psi0)`
+    /// commutes with the outer gimbal's `Rz(alpha)`: eq. (17) holds with `M` replaced by
+    /// `Rz(psi0) M`. A moving vehicle has no closed form (`None`).
     pub fn closed_form_period_integral(&self) -> Option<Vector3<f64>> {
-        if self.gyro.has_asymmetry() {
+        if self.gyro.has_asymmetry() || self.vehicle.is_moving() {
             return None;
         }
         let rate = self.scheme.uniform_outer_turn_rate_rad_s()?;
         let sources = self.sources();
+        let m = rot_z(self.vehicle.heading_rad) * sources.m;
         Some(
             closed_form_period_integral(
-                &delta_prime(&sources.m, &self.gyro.linear_matrix()),
+                &delta_prime(&m, &self.gyro.linear_matrix()),
                 rate,
                 &sources.w_ie_n,
-            ) + bias_period_integral(&sources.m, &self.gyro.bias_rad_s, rate),
+            ) + bias_period_integral(&m, &self.gyro.bias_rad_s, rate),
         )
+    }
+
+    /// The IMU's attitude and rate at `t_s`: the scheme's gimbals on the vehicle.
+    pub fn imu_motion_at(&self, t_s: f64) -> ImuMotion {
+        let m = self.imu.initial_attitude_m();
+        self.vehicle
+            .imu_motion(&self.scheme.state_at(t_s), t_s, &m)
     }
 
     /// `eps^n(t)` (rad/s) at `n` evenly spaced times over `[t0_s, t1_s]`, for plotting.
@@ -106,7 +119,8 @@ impl SimulationInput {
         (0..n)
             .map(|i| {
                 let t = t0_s + (t1_s - t0_s) * i as f64 / (n - 1) as f64;
-                (t, sources.eps_and_nabla_n(&self.scheme.state_at(t)).0)
+                let motion = self.vehicle.imu_motion(&self.scheme.state_at(t), t, &sources.m);
+                (t, sources.eps_and_nabla_n(&motion).0)
             })
             .collect()
     }
@@ -282,35 +296,50 @@ pub fn step_pieces(angle_rad: f64, duration_s: f64) -> f64 {
         .max(1.0)
 }
 
-/// How many quadrature pieces one period of `scheme` is cut into.
-pub fn pieces_per_period(scheme: &Scheme) -> f64 {
+/// How many quadrature pieces `step` is cut into on `vehicle`: [`step_pieces`], and pieces no
+/// longer than the vehicle's motion allows ([`VehicleMotion::max_piece_s`]).
+pub fn step_pieces_on(step: &Step, vehicle: &VehicleMotion) -> f64 {
+    let angle_rad = match *step {
+        Step::Rotate { angle_rad, .. } => angle_rad,
+        Step::Dwell { .. } => 0.0,
+    };
+    let duration_s = step.duration_s();
+    let pieces = step_pieces(angle_rad, duration_s);
+    match vehicle.max_piece_s() {
+        Some(max_s) => pieces.max((duration_s / max_s).ceil()),
+        None => pieces,
+    }
+}
+
+/// How many quadrature pieces one period of `scheme` is cut into on `vehicle`.
+pub fn pieces_per_period(scheme: &Scheme, vehicle: &VehicleMotion) -> f64 {
     scheme
         .steps()
         .iter()
-        .map(|step| {
-            let angle_rad = match *step {
-                Step::Rotate { angle_rad, .. } => angle_rad,
-                Step::Dwell { .. } => 0.0,
-            };
-            step_pieces(angle_rad, step.duration_s())
-        })
+        .map(|step| step_pieces_on(step, vehicle))
         .sum()
 }
 
 /// After how many periods the run jumps whole cycles: the scheme's return to its start
-/// ([`cycle_periods`]), if its cycle is small enough to keep ([`MAX_CYCLE_PIECES`]).
-fn jumps_after(scheme: &Scheme) -> Option<usize> {
-    cycle_periods(scheme).filter(|&m| m as f64 * pieces_per_period(scheme) <= MAX_CYCLE_PIECES)
+/// ([`cycle_periods`]), if its cycle is small enough to keep ([`MAX_CYCLE_PIECES`]) and the
+/// vehicle does not move (a swaying or turning vehicle makes the forcing aperiodic).
+fn jumps_after(scheme: &Scheme, vehicle: &VehicleMotion) -> Option<usize> {
+    if vehicle.is_moving() {
+        return None;
+    }
+    cycle_periods(scheme)
+        .filter(|&m| m as f64 * pieces_per_period(scheme, vehicle) <= MAX_CYCLE_PIECES)
 }
 
 /// How many quadrature pieces a run walks one by one when it cannot jump whole cycles (a
 /// scheme that never returns to its start: the general path), `None` when it jumps. The cost
 /// of a run is about a microsecond a piece: callers warn when this is large.
 pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
-    if jumps_after(&input.scheme).is_some() {
+    if jumps_after(&input.scheme, &input.vehicle).is_some() {
         return None;
     }
-    Some(pieces_per_period(&input.scheme) * (input.duration_s / input.scheme.period_s()).ceil())
+    let periods = (input.duration_s / input.scheme.period_s()).ceil();
+    Some(pieces_per_period(&input.scheme, &input.vehicle) * periods)
 }
 
 /// Runs the pipeline with about `max_samples` navigation samples (at least 2).
@@ -395,6 +424,7 @@ impl Propagation {
         let earth = input.earth();
         let quadrature = Quadrature {
             scheme: input.scheme.clone(),
+            vehicle: input.vehicle.clone(),
             sources: input.sources(),
             a: error_dynamics_matrix(&earth),
         };
@@ -582,75 +612,138 @@ struct Piece {
     map_index: usize,
 }
 
-/// The forcing of the error model over pieces: the scheme and the error sources.
+/// Where in the run a quadrature interval starts: `offset_in_step_s` into step `step_index` of
+/// period `period_k`.
+#[derive(Clone, Copy, Debug)]
+struct StepTime {
+    period_k: f64,
+    step_index: usize,
+    offset_in_step_s: f64,
+}
+
+impl StepTime {
+    fn of(period_k: f64, piece: &Piece) -> Self {
+        Self {
+            period_k,
+            step_index: piece.step_index,
+            offset_in_step_s: piece.offset_in_step_s,
+        }
+    }
+
+    /// The same step, `dt_s` later.
+    fn later(self, dt_s: f64) -> Self {
+        Self {
+            offset_in_step_s: self.offset_in_step_s + dt_s,
+            ..self
+        }
+    }
+}
+
+/// The forcing of the error model over pieces: the scheme, the vehicle and the error sources.
 struct Quadrature {
     scheme: Scheme,
+    vehicle: VehicleMotion,
     sources: ErrorSources,
     /// The system matrix `A` of the error model.
     a: StateMatrix,
 }
 
 impl Quadrature {
+    /// The run time of `at`, s (the vehicle's motion is a function of it).
+    fn run_time_s(&self, at: StepTime) -> f64 {
+        at.period_k * self.scheme.period_s()
+            + self.scheme.step_starts_s()[at.step_index]
+            + at.offset_in_step_s
+    }
+
+    fn gimbals(&self, at: StepTime) -> GimbalState {
+        self.scheme
+            .state_in_step(at.period_k, at.step_index, at.offset_in_step_s)
+    }
+
+    /// The IMU's attitude and rate at `at`.
+    fn motion(&self, at: StepTime) -> ImuMotion {
+        if self.vehicle.is_paper_case() {
+            return ImuMotion::on_level_ground(&self.gimbals(at), &self.sources.m);
+        }
+        self.vehicle
+            .imu_motion(&self.gimbals(at), self.run_time_s(at), &self.sources.m)
+    }
+
     /// The forced response `int_0^h e^{A (h - s)} b(s) ds` of `piece` in period `period_k`,
     /// with the piece's map (of the piece's length, or of the part of it the run still has).
-    /// Where the asymmetry's `|w|` has a kink inside the piece, the piece is split there and
-    /// the parts chained: `g = T_2 g_1 + g_2`.
+    /// Where the forcing has a kink inside the piece (the asymmetry's `|w|` at a body rate's
+    /// zero, or a course change starting or ending), the piece is split there and the parts
+    /// chained: `g = T_2 g_1 + g_2`.
     fn forced(&self, map: &IntervalMap, period_k: f64, piece: &Piece) -> StateVector {
-        let cuts = if self.sources.gyro.has_asymmetry() {
-            self.rate_sign_changes(period_k, piece.step_index, piece.offset_in_step_s, map.h_s)
-        } else {
-            Vec::new()
-        };
+        let at = StepTime::of(period_k, piece);
+        let cuts = self.kinks(at, map.h_s);
         if cuts.is_empty() {
-            return self.smooth_forced(map, period_k, piece.step_index, piece.offset_in_step_s);
+            return self.smooth_forced(map, at);
         }
         let mut g = StateVector::zeros();
         let mut start_s = 0.0;
         for end_s in cuts.into_iter().chain(std::iter::once(map.h_s)) {
             let part = IntervalMap::new(&self.a, end_s - start_s);
-            let offset_s = piece.offset_in_step_s + start_s;
-            g = part.transition * g
-                + self.smooth_forced(&part, period_k, piece.step_index, offset_s);
+            g = part.transition * g + self.smooth_forced(&part, at.later(start_s));
             start_s = end_s;
         }
         g
     }
 
+    /// Where the forcing has a kink within `length_s` of `at`, as offsets from `at`, sorted,
+    /// strictly inside, none closer than a billionth of the interval to another or to an end.
+    fn kinks(&self, at: StepTime, length_s: f64) -> Vec<f64> {
+        let mut cuts = if self.sources.gyro.has_asymmetry() {
+            if self.vehicle.is_moving() {
+                self.rate_sign_changes_numeric(at, length_s)
+            } else {
+                self.rate_sign_changes(at, length_s)
+            }
+        } else {
+            Vec::new()
+        };
+        if !self.vehicle.turns.is_empty() {
+            let t0_s = self.run_time_s(at);
+            let jumps = self.vehicle.rate_jumps_inside(t0_s, t0_s + length_s);
+            cuts.extend(jumps.into_iter().map(|t| t - t0_s));
+        }
+        if cuts.is_empty() {
+            return cuts;
+        }
+        cuts.sort_by(f64::total_cmp);
+        // Parts shorter than this add nothing a quadrature could see; drop the cut.
+        let min_part_s = 1e-9 * length_s;
+        let mut kept: Vec<f64> = Vec::with_capacity(cuts.len());
+        for t in cuts {
+            let after_last = kept.last().map_or(min_part_s, |&l| l + min_part_s);
+            if t > after_last && t < length_s - min_part_s {
+                kept.push(t);
+            }
+        }
+        kept
+    }
+
     /// The forced response over an interval where the forcing is smooth.
-    fn smooth_forced(
-        &self,
-        map: &IntervalMap,
-        period_k: f64,
-        step_index: usize,
-        offset_in_step_s: f64,
-    ) -> StateVector {
+    fn smooth_forced(&self, map: &IntervalMap, at: StepTime) -> StateVector {
         let mut b = [StateVector::zeros(); NODES_PER_INTERVAL];
         for (bk, s) in b.iter_mut().zip(map.node_offsets_s) {
-            let state = self
-                .scheme
-                .state_in_step(period_k, step_index, offset_in_step_s + s);
-            let (eps, nabla) = self.sources.eps_and_nabla_n(&state);
+            let (eps, nabla) = self.sources.eps_and_nabla_n(&self.motion(at.later(s)));
             *bk = forcing_vector(&eps, &nabla);
         }
         map.forced_response(&b)
     }
 
-    /// Where a component of the body rate `w_ib^b` changes sign within
-    /// `[offset_s, offset_s + length_s]` of a step, as offsets from the interval's start,
-    /// sorted, strictly inside.
+    /// Where a component of the body rate `w_ib^b` changes sign within `length_s` of `at` on a
+    /// vehicle that does not move, as offsets from `at`.
     ///
     /// Within a rotation step each component is `c0 + c1 sin(x) + c2 cos(x)` in the turned angle
     /// `x = w t` (`C_n^b` turns the constant `w_ie^n` and the constant gimbal rate through one
-    /// gimbal angle), so three samples a quarter turn apart give the coefficients exactly and
-    /// the zeros follow in closed form; in a dwell the body rate is constant.
-    fn rate_sign_changes(
-        &self,
-        period_k: f64,
-        step_index: usize,
-        offset_s: f64,
-        length_s: f64,
-    ) -> Vec<f64> {
-        let rate_rad_s = match self.scheme.steps()[step_index] {
+    /// gimbal angle; a vehicle at rest turns them by a constant more), so three samples a
+    /// quarter turn apart give the coefficients exactly and the zeros follow in closed form; in
+    /// a dwell the body rate is constant.
+    fn rate_sign_changes(&self, at: StepTime, length_s: f64) -> Vec<f64> {
+        let rate_rad_s = match self.scheme.steps()[at.step_index] {
             Step::Rotate {
                 angle_rad,
                 speed_rad_s,
@@ -658,13 +751,7 @@ impl Quadrature {
             } => speed_rad_s.copysign(angle_rad),
             Step::Dwell { .. } => return Vec::new(),
         };
-        let w_at = |dt_s: f64| {
-            self.sources.w_ib_b(
-                &self
-                    .scheme
-                    .state_in_step(period_k, step_index, offset_s + dt_s),
-            )
-        };
+        let w_at = |dt_s: f64| self.sources.w_ib_b(&self.motion(at.later(dt_s)));
         let f0 = w_at(0.0);
         let f_quarter = w_at(FRAC_PI_2 / rate_rad_s);
         let f_half = w_at(PI / rate_rad_s);
@@ -679,18 +766,68 @@ impl Quadrature {
                 cuts.push(x / rate_rad_s);
             }
         }
-        cuts.sort_by(f64::total_cmp);
-        // Parts shorter than this add nothing a quadrature could see; drop the cut.
-        let min_part_s = 1e-9 * length_s;
-        let mut kept: Vec<f64> = Vec::with_capacity(cuts.len());
-        for t in cuts {
-            let after_last = kept.last().map_or(min_part_s, |&l| l + min_part_s);
-            if t > after_last && t < length_s - min_part_s {
-                kept.push(t);
-            }
-        }
-        kept
+        cuts
     }
+
+    /// Where a component of `w_ib^b` changes sign within `length_s` of `at` on a moving vehicle,
+    /// where the body rate has no closed form: sampled at [`RATE_SCAN_POINTS`] even steps
+    /// (a piece is at most an eighth of a sway period, so a component changes sign at most
+    /// once between samples), each sign change then bracketed to rounding.
+    fn rate_sign_changes_numeric(&self, at: StepTime, length_s: f64) -> Vec<f64> {
+        let w_at = |dt_s: f64| self.sources.w_ib_b(&self.motion(at.later(dt_s)));
+        let step_s = length_s / RATE_SCAN_POINTS as f64;
+        let mut cuts = Vec::new();
+        let mut t_prev = 0.0;
+        let mut w_prev = w_at(0.0);
+        for k in 1..=RATE_SCAN_POINTS {
+            let t = k as f64 * step_s;
+            let w = w_at(t);
+            for i in 0..3 {
+                if (w_prev[i] < 0.0) != (w[i] < 0.0) && w_prev[i] != 0.0 && w[i] != 0.0 {
+                    let f = |dt_s: f64| w_at(dt_s)[i];
+                    cuts.push(bracketed_zero(f, (t_prev, w_prev[i]), (t, w[i])));
+                }
+            }
+            (t_prev, w_prev) = (t, w);
+        }
+        cuts
+    }
+}
+
+/// Samples of the body rate per piece on a moving vehicle, in the search for the asymmetry's
+/// kinks.
+const RATE_SCAN_POINTS: usize = 8;
+
+/// The zero of `f` between `lo` and `hi` (each `(t, f(t))`, of opposite signs), by the Illinois
+/// variant of regula falsi: superlinear on a smooth function, and never leaves the bracket.
+fn bracketed_zero(f: impl Fn(f64) -> f64, lo: (f64, f64), hi: (f64, f64)) -> f64 {
+    let ((mut a, mut fa), (mut b, mut fb)) = (lo, hi);
+    let tolerance = 1e-12 * (b - a).abs().max(f64::MIN_POSITIVE);
+    let mut side = 0;
+    for _ in 0..100 {
+        let c = (a * fb - b * fa) / (fb - fa);
+        if !c.is_finite() || c <= a.min(b) || c >= a.max(b) || (b - a).abs() <= tolerance {
+            break;
+        }
+        let fc = f(c);
+        if fc == 0.0 {
+            return c;
+        }
+        if (fc < 0.0) == (fb < 0.0) {
+            (b, fb) = (c, fc);
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            (a, fa) = (c, fc);
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    0.5 * (a + b)
 }
 
 /// The zeros of `c0 + c1 sin(x) + c2 cos(x)` strictly inside `(x_lo, x_hi)` where the function
@@ -748,7 +885,7 @@ impl Cycle {
     fn new(quadrature: &Quadrature, options: &PropagationOptions) -> Self {
         let scheme = &quadrature.scheme;
         let returns_after = if options.use_periodicity {
-            jumps_after(scheme)
+            jumps_after(scheme, &quadrature.vehicle)
         } else {
             None
         };
@@ -772,11 +909,7 @@ impl Cycle {
         for period_in_cycle in 0..self.periods {
             for (step_index, step) in scheme.steps().iter().enumerate() {
                 let duration_s = step.duration_s();
-                let angle_rad = match *step {
-                    Step::Rotate { angle_rad, .. } => angle_rad,
-                    Step::Dwell { .. } => 0.0,
-                };
-                let count = step_pieces(angle_rad, duration_s) * refinement;
+                let count = step_pieces_on(step, &quadrature.vehicle) * refinement;
                 let length_s = duration_s / count;
                 let map_index = self.map_index_for(&quadrature.a, length_s);
                 let step_start_s =

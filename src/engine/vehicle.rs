@@ -154,8 +154,8 @@ impl VehicleMotion {
     /// Whether the attitude changes over time (any sway or course change). A vehicle that does
     /// not move leaves the forcing periodic with the scheme.
     pub fn is_moving(&self) -> bool {
-        !(self.roll.is_still() && self.pitch.is_still() && self.yaw.is_still())
-            || !self.turns.is_empty()
+        let still = self.roll.is_still() && self.pitch.is_still() && self.yaw.is_still();
+        !(still && self.turns.is_empty())
     }
 
     /// Whether the vehicle is the paper's: at rest, level, heading North (every output then is

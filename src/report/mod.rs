@@ -198,7 +198,7 @@ pub fn write_csv_samples(
     let sources = input.sources();
     writeln!(w, "{CSV_HEADER}")?;
     for s in samples {
-        let (eps, _) = sources.eps_and_nabla_n(&input.scheme.state_at(s.t_s));
+        let (eps, _) = sources.eps_and_nabla_n(&input.imu_motion_at(s.t_s));
         let st = &s.state;
         let a = &st.eps_integral_n;
         writeln!(
