@@ -16,3 +16,4 @@ mod report;
 mod robustness;
 mod scenario_files;
 mod sensor_errors;
+mod vehicle;
