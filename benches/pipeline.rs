@@ -96,6 +96,49 @@ fn pipeline(c: &mut Criterion) {
         group.bench_function(name, |b| b.iter(|| simulate(black_box(&input), 2000)));
     }
     group.finish();
+    ship_at_sea(c);
+}
+
+/// Issue 17's target: a 72 h run of dual-axis-16 on a ship that rolls and pitches (10 s
+/// periods), yaws and changes course, every error term on, 2000 samples: at most 100 ms on
+/// one core. The sway makes the forcing aperiodic, so this is the general path throughout.
+fn ship_at_sea(c: &mut Criterion) {
+    use rins_explorer::engine::vehicle::{CourseChange, Sway, VehicleMotion};
+    let Ok(scheme) = Scheme::dual_axis_16(9f64.to_radians(), 60.0) else {
+        return;
+    };
+    let mut input = input(scheme);
+    input.gyro.bias_rad_s = Vector3::new(3e-8, -2e-8, 5e-8);
+    input.gyro.scale_factor = Vector3::new(2e-5, -1e-5, 3e-5);
+    input.gyro.scale_asymmetry = Vector3::new(1e-5, 2e-5, -1.5e-5);
+    input.accel.bias_mps2 = Vector3::new(5e-4, -3e-4, 2e-4);
+    input.accel.scale_factor = Vector3::new(1e-4, -2e-4, 5e-5);
+    let sway = |deg: f64, period_s: f64| Sway {
+        amplitude_rad: deg.to_radians(),
+        period_s,
+    };
+    input.vehicle = VehicleMotion {
+        heading_rad: 0.5,
+        roll: sway(10.0, 10.0),
+        pitch: sway(3.0, 10.0),
+        yaw: Sway::default(),
+        turns: vec![CourseChange {
+            start_s: 24.0 * 3600.0,
+            angle_rad: 90f64.to_radians(),
+            speed_rad_s: 3f64.to_radians(),
+        }],
+        isolate_heading: false,
+    };
+    let mut group = c.benchmark_group("ship_at_sea_72h");
+    group.sample_size(10);
+    group.bench_function("all_sources_dual_axis_16", |b| {
+        b.iter(|| simulate(black_box(&input), 2000))
+    });
+    input.gyro.scale_asymmetry = Vector3::zeros();
+    group.bench_function("all_but_asymmetry_dual_axis_16", |b| {
+        b.iter(|| simulate(black_box(&input), 2000))
+    });
+    group.finish();
 }
 
 criterion_group!(benches, pipeline);
