@@ -108,8 +108,7 @@ impl SimulationInput {
     /// The IMU's attitude and rate at `t_s`: the scheme's gimbals on the vehicle.
     pub fn imu_motion_at(&self, t_s: f64) -> ImuMotion {
         let m = self.imu.initial_attitude_m();
-        self.vehicle
-            .imu_motion(&self.scheme.state_at(t_s), t_s, &m)
+        self.vehicle.imu_motion(&self.scheme.state_at(t_s), t_s, &m)
     }
 
     /// `eps^n(t)` (rad/s) at `n` evenly spaced times over `[t0_s, t1_s]`, for plotting.
@@ -119,7 +118,9 @@ impl SimulationInput {
         (0..n)
             .map(|i| {
                 let t = t0_s + (t1_s - t0_s) * i as f64 / (n - 1) as f64;
-                let motion = self.vehicle.imu_motion(&self.scheme.state_at(t), t, &sources.m);
+                let motion = self
+                    .vehicle
+                    .imu_motion(&self.scheme.state_at(t), t, &sources.m);
                 (t, sources.eps_and_nabla_n(&motion).0)
             })
             .collect()

@@ -235,10 +235,7 @@ impl VehicleMotion {
             .into_iter()
             .filter(|s| !s.is_still())
             .map(|s| s.period_s / SWAY_PIECES_PER_PERIOD);
-        let turns = self
-            .turns
-            .iter()
-            .map(|turn| (PI / 6.0) / turn.speed_rad_s);
+        let turns = self.turns.iter().map(|turn| (PI / 6.0) / turn.speed_rad_s);
         sway.chain(turns).reduce(f64::min)
     }
 }

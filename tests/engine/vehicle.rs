@@ -128,7 +128,10 @@ fn with_isolation_a_vehicle_that_only_yaws_is_the_vehicle_at_rest() {
         assert!(diff < 1e-9, "isolated yaw changed the run by {diff:e}");
         assert_eq!(moving.periods.len(), at_rest.periods.len());
         let k = at_rest.periods.len() / 2;
-        let (a, b) = (moving.periods.get(k).unwrap(), at_rest.periods.get(k).unwrap());
+        let (a, b) = (
+            moving.periods.get(k).unwrap(),
+            at_rest.periods.get(k).unwrap(),
+        );
         assert_relative_eq!(a, b, epsilon = 1e-9 * b.norm());
     }
 }
@@ -145,7 +148,10 @@ fn without_isolation_a_turn_against_the_scheme_leaves_the_imu_static() {
         ..VehicleMotion::default()
     };
     let rate = rate_deg_s.to_radians();
-    let turning = on_grid(&input(Scheme::continuous(rate).unwrap(), against, hours), 150);
+    let turning = on_grid(
+        &input(Scheme::continuous(rate).unwrap(), against, hours),
+        150,
+    );
     let static_imu = on_grid(
         &input(Scheme::stationary(), VehicleMotion::at_rest(-0.5), hours),
         150,
@@ -157,9 +163,16 @@ fn without_isolation_a_turn_against_the_scheme_leaves_the_imu_static() {
         isolate_heading: true,
         ..turning_vehicle(-0.5, rate_deg_s, hours)
     };
-    let with_isolation = on_grid(&input(Scheme::continuous(rate).unwrap(), isolated, hours), 150);
+    let with_isolation = on_grid(
+        &input(Scheme::continuous(rate).unwrap(), isolated, hours),
+        150,
+    );
     let continuous = on_grid(
-        &input(Scheme::continuous(rate).unwrap(), VehicleMotion::at_rest(-0.5), hours),
+        &input(
+            Scheme::continuous(rate).unwrap(),
+            VehicleMotion::at_rest(-0.5),
+            hours,
+        ),
         150,
     );
     assert!(samples_differ_by(&with_isolation, &continuous) < 1e-9);
@@ -268,7 +281,10 @@ fn halving_the_pieces_on_a_swaying_ship_changes_nothing_that_shows() {
     let a = on_grid(&asymmetric, 100);
     let b = simulate_with(&asymmetric, 100, fine);
     let diff = samples_differ_by(&a, &b);
-    assert!(diff < 1e-8, "halved pieces with asymmetry differ by {diff:e}");
+    assert!(
+        diff < 1e-8,
+        "halved pieces with asymmetry differ by {diff:e}"
+    );
 }
 
 /// The navigation error model integrated by classical Runge-Kutta at `step_s`, with the body's
@@ -286,7 +302,12 @@ fn rk4_reference(run: &SimulationInput, step_s: f64) -> StateVector {
         let turned: f64 = v.turns.iter().map(|c| c.progress_and_rate(t).0).sum();
         let psi = v.heading_rad + s(&v.yaw) + turned;
         let g = run.scheme.state_at(t);
-        rz(psi) * rx(s(&v.pitch)) * ry(s(&v.roll)) * rz(g.angles.outer_rad) * rx(g.angles.inner_rad) * m
+        rz(psi)
+            * rx(s(&v.pitch))
+            * ry(s(&v.roll))
+            * rz(g.angles.outer_rad)
+            * rx(g.angles.inner_rad)
+            * m
     };
     let sources = run.sources();
     // w_nb^n from a difference of the attitude, C' C^T = [w x]: one-sided at the ends of a step
