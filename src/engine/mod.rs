@@ -33,5 +33,6 @@ pub mod navigation;
 pub mod scheme;
 pub mod sensor_errors;
 pub mod simulation;
+pub mod strapdown;
 pub mod units;
 pub mod vehicle;

@@ -80,15 +80,34 @@ impl CourseChange {
     /// The heading turned so far and the turn's rate at `t_s`, rad and rad/s (the rate of the
     /// turn that starts at a boundary, none at its end).
     pub fn progress_and_rate(&self, t_s: f64) -> (f64, f64) {
-        if t_s < self.start_s {
+        self.progress_and_rate_from(t_s, Side::After)
+    }
+
+    /// [`Self::progress_and_rate`] with the rate at a boundary taken from `side` of it.
+    pub fn progress_and_rate_from(&self, t_s: f64, side: Side) -> (f64, f64) {
+        let (not_started, ended) = match side {
+            Side::After => (t_s < self.start_s, t_s >= self.end_s()),
+            Side::Before => (t_s <= self.start_s, t_s > self.end_s()),
+        };
+        if not_started {
             (0.0, 0.0)
-        } else if t_s >= self.end_s() {
+        } else if ended {
             (self.angle_rad, 0.0)
         } else {
             let rate = self.speed_rad_s.copysign(self.angle_rad);
             (rate * (t_s - self.start_s), rate)
         }
     }
+}
+
+/// Which side of an instant a rate is taken from where it jumps (a course change's start or
+/// end): an integrator whose interval ends there needs the rate just before.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    /// The limit from later times (the default: the rate of what starts at the instant).
+    After,
+    /// The limit from earlier times.
+    Before,
 }
 
 /// The vehicle's attitude over the run. The default is a vehicle at rest, level, heading North:
@@ -166,10 +185,15 @@ impl VehicleMotion {
 
     /// The vehicle's attitude and rate at `t_s`.
     pub fn state_at(&self, t_s: f64) -> VehicleState {
+        self.state_from(t_s, Side::After)
+    }
+
+    /// [`Self::state_at`] with the rate at a course change's start or end from `side` of it.
+    pub fn state_from(&self, t_s: f64, side: Side) -> VehicleState {
         let (yaw_sway, yaw_sway_rate) = self.yaw.angle_and_rate(t_s);
         let (mut turned, mut turn_rate) = (0.0, 0.0);
         for turn in &self.turns {
-            let (progress, rate) = turn.progress_and_rate(t_s);
+            let (progress, rate) = turn.progress_and_rate_from(t_s, side);
             turned += progress;
             turn_rate += rate;
         }
@@ -198,10 +222,22 @@ impl VehicleMotion {
     /// `w_nb^n = w_nv^n + C_v^n (alpha' [0, 0, 1] + beta' Rz(alpha) [1, 0, 0])`,
     /// with `alpha` less the change of yaw under heading isolation.
     pub fn imu_motion(&self, gimbals: &GimbalState, t_s: f64, m: &Matrix3<f64>) -> ImuMotion {
+        self.imu_motion_from(gimbals, t_s, m, Side::After)
+    }
+
+    /// [`Self::imu_motion`] with the vehicle's rate at a course change's start or end from
+    /// `side` of it.
+    pub fn imu_motion_from(
+        &self,
+        gimbals: &GimbalState,
+        t_s: f64,
+        m: &Matrix3<f64>,
+        side: Side,
+    ) -> ImuMotion {
         if self.is_paper_case() {
             return ImuMotion::on_level_ground(gimbals, m);
         }
-        let vehicle = self.state_at(t_s);
+        let vehicle = self.state_from(t_s, side);
         let mut on_deck = *gimbals;
         if self.isolate_heading {
             on_deck.angles.outer_rad -= vehicle.yaw_change_rad;

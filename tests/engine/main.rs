@@ -16,4 +16,5 @@ mod report;
 mod robustness;
 mod scenario_files;
 mod sensor_errors;
+mod strapdown;
 mod vehicle;

@@ -27,7 +27,7 @@ fn on_grid(run: &SimulationInput, samples: usize) -> SimulationOutput {
 }
 
 /// Every constant error term on, as a designer's IMU.
-fn every_term() -> (GyroErrors, AccelErrors) {
+pub fn every_term() -> (GyroErrors, AccelErrors) {
     let gyro = GyroErrors {
         bias_rad_s: Vector3::new(0.01, -0.007, 0.012).map(deg_h_to_rad_s),
         scale_factor: Vector3::new(5.0, -3.0, 8.0).map(ppm_to_ratio),
@@ -42,7 +42,7 @@ fn every_term() -> (GyroErrors, AccelErrors) {
     (gyro, accel)
 }
 
-fn input(scheme: Scheme, vehicle: VehicleMotion, hours: f64) -> SimulationInput {
+pub fn input(scheme: Scheme, vehicle: VehicleMotion, hours: f64) -> SimulationInput {
     let (gyro, accel) = every_term();
     SimulationInput {
         gyro,
@@ -61,14 +61,14 @@ fn input(scheme: Scheme, vehicle: VehicleMotion, hours: f64) -> SimulationInput 
     }
 }
 
-fn sway(amplitude_deg: f64, period_s: f64) -> Sway {
+pub fn sway(amplitude_deg: f64, period_s: f64) -> Sway {
     Sway {
         amplitude_rad: amplitude_deg.to_radians(),
         period_s,
     }
 }
 
-fn turn(start_h: f64, angle_deg: f64, rate_deg_s: f64) -> CourseChange {
+pub fn turn(start_h: f64, angle_deg: f64, rate_deg_s: f64) -> CourseChange {
     CourseChange {
         start_s: start_h * 3600.0,
         angle_rad: angle_deg.to_radians(),
@@ -247,7 +247,7 @@ fn rolling_tilts_a_z_bias_by_the_bessel_mean_of_the_roll() {
 
 /// A swaying, turning vehicle under dual-axis-16 with every constant term on: the case the
 /// benches time.
-fn ship_at_sea(hours: f64) -> SimulationInput {
+pub fn ship_at_sea(hours: f64) -> SimulationInput {
     let vehicle = VehicleMotion {
         heading_rad: 0.3,
         roll: sway(10.0, 10.0),
