@@ -10,7 +10,10 @@ use rins_explorer::engine::simulation::{simulate_streaming, PropagationOptions};
 use rins_explorer::report::design::{
     budget_json, compare_json, monte_carlo_json, write_budget_csv, write_compare_csv, write_value,
 };
-use rins_explorer::report::{run_and_write_json, write_csv_samples, write_summary, FirstPeriod};
+use rins_explorer::engine::strapdown::simulate_exact;
+use rins_explorer::report::{
+    run_and_write_json_with_final, write_csv_samples, write_summary, FirstPeriod,
+};
 use rins_explorer::scenario::{FieldError, Scenario};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -40,6 +43,13 @@ enum Command {
         /// Number of samples in the CSV time series.
         #[arg(long, default_value_t = 2000, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
         samples: u32,
+        /// Run the exact nonlinear strapdown of the same IMU and errors for the navigation error
+        /// (`final`, the summary and the CSV); the periods and closed form stay the linear model's.
+        #[arg(long)]
+        exact: bool,
+        /// Update rate of the exact strapdown, Hz.
+        #[arg(long, value_name = "HZ", default_value_t = rins_explorer::engine::strapdown::DEFAULT_UPDATE_RATE_HZ, requires = "exact")]
+        rate_hz: f64,
     },
     /// The file's IMU under several schemes, ranked by the run-length position error.
     Compare {
@@ -85,7 +95,12 @@ fn main() -> ExitCode {
             json,
             csv,
             samples,
-        }) => run_simulate(&file, json, csv.as_deref(), samples as usize),
+            exact,
+            rate_hz,
+        }) => {
+            let exact = exact.then_some(rate_hz);
+            run_simulate(&file, json, csv.as_deref(), samples as usize, exact)
+        }
         Some(Command::Compare {
             file,
             schemes,
@@ -184,9 +199,20 @@ fn run_simulate(
     json: bool,
     csv: Option<&Path>,
     samples: usize,
+    exact_rate_hz: Option<f64>,
 ) -> Result<(), Failure> {
     let scenario = load(file)?;
     let input = scenario.to_input().map_err(|e| invalid(file, e))?;
+    let exact = match exact_rate_hz {
+        Some(hz) if !(hz.is_finite() && (0.1..=10_000.0).contains(&hz)) => {
+            return Err(Failure::BadInput(format!(
+                "--rate-hz: {hz} is not an update rate within 0.1 ..= 10000 Hz"
+            )));
+        }
+        Some(hz) => Some(simulate_exact(&input, hz, samples)),
+        None => None,
+    };
+    let exact_final = exact.as_ref().and_then(|s| s.last().copied());
     // A CSV is read as a table on an even time grid: sample exactly there.
     let options = PropagationOptions {
         exact_sample_times: csv.is_some(),
@@ -198,10 +224,20 @@ fn run_simulate(
     let mut run = None;
     write_stdout(|mut w| {
         run = Some(if json {
-            run_and_write_json(&mut w, &scenario.name, &input, samples, options)?
+            run_and_write_json_with_final(
+                &mut w,
+                &scenario.name,
+                &input,
+                samples,
+                options,
+                exact_final,
+            )?
         } else {
             let mut first = FirstPeriod::default();
-            let run = simulate_streaming(&input, samples, options, &mut first);
+            let mut run = simulate_streaming(&input, samples, options, &mut first);
+            if let Some(last) = exact_final {
+                run.final_sample = last;
+            }
             write_summary(&mut w, &scenario.name, &run, first.0)?;
             run
         });
@@ -212,7 +248,8 @@ fn run_simulate(
         let run = run.unwrap_or_else(|| {
             simulate_streaming(&input, samples, options, &mut FirstPeriod::default())
         });
-        write_file(path, "CSV", |w| write_csv_samples(w, &input, &run.samples))?;
+        let samples = exact.as_deref().unwrap_or(&run.samples);
+        write_file(path, "CSV", |w| write_csv_samples(w, &input, samples))?;
     }
     Ok(())
 }

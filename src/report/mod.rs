@@ -129,6 +129,19 @@ pub fn run_and_write_json(
     max_samples: usize,
     options: PropagationOptions,
 ) -> io::Result<StreamedOutput> {
+    run_and_write_json_with_final(w, name, input, max_samples, options, None)
+}
+
+/// [`run_and_write_json`], with `final` taken from `final_sample` when given (`simulate
+/// --exact`: the exact strapdown's end state beside the linear model's periods and closed form).
+pub fn run_and_write_json_with_final(
+    w: &mut impl Write,
+    name: &str,
+    input: &SimulationInput,
+    max_samples: usize,
+    options: PropagationOptions,
+    final_sample: Option<NavSample>,
+) -> io::Result<StreamedOutput> {
     let periods = StreamedPeriods {
         input,
         max_samples,
@@ -150,7 +163,7 @@ pub fn run_and_write_json(
             "closed_form_period_rad",
             &run.closed_form_period_rad.map(|v| [v.x, v.y, v.z]),
         )?;
-        m.serialize_entry("final", &Final(&run.final_sample))?;
+        m.serialize_entry("final", &Final(final_sample.as_ref().unwrap_or(&run.final_sample)))?;
         SerializeMap::end(m)?;
     }
     writeln!(w)?;
