@@ -9,11 +9,13 @@
 use crate::engine::earth::EarthModel;
 use crate::engine::mounting::{split_orthogonal_skew, MountingAngle, ARCSEC_PER_RAD};
 use crate::engine::scheme::GimbalAxis;
-use crate::scenario::{
-    ErrorTable, ErrorTerm, Scenario, SchemePreset, Spelling, StepSpec, MAX_DURATION_H, MAX_DWELL_S,
-    MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S,
+use crate::scenario::limits::{
+    Limit, DURATION_H, DWELL_S, LATITUDE_DEG, MAX_CUSTOM_STEPS, MAX_MOUNTING_ARCSEC, RATE_DEG_S,
+    TILT_DEG,
 };
+use crate::scenario::{ErrorTable, ErrorTerm, Scenario, SchemePreset, Spelling, StepSpec};
 use eframe::egui;
+use std::borrow::Cow;
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 
@@ -30,22 +32,23 @@ pub struct ControlsState {
 }
 
 /// The values a field accepts, said in words in its refusal message (the validator's
-/// `lo ..= hi` is for files; the panel speaks to a person).
+/// `lo ..= hi` is for files; the panel speaks to a person). The numbers are the scenario's
+/// [`Limit`]s, the ones the validator reads.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Limit {
+pub enum FieldRule {
     /// Any finite number.
     Finite,
-    /// Within `±max`.
-    Within(f64),
-    /// From `lo` to `hi`, both included.
-    Between(f64, f64),
-    /// More than zero, at most `max`.
-    PositiveAtMost(f64),
-    /// Nonzero and within `±max`.
-    NonzeroWithin(f64),
+    /// Within `±max` of the limit.
+    Within(Limit),
+    /// From the limit's `min` to its `max`, both included.
+    Between(Limit),
+    /// More than zero, at most the limit's `max`.
+    PositiveAtMost(Limit),
+    /// Nonzero and within `±max` of the limit.
+    NonzeroWithin(Limit),
 }
 
-impl Limit {
+impl FieldRule {
     /// Why `v` breaks the limit, completing "`text` is ...", or `None` if it fits.
     fn breach(self, v: f64, symbol: &str, unit: &str) -> Option<String> {
         if v.is_nan() || v.is_infinite() {
@@ -53,17 +56,17 @@ impl Limit {
         }
         let u = |x: f64| with_unit(x, unit);
         let (fits, rule) = match self {
-            Limit::Finite => (true, String::new()),
-            Limit::Within(max) => (v.abs() <= max, format!("within ±{}", u(max))),
-            Limit::Between(lo, hi) => (
-                (lo..=hi).contains(&v),
-                format!("between {} and {}", u(lo), u(hi)),
+            FieldRule::Finite => (true, String::new()),
+            FieldRule::Within(Limit { max, .. }) => (v.abs() <= max, format!("within ±{}", u(max))),
+            FieldRule::Between(limit) => (
+                limit.contains(v),
+                format!("between {} and {}", u(limit.min), u(limit.max)),
             ),
-            Limit::PositiveAtMost(max) => (
+            FieldRule::PositiveAtMost(Limit { max, .. }) => (
                 v > 0.0 && v <= max,
                 format!("more than {} and at most {}", u(0.0), u(max)),
             ),
-            Limit::NonzeroWithin(max) => (
+            FieldRule::NonzeroWithin(Limit { max, .. }) => (
                 v != 0.0 && v.abs() <= max,
                 format!("nonzero and within ±{}", u(max)),
             ),
@@ -254,11 +257,12 @@ struct NumberField<'a> {
     key: &'a str,
     /// The symbol shown, e.g. `L` (also the accessible name).
     symbol: &'a str,
-    tooltip: &'a str,
+    /// Formatted from the limits' constants where it states a range.
+    tooltip: Cow<'a, str>,
     unit: &'a str,
     /// Drag speed, value units per point.
     speed: f64,
-    limit: Limit,
+    rule: FieldRule,
     /// Where the value is read and written.
     slot: Slot,
 }
@@ -268,7 +272,7 @@ impl NumberField<'_> {
     fn show(&self, ui: &mut egui::Ui, scenario: &mut Scenario, errors: &mut FieldErrors) -> bool {
         let mut changed = false;
         ui.horizontal(|ui| {
-            let label = symbol_label(ui, self.symbol).on_hover_text(self.tooltip);
+            let label = symbol_label(ui, self.symbol).on_hover_text(self.tooltip.as_ref());
             let old = self.slot.get(scenario);
             if let Some(commit) = committed_value(
                 ui,
@@ -277,7 +281,7 @@ impl NumberField<'_> {
                 self.unit,
                 self.speed,
                 Some(label.id),
-                self.tooltip,
+                &self.tooltip,
             ) {
                 changed = self.apply(scenario, errors, &commit);
             }
@@ -297,7 +301,7 @@ impl NumberField<'_> {
             );
             return false;
         }
-        if let Some(why) = self.limit.breach(commit.value, self.symbol, self.unit) {
+        if let Some(why) = self.rule.breach(commit.value, self.symbol, self.unit) {
             errors.insert(self.key.to_owned(), format!("`{shown}` is {why}"));
             return false;
         }
@@ -322,106 +326,133 @@ fn number_fields(
 }
 
 /// The IMU's attitude on the inner gimbal, eq. (9) and (19).
-const IMU_FIELDS: [NumberField<'static>; 3] = [
-    NumberField {
-        key: "imu.heading_deg",
-        symbol: "theta0",
-        tooltip: "θ0: initial heading of body x from East toward North (eq. 19), deg.",
-        unit: "°",
-        speed: 0.5,
-        limit: Limit::Finite,
-        slot: Slot::Scalar {
-            get: |s| s.imu.heading_deg,
-            set: |s, v| s.imu.heading_deg = v,
+fn imu_fields() -> [NumberField<'static>; 3] {
+    [
+        NumberField {
+            key: "imu.heading_deg",
+            symbol: "theta0",
+            tooltip: Cow::Borrowed(
+                "θ0: initial heading of body x from East toward North (eq. 19), deg.",
+            ),
+            unit: "°",
+            speed: 0.5,
+            rule: FieldRule::Finite,
+            slot: Slot::Scalar {
+                get: |s| s.imu.heading_deg,
+                set: |s, v| s.imu.heading_deg = v,
+            },
         },
-    },
-    NumberField {
-        key: "imu.tilt_deg",
-        symbol: "theta",
-        tooltip: "θ: tilt between body z and the rotation axis, deg, from 0 to 90. Zero \
-                  is the aligned case of sec. 3.2 (eq. 20); small tilts give eq. (21).",
-        unit: "°",
-        speed: 0.1,
-        limit: Limit::Between(0.0, 90.0),
-        slot: Slot::Scalar {
-            get: |s| s.imu.tilt_deg,
-            set: |s, v| s.imu.tilt_deg = v,
+        NumberField {
+            key: "imu.tilt_deg",
+            symbol: "theta",
+            tooltip: Cow::Owned(format!(
+                "θ: tilt between body z and the rotation axis, deg, from {} to {}. Zero \
+             is the aligned case of sec. 3.2 (eq. 20); small tilts give eq. (21).",
+                TILT_DEG.min, TILT_DEG.max
+            )),
+            unit: "°",
+            speed: 0.1,
+            rule: FieldRule::Between(TILT_DEG),
+            slot: Slot::Scalar {
+                get: |s| s.imu.tilt_deg,
+                set: |s, v| s.imu.tilt_deg = v,
+            },
         },
-    },
-    NumberField {
-        key: "imu.tilt_azimuth_deg",
-        symbol: "psi",
-        tooltip: "ψ: azimuth, from body x, of the body-horizontal axis a = [cos ψ, sin ψ, \
+        NumberField {
+            key: "imu.tilt_azimuth_deg",
+            symbol: "psi",
+            tooltip: Cow::Borrowed(
+                "ψ: azimuth, from body x, of the body-horizontal axis a = [cos ψ, sin ψ, \
                   0] the tilt turns about, deg.",
-        unit: "°",
-        speed: 0.5,
-        limit: Limit::Finite,
-        slot: Slot::Scalar {
-            get: |s| s.imu.tilt_azimuth_deg,
-            set: |s, v| s.imu.tilt_azimuth_deg = v,
+            ),
+            unit: "°",
+            speed: 0.5,
+            rule: FieldRule::Finite,
+            slot: Slot::Scalar {
+                get: |s| s.imu.tilt_azimuth_deg,
+                set: |s, v| s.imu.tilt_azimuth_deg = v,
+            },
         },
-    },
-];
+    ]
+}
 
 /// The site and the run's length (the Earth model, a menu, is drawn after them).
-const SITE_AND_RUN_FIELDS: [NumberField<'static>; 2] = [
-    NumberField {
-        key: "latitude_deg",
-        symbol: "L",
-        tooltip: "L: latitude, deg, within ±89.9. Sets ω_ie^n = [0, ω_ie cos L, ω_ie sin \
-                  L] (ω_ieN, ω_ieU in the paper).",
-        unit: "°",
-        speed: 0.5,
-        limit: Limit::Within(MAX_LATITUDE_DEG),
-        slot: Slot::Scalar {
-            get: |s| s.latitude_deg,
-            set: |s, v| s.latitude_deg = v,
+fn site_and_run_fields() -> [NumberField<'static>; 2] {
+    [
+        NumberField {
+            key: "latitude_deg",
+            symbol: "L",
+            tooltip: Cow::Owned(format!(
+                "L: latitude, deg, within ±{}. Sets ω_ie^n = [0, ω_ie cos L, ω_ie sin \
+             L] (ω_ieN, ω_ieU in the paper).",
+                LATITUDE_DEG.max
+            )),
+            unit: "°",
+            speed: 0.5,
+            rule: FieldRule::Within(LATITUDE_DEG),
+            slot: Slot::Scalar {
+                get: |s| s.latitude_deg,
+                set: |s, v| s.latitude_deg = v,
+            },
         },
-    },
-    NumberField {
-        key: "run.duration_h",
-        symbol: "run length",
-        tooltip: "How long the navigation error is propagated, h, more than 0 and at \
-                  most 720.",
-        unit: "h",
-        speed: 0.5,
-        limit: Limit::PositiveAtMost(MAX_DURATION_H),
-        slot: Slot::Scalar {
-            get: |s| s.run.duration_h,
-            set: |s, v| s.run.duration_h = v,
+        NumberField {
+            key: "run.duration_h",
+            symbol: "run length",
+            tooltip: Cow::Owned(format!(
+                "How long the navigation error is propagated, h, more than 0 and at \
+             most {}.",
+                DURATION_H.max
+            )),
+            unit: "h",
+            speed: 0.5,
+            rule: FieldRule::PositiveAtMost(DURATION_H),
+            slot: Slot::Scalar {
+                get: |s| s.run.duration_h,
+                set: |s, v| s.run.duration_h = v,
+            },
         },
-    },
-];
+    ]
+}
 
 /// The rotation rate of a preset that turns.
-const RATE_FIELD: NumberField<'static> = NumberField {
-    key: "scheme.rate_deg_s",
-    symbol: "omega",
-    tooltip: "ω: rotation rate, deg/s, nonzero, |ω| at most 1000. The sign is the \
-              direction: + turns counter-clockwise about U seen from above. Eq. (17)'s \
-              2π·sign(ω)·Δ'33 term follows it.",
-    unit: "°/s",
-    speed: 0.1,
-    limit: Limit::NonzeroWithin(MAX_RATE_DEG_S),
-    slot: Slot::Scalar {
-        get: |s| s.scheme.rate_deg_s,
-        set: |s, v| s.scheme.rate_deg_s = v,
-    },
-};
+fn rate_field() -> NumberField<'static> {
+    NumberField {
+        key: "scheme.rate_deg_s",
+        symbol: "omega",
+        tooltip: Cow::Owned(format!(
+            "ω: rotation rate, deg/s, nonzero, |ω| at most {}. The sign is the \
+             direction: + turns counter-clockwise about U seen from above. Eq. (17)'s \
+             2π·sign(ω)·Δ'33 term follows it.",
+            RATE_DEG_S.max
+        )),
+        unit: "°/s",
+        speed: 0.1,
+        rule: FieldRule::NonzeroWithin(RATE_DEG_S),
+        slot: Slot::Scalar {
+            get: |s| s.scheme.rate_deg_s,
+            set: |s, v| s.scheme.rate_deg_s = v,
+        },
+    }
+}
 
 /// The stop at each position of a preset that stops.
-const DWELL_FIELD: NumberField<'static> = NumberField {
-    key: "scheme.dwell_s",
-    symbol: "dwell",
-    tooltip: "How long the IMU stops at each position, s, from 0 to 86400.",
-    unit: "s",
-    speed: 1.0,
-    limit: Limit::Between(0.0, MAX_DWELL_S),
-    slot: Slot::Scalar {
-        get: |s| s.scheme.dwell_s,
-        set: |s, v| s.scheme.dwell_s = v,
-    },
-};
+fn dwell_field() -> NumberField<'static> {
+    NumberField {
+        key: "scheme.dwell_s",
+        symbol: "dwell",
+        tooltip: Cow::Owned(format!(
+            "How long the IMU stops at each position, s, from {} to {}.",
+            DWELL_S.min, DWELL_S.max
+        )),
+        unit: "s",
+        speed: 1.0,
+        rule: FieldRule::Between(DWELL_S),
+        slot: Slot::Scalar {
+            get: |s| s.scheme.dwell_s,
+            set: |s, v| s.scheme.dwell_s = v,
+        },
+    }
+}
 
 /// The error tables beside mounting, in panel order, each with its group title and what its
 /// terms mean (the tooltips say the symbol, the unit, the range and the model's term).
@@ -470,10 +501,10 @@ fn error_term_row(
     NumberField {
         key: &term.name(),
         symbol,
-        tooltip,
+        tooltip: Cow::Borrowed(tooltip),
         unit: table.unit(),
         speed: table.unit_size() / 10.0,
-        limit: Limit::Within(table.max_abs()),
+        rule: FieldRule::Within(table.limit()),
         slot: Slot::Term(term),
     }
     .show(ui, scenario, errors)
@@ -506,8 +537,8 @@ fn sensor_error_groups(
                     let tooltip = format!(
                         "{symbol}: {} (within ±{} {}).",
                         meaning.replace("{k}", k),
-                        table.max_abs(),
-                        table.unit()
+                        table.limit().max,
+                        table.limit().unit
                     );
                     changed |= error_term_row(ui, scenario, errors, term, &symbol, &tooltip);
                 }
@@ -582,7 +613,7 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
     egui::CollapsingHeader::new("IMU attitude  M = Rz(θ0)·Rot(a, θ) (eq. 9, 19)")
         .default_open(true)
         .show(ui, |ui| {
-            changed |= number_fields(ui, scenario, errors, &IMU_FIELDS);
+            changed |= number_fields(ui, scenario, errors, &imu_fields());
         });
 
     egui::CollapsingHeader::new("Rotation scheme")
@@ -595,7 +626,7 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
     egui::CollapsingHeader::new("Site and run")
         .default_open(true)
         .show(ui, |ui| {
-            changed |= number_fields(ui, scenario, errors, &SITE_AND_RUN_FIELDS);
+            changed |= number_fields(ui, scenario, errors, &site_and_run_fields());
             ui.horizontal(|ui| {
                 let label = symbol_label(ui, "Earth model").on_hover_text(
                     "wgs84: meridian and prime-vertical radii and normal gravity at L; \
@@ -711,7 +742,7 @@ fn scheme_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsSta
         }
     });
     if scenario.scheme.preset.has_rate() {
-        changed |= RATE_FIELD.show(ui, scenario, &mut state.errors);
+        changed |= rate_field().show(ui, scenario, &mut state.errors);
         ui.horizontal(|ui| {
             symbol_label(ui, "direction");
             let positive = scenario.scheme.rate_deg_s > 0.0;
@@ -730,7 +761,7 @@ fn scheme_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsSta
             }
         });
         if scenario.scheme.preset.has_stops() {
-            changed |= DWELL_FIELD.show(ui, scenario, &mut state.errors);
+            changed |= dwell_field().show(ui, scenario, &mut state.errors);
         }
     }
     if scenario.scheme.preset == SchemePreset::Custom {
@@ -855,7 +886,7 @@ fn steps_ui(ui: &mut egui::Ui, scenario: &mut Scenario, errors: &mut FieldErrors
                         "°/s",
                         0.1,
                         None,
-                        "Speed, deg/s, more than 0 and at most 1000.",
+                        &format!("Speed, deg/s, more than 0 and at most {}.", RATE_DEG_S.max),
                     );
                     for (field, commit) in [("angle_deg", angle), ("rate_deg_s", rate)] {
                         let Some(commit) = commit else { continue };
@@ -893,7 +924,7 @@ fn steps_ui(ui: &mut egui::Ui, scenario: &mut Scenario, errors: &mut FieldErrors
                         "s",
                         1.0,
                         None,
-                        &format!("Stop, s, more than 0 and at most {MAX_DWELL_S}."),
+                        &format!("Stop, s, more than 0 and at most {}.", DWELL_S.max),
                     ) {
                         let key = step_key(i, "dwell_s");
                         let shown = commit.shown();
@@ -949,7 +980,7 @@ fn steps_ui(ui: &mut egui::Ui, scenario: &mut Scenario, errors: &mut FieldErrors
     if let Some(message) = errors.get("scheme.steps") {
         error_label(ui, message);
     }
-    let room = scenario.scheme.steps.len() < crate::scenario::MAX_CUSTOM_STEPS;
+    let room = scenario.scheme.steps.len() < MAX_CUSTOM_STEPS;
     // At the file format's limit the buttons are off (the limit's message says why).
     ui.add_enabled_ui(room, |ui| {
         ui.horizontal_wrapped(|ui| {

@@ -1,0 +1,269 @@
+//! The rules of `docs/scenario-format.md`: every value checked against [`super::limits`], the
+//! first broken rule returned with its key's dotted path.
+
+use super::error::FieldError;
+use super::limits::{
+    Limit, DURATION_H, DWELL_S, LATITUDE_DEG, MAX_CUSTOM_STEPS, MIN_PERIOD_S, MIN_STEP, RATE_DEG_S,
+    TILT_DEG,
+};
+use super::scheme::{SchemePreset, SchemeSpec, StepSpec};
+use super::spec::{ImuSpec, RunSpec, Scenario};
+use super::terms::ErrorTerm;
+use crate::engine::simulation::{step_pieces, MAX_PIECES_PER_PERIOD};
+
+impl Scenario {
+    /// Checks every value against the ranges of `docs/scenario-format.md`; the first broken rule is returned.
+    pub fn validate(&self) -> Result<(), FieldError> {
+        check_limit("latitude_deg", self.latitude_deg, LATITUDE_DEG)?;
+        self.validate_error_terms()?;
+        validate_imu(&self.imu)?;
+        validate_scheme(&self.scheme)?;
+        validate_run(&self.run)
+    }
+
+    /// Every error term within its table's range, then every 1-sigma from 0 to that range.
+    fn validate_error_terms(&self) -> Result<(), FieldError> {
+        for term in ErrorTerm::all() {
+            check_limit(&term.name(), self.value(term), term.table.limit())?;
+        }
+        for term in ErrorTerm::all() {
+            let key = term.sigma_name();
+            let sigma = self.sigma(term);
+            check_finite(&key, sigma)?;
+            if sigma < 0.0 {
+                return fail(
+                    key,
+                    format!("{sigma} is negative: a 1-sigma is zero or more"),
+                );
+            }
+            check_range(&key, sigma, 0.0, term.table.limit().max)?;
+        }
+        Ok(())
+    }
+}
+
+fn validate_imu(imu: &ImuSpec) -> Result<(), FieldError> {
+    check_finite("imu.heading_deg", imu.heading_deg)?;
+    check_limit("imu.tilt_deg", imu.tilt_deg, TILT_DEG)?;
+    check_finite("imu.tilt_azimuth_deg", imu.tilt_azimuth_deg)
+}
+
+fn validate_scheme(s: &SchemeSpec) -> Result<(), FieldError> {
+    if s.preset == SchemePreset::Custom {
+        return validate_custom_steps(&s.steps);
+    }
+    if s.preset.has_rate() {
+        check_rate("scheme.rate_deg_s", s.rate_deg_s)?;
+    } else {
+        // `static` does not turn: its rate is not read, but a file still holds numbers.
+        check_limit(
+            "scheme.rate_deg_s",
+            s.rate_deg_s,
+            Limit::within(RATE_DEG_S.max, RATE_DEG_S.unit),
+        )?;
+    }
+    check_limit("scheme.dwell_s", s.dwell_s, DWELL_S)?;
+    if !s.steps.is_empty() {
+        return fail(
+            "scheme.steps",
+            format!(
+                "steps are only read with preset = \"custom\", not \"{}\"",
+                s.preset.name()
+            ),
+        );
+    }
+    Ok(())
+}
+
+/// The steps of `preset = "custom"`: how many, each one, and the period they make.
+fn validate_custom_steps(steps: &[StepSpec]) -> Result<(), FieldError> {
+    if steps.is_empty() {
+        return fail(
+            "scheme.steps",
+            "preset \"custom\" needs at least one step".into(),
+        );
+    }
+    if steps.len() > MAX_CUSTOM_STEPS {
+        return fail(
+            "scheme.steps",
+            format!(
+                "{} steps is too many: at most {MAX_CUSTOM_STEPS}",
+                steps.len()
+            ),
+        );
+    }
+    for (i, step) in steps.iter().enumerate() {
+        validate_step(i, step)?;
+    }
+    let period_s: f64 = steps.iter().map(|st| st.turn_deg_and_duration_s().1).sum();
+    if period_s < MIN_PERIOD_S {
+        return fail(
+            "scheme.steps",
+            format!(
+                "the steps last {period_s:.3e} s in all: a scheme period of at least {MIN_PERIOD_S} s"
+            ),
+        );
+    }
+    let pieces: f64 = steps
+        .iter()
+        .map(|st| {
+            let (turn_deg, duration_s) = st.turn_deg_and_duration_s();
+            step_pieces(turn_deg.to_radians(), duration_s)
+        })
+        .sum();
+    if pieces > MAX_PIECES_PER_PERIOD {
+        return fail(
+            "scheme.steps",
+            format!(
+                "the steps are too long to simulate: one period is {pieces:.3e} pieces of at most 30 deg or 120 s each, at most {MAX_PIECES_PER_PERIOD:.0} (fewer steps or smaller angles)"
+            ),
+        );
+    }
+    Ok(())
+}
+
+/// Custom step `i` (0-based, as the key names it).
+fn validate_step(i: usize, step: &StepSpec) -> Result<(), FieldError> {
+    let key = |k: &str| format!("scheme.steps[{i}].{k}");
+    match *step {
+        StepSpec::Rotate {
+            angle_deg,
+            rate_deg_s,
+            ..
+        } => {
+            check_finite(&key("angle_deg"), angle_deg)?;
+            if angle_deg == 0.0 {
+                return fail(
+                    key("angle_deg"),
+                    "a rotation step must turn (nonzero angle)".into(),
+                );
+            }
+            if angle_deg.abs() < MIN_STEP {
+                return fail(
+                    key("angle_deg"),
+                    format!("{angle_deg} deg is too small a turn: at least {MIN_STEP} deg"),
+                );
+            }
+            check_rate(&key("rate_deg_s"), rate_deg_s)?;
+            if rate_deg_s < 0.0 {
+                return fail(
+                    key("rate_deg_s"),
+                    format!("{rate_deg_s} is negative: a step's rate is a speed; give the direction by the sign of angle_deg"),
+                );
+            }
+        }
+        StepSpec::Dwell { dwell_s } => {
+            check_limit(&key("dwell_s"), dwell_s, DWELL_S)?;
+            if dwell_s == 0.0 {
+                return fail(
+                    key("dwell_s"),
+                    "a dwell step must last (dwell_s > 0)".into(),
+                );
+            }
+            if dwell_s < MIN_STEP {
+                return fail(
+                    key("dwell_s"),
+                    format!("{dwell_s} s is too short a dwell: at least {MIN_STEP} s"),
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn validate_run(run: &RunSpec) -> Result<(), FieldError> {
+    check_limit("run.duration_h", run.duration_h, DURATION_H)?;
+    if run.duration_h == 0.0 {
+        return fail(
+            "run.duration_h",
+            "the run must last (duration_h > 0)".into(),
+        );
+    }
+    Ok(())
+}
+
+/// The refusal of `key` for `message`.
+fn fail(key: impl Into<String>, message: String) -> Result<(), FieldError> {
+    Err(FieldError {
+        key: key.into(),
+        message,
+    })
+}
+
+fn check_finite(key: &str, v: f64) -> Result<(), FieldError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        fail(key, format!("{v} is not a finite number"))
+    }
+}
+
+fn check_range(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), FieldError> {
+    check_finite(key, v)?;
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        fail(key, format!("{v} is out of range {lo} ..= {hi}"))
+    }
+}
+
+/// `v` finite and within `limit`.
+fn check_limit(key: &str, v: f64, limit: Limit) -> Result<(), FieldError> {
+    check_range(key, v, limit.min, limit.max)
+}
+
+/// A rotation rate: nonzero, its size within [`RATE_DEG_S`] (the sign is the direction).
+fn check_rate(key: &str, v: f64) -> Result<(), FieldError> {
+    check_range(key, v, -RATE_DEG_S.max, RATE_DEG_S.max)?;
+    if v == 0.0 {
+        return fail(key, "the rate must be nonzero".to_owned());
+    }
+    if v.abs() < RATE_DEG_S.min {
+        return fail(
+            key,
+            format!(
+                "{v} deg/s is too slow: at least {} deg/s (use the static preset for no rotation)",
+                RATE_DEG_S.min
+            ),
+        );
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The validator's edges are the table's: each value at its limit is accepted and the next
+    /// float beyond it refused, naming its key.
+    #[test]
+    fn the_validator_refuses_just_past_each_limit_of_the_table() {
+        type Set = fn(&mut Scenario, f64);
+        let cases: [(&str, Limit, Set); 4] = [
+            ("latitude_deg", LATITUDE_DEG, |s, v| s.latitude_deg = v),
+            ("imu.tilt_deg", TILT_DEG, |s, v| s.imu.tilt_deg = v),
+            ("scheme.dwell_s", DWELL_S, |s, v| s.scheme.dwell_s = v),
+            ("run.duration_h", DURATION_H, |s, v| s.run.duration_h = v),
+        ];
+        for (key, limit, set) in cases {
+            let mut s = Scenario::default();
+            s.scheme.preset = SchemePreset::FourPosition;
+            set(&mut s, limit.max);
+            assert_eq!(s.validate(), Ok(()), "{key} at {}", limit.max);
+            // The next float up (f64::next_up is newer than the crate's rust-version).
+            set(&mut s, f64::from_bits(limit.max.to_bits() + 1));
+            let e = s.validate().expect_err(key);
+            assert_eq!(e.key, key);
+            assert!(e.message.contains("out of range"), "{e}");
+        }
+        let mut s = Scenario::default();
+        s.scheme.rate_deg_s = -RATE_DEG_S.max;
+        assert_eq!(s.validate(), Ok(()));
+        s.scheme.rate_deg_s = f64::from_bits(RATE_DEG_S.min.to_bits() - 1);
+        let e = s.validate().expect_err("too slow");
+        assert!(
+            e.key == "scheme.rate_deg_s" && e.message.contains("too slow"),
+            "{e}"
+        );
+    }
+}
