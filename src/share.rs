@@ -141,6 +141,25 @@ mod tests {
     }
 
     #[test]
+    fn a_moving_vehicle_round_trips_through_a_fragment() {
+        let mut s = Scenario::default();
+        s.vehicle.heading_deg = -12.5;
+        s.vehicle.yaw_amplitude_deg = 4.0;
+        s.vehicle.yaw_period_s = 7.25;
+        s.vehicle.isolate_heading = true;
+        s.vehicle.turns = vec![crate::scenario::TurnSpec {
+            start_h: 1.5,
+            angle_deg: -90.0,
+            rate_deg_s: 2.0,
+        }];
+        let fragment = scenario_to_fragment(&s);
+        let back = scenario_from_fragment(&fragment);
+        assert_eq!(back, Ok(Some(s.clone())));
+        // The link is not the one of the vehicle at rest: the vehicle is in it.
+        assert_ne!(fragment, scenario_to_fragment(&Scenario::default()));
+    }
+
+    #[test]
     fn a_link_carries_its_lesson() {
         let s = Scenario::default();
         let fragment = link_to_fragment(&s, Some("sec3_3_skew_dual_axis"));

@@ -425,3 +425,39 @@ fn an_empty_file_is_the_default_scenario() {
     assert!((v["period_s"].as_f64().unwrap() - 60.0).abs() < 1e-9);
     assert_eq!(v["periods"].as_array().unwrap().len(), 1440);
 }
+
+#[test]
+fn a_vehicle_file_runs_and_each_bad_vehicle_key_exits_2_naming_it_and_its_line() {
+    let moving = b"[run]\nduration_h = 1.0\n[vehicle]\nroll_amplitude_deg = 10.0\nroll_period_s = 8.0\n\
+                   isolate_heading = true\nturns = [{ start_h = 0.25, angle_deg = -90.0, rate_deg_s = 3.0 }]\n";
+    let out = simulate_bytes("moving.toml", moving);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["final"]["t_s"].as_f64(), Some(3600.0));
+    let cases: &[(&str, &[u8], &[&str])] = &[
+        ("v_amp.toml", b"[vehicle]\npitch_amplitude_deg = 46\n", &["vehicle.pitch_amplitude_deg", ":2:"]),
+        ("v_period.toml", b"[vehicle]\n\nroll_period_s = 0.0\n", &["vehicle.roll_period_s", ":3:"]),
+        ("v_heading.toml", b"[vehicle]\nheading_deg = nan\n", &["vehicle.heading_deg", "finite", ":2:"]),
+        ("v_key.toml", b"[vehicle]\nsurge_m = 1.0\n", &["surge_m", ":2:"]),
+        (
+            "v_turn.toml",
+            b"[vehicle]\nturns = [\n  { start_h = 1.0, angle_deg = 90.0, rate_deg_s = 0.0 },\n]\n",
+            &["vehicle.turns[0].rate_deg_s", "nonzero", ":3:"],
+        ),
+        (
+            "v_overlap.toml",
+            b"[vehicle]\nturns = [\n  { start_h = 1.0, angle_deg = 90.0, rate_deg_s = 0.01 },\n  { start_h = 2.0, angle_deg = 1.0, rate_deg_s = 1.0 },\n]\n",
+            &["vehicle.turns[1].start_h", "overlap", ":4:"],
+        ),
+    ];
+    for (name, contents, mentions) in cases {
+        let out = simulate_bytes(name, contents);
+        let mut all = mentions.to_vec();
+        all.push(name);
+        assert_refused(&out, &all);
+    }
+}

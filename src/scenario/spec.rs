@@ -4,6 +4,7 @@
 use super::axes::{AxesSpec, MountingArcsec};
 use super::scheme::SchemeSpec;
 use super::spelling::EarthModelSpelling;
+use super::vehicle::VehicleSpec;
 use crate::engine::earth::EarthModel;
 use serde::{Deserialize, Serialize};
 
@@ -64,6 +65,10 @@ pub struct Scenario {
     pub scheme: SchemeSpec,
     /// The run.
     pub run: RunSpec,
+    /// The vehicle's angular motion under the gimbals (left out of a written file when it is
+    /// the default: at rest, level, heading North).
+    #[serde(skip_serializing_if = "VehicleSpec::is_default")]
+    pub vehicle: VehicleSpec,
 }
 
 impl Default for Scenario {
@@ -89,6 +94,7 @@ impl Default for Scenario {
             imu: ImuSpec::default(),
             scheme: SchemeSpec::default(),
             run: RunSpec::default(),
+            vehicle: VehicleSpec::default(),
         }
     }
 }

@@ -1,5 +1,6 @@
 //! The scenario as the engine's input: the file's units (deg, arcsec, ppm, ug, h) to SI, the
-//! named schemes to their steps.
+//! named schemes to their steps (a custom step's and the vehicle's own conversions live with
+//! their tables).
 
 use super::error::FieldError;
 use super::scheme::SchemePreset;
@@ -9,6 +10,7 @@ use crate::engine::scheme::{Scheme, SchemeError, Step};
 use crate::engine::sensor_errors::{AccelErrors, GyroErrors};
 use crate::engine::simulation::SimulationInput;
 use crate::engine::units::{deg_h_to_rad_s, ppm_to_ratio, ug_to_mps2, S_PER_H};
+use crate::engine::vehicle::VehicleMotion;
 
 impl Scenario {
     /// The gyro errors in SI.
@@ -63,7 +65,7 @@ impl Scenario {
             latitude_rad: self.latitude_deg.to_radians(),
             earth_model: self.earth,
             scheme,
-            vehicle: Default::default(),
+            vehicle: VehicleMotion::from(&self.vehicle),
             duration_s: self.run.duration_h * S_PER_H,
             initial_state: Default::default(),
         })

@@ -4,12 +4,15 @@
 use super::error::FieldError;
 use super::limits::{
     Limit, DURATION_H, DWELL_S, LATITUDE_DEG, MAX_CUSTOM_STEPS, MIN_PERIOD_S, MIN_STEP, RATE_DEG_S,
-    TILT_DEG,
+    SWAY_AMPLITUDE_DEG, SWAY_PERIOD_S, TILT_DEG, TURN_START_H, VEHICLE_HEADING_DEG,
 };
 use super::scheme::{SchemePreset, SchemeSpec, StepSpec};
 use super::spec::{ImuSpec, RunSpec, Scenario};
 use super::terms::ErrorTerm;
+use super::vehicle::{TurnSpec, VehicleSpec};
 use crate::engine::simulation::{step_pieces, MAX_PIECES_PER_PERIOD};
+use crate::engine::units::S_PER_H;
+use crate::engine::vehicle::{CourseChange, SWAY_PIECES_PER_PERIOD};
 
 impl Scenario {
     /// Checks every value against the ranges of `docs/scenario-format.md`; the first broken rule is returned.
@@ -18,7 +21,8 @@ impl Scenario {
         self.validate_error_terms()?;
         validate_imu(&self.imu)?;
         validate_scheme(&self.scheme)?;
-        validate_run(&self.run)
+        validate_run(&self.run)?;
+        validate_vehicle(&self.vehicle)
     }
 
     /// Every error term within its table's range, then every 1-sigma from 0 to that range.
@@ -53,7 +57,7 @@ fn validate_scheme(s: &SchemeSpec) -> Result<(), FieldError> {
         return validate_custom_steps(&s.steps);
     }
     if s.preset.has_rate() {
-        check_rate("scheme.rate_deg_s", s.rate_deg_s)?;
+        check_rate("scheme.rate_deg_s", s.rate_deg_s, NO_ROTATION_HINT)?;
     } else {
         // `static` does not turn: its rate is not read, but a file still holds numbers.
         check_limit(
@@ -144,7 +148,7 @@ fn validate_step(i: usize, step: &StepSpec) -> Result<(), FieldError> {
                     format!("{angle_deg} deg is too small a turn: at least {MIN_STEP} deg"),
                 );
             }
-            check_rate(&key("rate_deg_s"), rate_deg_s)?;
+            check_rate(&key("rate_deg_s"), rate_deg_s, NO_ROTATION_HINT)?;
             if rate_deg_s < 0.0 {
                 return fail(
                     key("rate_deg_s"),
@@ -182,6 +186,101 @@ fn validate_run(run: &RunSpec) -> Result<(), FieldError> {
     Ok(())
 }
 
+/// The `[vehicle]` table: its heading, each sway, each course change, and the changes' times.
+fn validate_vehicle(v: &VehicleSpec) -> Result<(), FieldError> {
+    check_limit("vehicle.heading_deg", v.heading_deg, VEHICLE_HEADING_DEG)?;
+    for (name, amplitude_deg, period_s) in v.sways() {
+        check_limit(
+            &format!("vehicle.{name}_amplitude_deg"),
+            amplitude_deg,
+            SWAY_AMPLITUDE_DEG,
+        )?;
+        // Checked even for no sway: the file still holds the number.
+        check_sway_period(&format!("vehicle.{name}_period_s"), period_s)?;
+    }
+    for (i, turn) in v.turns.iter().enumerate() {
+        validate_turn(i, turn)?;
+    }
+    check_turns_do_not_overlap(&v.turns)
+}
+
+/// A sway's period: more than 0, and not so short that a run would never end.
+fn check_sway_period(key: &str, period_s: f64) -> Result<(), FieldError> {
+    check_finite(key, period_s)?;
+    if period_s <= 0.0 {
+        return fail(
+            key,
+            format!("{period_s} s is not a period: a sway's period is more than 0 s"),
+        );
+    }
+    if period_s < SWAY_PERIOD_S.min {
+        return fail(
+            key,
+            format!(
+                "{period_s} s is too short a sway period: at least {} s (the engine cuts each \
+                 period into {SWAY_PIECES_PER_PERIOD} pieces, so a long run of shorter periods \
+                 would take too long)",
+                SWAY_PERIOD_S.min
+            ),
+        );
+    }
+    Ok(())
+}
+
+/// Course change `i` (0-based, as the key names it).
+fn validate_turn(i: usize, turn: &TurnSpec) -> Result<(), FieldError> {
+    let key = |k: &str| format!("vehicle.turns[{i}].{k}");
+    check_finite(&key("start_h"), turn.start_h)?;
+    if turn.start_h < TURN_START_H.min {
+        return fail(
+            key("start_h"),
+            format!(
+                "{} h is before the run starts: a turn starts at {} h or later",
+                turn.start_h, TURN_START_H.min
+            ),
+        );
+    }
+    check_finite(&key("angle_deg"), turn.angle_deg)?;
+    if turn.angle_deg == 0.0 {
+        return fail(
+            key("angle_deg"),
+            "a course change must turn (nonzero angle; its sign is the direction)".into(),
+        );
+    }
+    check_rate(
+        &key("rate_deg_s"),
+        turn.rate_deg_s,
+        "leave the turn out for no course change",
+    )
+}
+
+/// Course changes may not overlap in time; the later of two that do is named.
+fn check_turns_do_not_overlap(turns: &[TurnSpec]) -> Result<(), FieldError> {
+    // The engine's own times, so that what is refused here is what the engine would overlap.
+    let changes: Vec<CourseChange> = turns.iter().copied().map(CourseChange::from).collect();
+    let mut by_start: Vec<usize> = (0..turns.len()).collect();
+    by_start.sort_by(|&a, &b| changes[a].start_s.total_cmp(&changes[b].start_s));
+    // Sorted by start, a turn that overlaps any earlier one overlaps the one just before it.
+    for pair in by_start.windows(2) {
+        let &[earlier, later] = pair else { continue };
+        let end_s = changes[earlier].end_s();
+        if changes[later].start_s < end_s {
+            return fail(
+                format!("vehicle.turns[{later}].start_h"),
+                format!(
+                    "{} h is before vehicle.turns[{earlier}] ends at {} h: turns may not overlap",
+                    turns[later].start_h,
+                    end_s / S_PER_H
+                ),
+            );
+        }
+    }
+    Ok(())
+}
+
+/// What a too slow scheme or step is told.
+const NO_ROTATION_HINT: &str = "use the static preset for no rotation";
+
 /// The refusal of `key` for `message`.
 fn fail(key: impl Into<String>, message: String) -> Result<(), FieldError> {
     Err(FieldError {
@@ -212,8 +311,9 @@ fn check_limit(key: &str, v: f64, limit: Limit) -> Result<(), FieldError> {
     check_range(key, v, limit.min, limit.max)
 }
 
-/// A rotation rate: nonzero, its size within [`RATE_DEG_S`] (the sign is the direction).
-fn check_rate(key: &str, v: f64) -> Result<(), FieldError> {
+/// A rotation rate: nonzero, its size within [`RATE_DEG_S`] (the sign is the direction);
+/// `slow_hint` says what to do instead of a rate too slow.
+fn check_rate(key: &str, v: f64, slow_hint: &str) -> Result<(), FieldError> {
     check_range(key, v, -RATE_DEG_S.max, RATE_DEG_S.max)?;
     if v == 0.0 {
         return fail(key, "the rate must be nonzero".to_owned());
@@ -222,7 +322,7 @@ fn check_rate(key: &str, v: f64) -> Result<(), FieldError> {
         return fail(
             key,
             format!(
-                "{v} deg/s is too slow: at least {} deg/s (use the static preset for no rotation)",
+                "{v} deg/s is too slow: at least {} deg/s ({slow_hint})",
                 RATE_DEG_S.min
             ),
         );

@@ -9,7 +9,8 @@ use proptest::test_runner::{Config, TestRunner};
 use rins_explorer::engine::scheme::GimbalAxis;
 use rins_explorer::engine::simulation::simulate;
 use rins_explorer::scenario::{
-    ErrorTerm, Scenario, ScenarioError, SchemePreset, StepSpec, MAX_DURATION_H, MAX_LATITUDE_DEG,
+    ErrorTerm, Scenario, ScenarioError, SchemePreset, StepSpec, TurnSpec, VehicleSpec,
+    MAX_DURATION_H, MAX_LATITUDE_DEG, MAX_RATE_DEG_S, MIN_RATE_DEG_S, MIN_SWAY_PERIOD_S,
 };
 use rins_explorer::share::{scenario_from_fragment, scenario_to_fragment};
 
@@ -122,6 +123,14 @@ fn mutation() -> impl Strategy<Value = Mutation> {
             Just("[gyro_bias_deg_h]\nx = 1e9\n".to_owned()),
             Just("[[run]]\n".to_owned()),
             Just("steps = [{ dwell_s = 1.0 }]\n".to_owned()),
+            Just(
+                "[vehicle]\nroll_amplitude_deg = 10.0\nroll_period_s = 0.5\nisolate_heading = true\n\
+                 turns = [{ start_h = 0.5, angle_deg = -90.0, rate_deg_s = 3.0 },\n\
+                 { start_h = 0.1, angle_deg = 1e300, rate_deg_s = 0.001 }]\n"
+                    .to_owned()
+            ),
+            Just("[[vehicle.turns]]\nstart_h = 1.0\nangle_deg = 5.0\nrate_deg_s = -1.0\n".to_owned()),
+            Just("[vehicle]\nheading_deg = 360.0\nyaw_amplitude_deg = 45.0\nyaw_period_s = 1e300\n".to_owned()),
             (1usize..500).prop_map(|n| format!("{}\n", "[a.".repeat(n))),
         ]
         .prop_map(Mutation::Append),
@@ -226,7 +235,59 @@ fn arb_step() -> impl Strategy<Value = StepSpec> {
     ]
 }
 
-/// Any scenario the controls accept, at and between the limits of every field.
+/// A moving vehicle at and between the limits of every key: three sways, and course changes
+/// that follow one another in time with a gap (listed in time order or reversed).
+fn arb_moving_vehicle() -> impl Strategy<Value = VehicleSpec> {
+    let rate = prop_oneof![
+        -MAX_RATE_DEG_S..=-MIN_RATE_DEG_S,
+        MIN_RATE_DEG_S..=MAX_RATE_DEG_S
+    ];
+    let turn = (
+        0.001..50.0f64,
+        prop_oneof![-720.0..-1e-6f64, 1e-6..720.0f64],
+        rate,
+    );
+    (
+        -360.0..=360.0f64,
+        prop::array::uniform3((0.0..=45.0f64, MIN_SWAY_PERIOD_S..=1000.0f64)),
+        any::<bool>(),
+        prop::collection::vec(turn, 0..4),
+        any::<bool>(),
+    )
+        .prop_map(|(heading, sways, isolate, gaps, reversed)| {
+            let [(roll_a, roll_t), (pitch_a, pitch_t), (yaw_a, yaw_t)] = sways;
+            let mut end_h = 0.0;
+            let mut turns: Vec<TurnSpec> = gaps
+                .into_iter()
+                .map(|(gap_h, angle_deg, rate_deg_s)| {
+                    let start_h = end_h + gap_h;
+                    end_h = start_h + angle_deg.abs() / rate_deg_s.abs() / 3600.0;
+                    TurnSpec {
+                        start_h,
+                        angle_deg,
+                        rate_deg_s,
+                    }
+                })
+                .collect();
+            if reversed {
+                turns.reverse();
+            }
+            VehicleSpec {
+                heading_deg: heading,
+                roll_amplitude_deg: roll_a,
+                roll_period_s: roll_t,
+                pitch_amplitude_deg: pitch_a,
+                pitch_period_s: pitch_t,
+                yaw_amplitude_deg: yaw_a,
+                yaw_period_s: yaw_t,
+                isolate_heading: isolate,
+                turns,
+            }
+        })
+}
+
+/// Any scenario the controls accept, at and between the limits of every field; half of them on
+/// the vehicle at rest (the paper's), half on a moving one.
 fn arb_scenario() -> impl Strategy<Value = Scenario> {
     let terms = ErrorTerm::all();
     let n = terms.len();
@@ -242,9 +303,19 @@ fn arb_scenario() -> impl Strategy<Value = Scenario> {
         prop::collection::vec(arb_step(), 1..12),
         0.001..=MAX_DURATION_H,
         "[ -~]{0,40}",
+        prop_oneof![Just(VehicleSpec::default()), arb_moving_vehicle()],
     )
         .prop_map(
-            move |(values, lat, (heading, tilt, azimuth), (p, rate, dwell), steps, hours, name)| {
+            move |(
+                values,
+                lat,
+                (heading, tilt, azimuth),
+                (p, rate, dwell),
+                steps,
+                hours,
+                name,
+                vehicle,
+            )| {
                 let mut s = Scenario {
                     name,
                     latitude_deg: lat,
@@ -265,6 +336,7 @@ fn arb_scenario() -> impl Strategy<Value = Scenario> {
                     s.scheme.steps = steps;
                 }
                 s.run.duration_h = hours;
+                s.vehicle = vehicle;
                 s
             },
         )
@@ -281,6 +353,8 @@ proptest! {
     #[test]
     fn files_and_links_round_trip(s in arb_scenario()) {
         prop_assert!(s.validate().is_ok(), "{:?}", s.validate());
+        // An all-default vehicle is left out of the file; any other is written.
+        prop_assert_eq!(s.to_toml_string().contains("[vehicle"), !s.vehicle.is_default());
         let text = s.to_toml_string();
         prop_assert_eq!(&Scenario::from_toml_str(&text, "saved").unwrap(), &s);
         let fragment = scenario_to_fragment(&s);
@@ -305,6 +379,11 @@ proptest! {
             _ => 100.0 * period_h,
         };
         s.run.duration_h = s.run.duration_h.min(cap_h);
+        // A moving vehicle's run is walked piece by piece (an eighth of a sway period, 30 deg
+        // of a turn): half an hour is thousands of them.
+        if input.vehicle.is_moving() {
+            s.run.duration_h = s.run.duration_h.min(0.5);
+        }
         let input = s.to_input().unwrap();
         let out = simulate(&input, 50);
         prop_assert!(out.samples.iter().all(|x| x.state.to_vector().iter().all(|v| v.is_finite())
@@ -335,6 +414,9 @@ proptest! {
         let input = s.to_input().unwrap();
         let period_h = input.scheme.period_s() / 3600.0;
         s.run.duration_h = s.run.duration_h.min(20.0 * period_h);
+        if input.vehicle.is_moving() {
+            s.run.duration_h = s.run.duration_h.min(0.5);
+        }
         let input = s.to_input().unwrap();
         let options = PropagationOptions {
             samples_at_cycle_ends: strobe,

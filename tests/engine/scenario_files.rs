@@ -108,6 +108,18 @@ fn arb_scenario() -> impl Strategy<Value = Scenario> {
                     ];
                 }
                 s.run.duration_h = hours;
+                // A vehicle from the same draws: a heading, a roll and, half the time, a turn.
+                s.vehicle.heading_deg = eta[3] / 10.0;
+                s.vehicle.roll_amplitude_deg = tilt / 2.0;
+                s.vehicle.roll_period_s = 0.5 + dwell;
+                s.vehicle.isolate_heading = neg;
+                if neg {
+                    s.vehicle.turns = vec![rins_explorer::scenario::TurnSpec {
+                        start_h: hours,
+                        angle_deg: -(eta[4].abs() / 7.0 + 0.5),
+                        rate_deg_s: -rate,
+                    }];
+                }
                 s
             },
         )
@@ -147,6 +159,10 @@ fn every_scenario_key_is_in_the_format_doc() {
         },
         StepSpec::Dwell { dwell_s: 10.0 },
     ];
+    // A vehicle off its defaults, with a course change (an all-default vehicle is left out).
+    s.vehicle = Scenario::from_toml_str(VEHICLE_EXAMPLE, "vehicle")
+        .unwrap()
+        .vehicle;
     let table: toml::Table = toml::from_str(&s.to_toml_string()).unwrap();
     let mut keys = Vec::new();
     fn walk(prefix: &str, v: &toml::Value, keys: &mut Vec<(String, String)>) {
@@ -293,4 +309,269 @@ fn a_scheme_too_long_to_simulate_is_refused_naming_its_steps() {
     // Under the limit it is accepted: 199,667 pieces of 30 deg.
     let at_limit = "[scheme]\npreset = \"custom\"\nsteps = [{ axis = \"outer\", angle_deg = 5.99e6, rate_deg_s = 1000.0 }]\n";
     assert!(Scenario::from_toml_str(at_limit, "at-limit").is_ok());
+}
+
+/// The `[vehicle]` example of the contract, every key set, turns listed out of time order.
+const VEHICLE_EXAMPLE: &str = r#"
+[vehicle]
+heading_deg = -30.0
+roll_amplitude_deg = 5.0
+roll_period_s = 8.0
+pitch_amplitude_deg = 2.0
+pitch_period_s = 6.5
+yaw_amplitude_deg = 1.0
+yaw_period_s = 12.0
+isolate_heading = true
+turns = [{ start_h = 5.0, angle_deg = -45.0, rate_deg_s = -1.5 },
+         { start_h = 2.0, angle_deg = 90.0, rate_deg_s = 3.0 }]
+"#;
+
+#[test]
+fn the_vehicle_table_is_read_and_becomes_the_engines_vehicle() {
+    use rins_explorer::engine::vehicle::{CourseChange, Sway};
+    use rins_explorer::scenario::{TurnSpec, VehicleSpec};
+    let s = Scenario::from_toml_str(VEHICLE_EXAMPLE, "vehicle").unwrap();
+    assert_eq!(
+        s.vehicle,
+        VehicleSpec {
+            heading_deg: -30.0,
+            roll_amplitude_deg: 5.0,
+            roll_period_s: 8.0,
+            pitch_amplitude_deg: 2.0,
+            pitch_period_s: 6.5,
+            yaw_amplitude_deg: 1.0,
+            yaw_period_s: 12.0,
+            isolate_heading: true,
+            turns: vec![
+                TurnSpec {
+                    start_h: 5.0,
+                    angle_deg: -45.0,
+                    rate_deg_s: -1.5
+                },
+                TurnSpec {
+                    start_h: 2.0,
+                    angle_deg: 90.0,
+                    rate_deg_s: 3.0
+                },
+            ],
+        }
+    );
+    let v = s.to_input().unwrap().vehicle;
+    assert_eq!(v.heading_rad, (-30.0f64).to_radians());
+    let sway = |amplitude_deg: f64, period_s| Sway {
+        amplitude_rad: amplitude_deg.to_radians(),
+        period_s,
+    };
+    assert_eq!(v.roll, sway(5.0, 8.0));
+    assert_eq!(v.pitch, sway(2.0, 6.5));
+    assert_eq!(v.yaw, sway(1.0, 12.0));
+    assert!(v.isolate_heading);
+    // In time order, hours as seconds, the rate's size as the speed, the angle's sign kept.
+    assert_eq!(
+        v.turns,
+        vec![
+            CourseChange {
+                start_s: 7200.0,
+                angle_rad: 90.0f64.to_radians(),
+                speed_rad_s: 3.0f64.to_radians(),
+            },
+            CourseChange {
+                start_s: 18_000.0,
+                angle_rad: (-45.0f64).to_radians(),
+                speed_rad_s: 1.5f64.to_radians(),
+            },
+        ]
+    );
+    // The rest of the input is the scenario's without a vehicle.
+    let mut still = s.clone();
+    still.vehicle = Default::default();
+    let (mut with, without) = (s.to_input().unwrap(), still.to_input().unwrap());
+    with.vehicle = Default::default();
+    assert_eq!(with, without);
+}
+
+#[test]
+fn a_vehicle_at_rest_is_left_out_of_a_saved_file_and_a_moving_one_round_trips() {
+    use rins_explorer::engine::vehicle::VehicleMotion;
+    use rins_explorer::scenario::TurnSpec;
+    let s = Scenario::from_toml_str("", "empty").unwrap();
+    assert_eq!(s.to_input().unwrap().vehicle, VehicleMotion::default());
+    assert!(!s.to_toml_string().contains("vehicle"));
+    // Every key at its default, written out, is the same scenario.
+    let explicit = "[vehicle]\nheading_deg = 0.0\nroll_amplitude_deg = 0.0\nroll_period_s = 10.0\n\
+                    pitch_amplitude_deg = 0\npitch_period_s = 10\nyaw_amplitude_deg = 0.0\n\
+                    yaw_period_s = 10.0\nisolate_heading = false\nturns = []\n";
+    assert_eq!(Scenario::from_toml_str(explicit, "explicit").unwrap(), s);
+    let mut moving = s.clone();
+    moving.vehicle.pitch_amplitude_deg = 3.25;
+    moving.vehicle.turns = vec![
+        TurnSpec {
+            start_h: 30.0,
+            angle_deg: 1.0e-3,
+            rate_deg_s: 1000.0,
+        },
+        TurnSpec {
+            start_h: 0.5,
+            angle_deg: -180.0,
+            rate_deg_s: -2.0,
+        },
+    ];
+    let text = moving.to_toml_string();
+    assert!(text.contains("pitch_amplitude_deg = 3.25"), "{text}");
+    assert_eq!(Scenario::from_toml_str(&text, "saved").unwrap(), moving);
+    // One key off its default is enough for the table to be written.
+    let mut isolated = s.clone();
+    isolated.vehicle.isolate_heading = true;
+    let text = isolated.to_toml_string();
+    assert!(text.contains("isolate_heading = true"), "{text}");
+    assert_eq!(Scenario::from_toml_str(&text, "saved").unwrap(), isolated);
+}
+
+#[test]
+fn vehicle_values_at_their_limits_are_accepted() {
+    let ok = [
+        "[vehicle]\nroll_amplitude_deg = 45.0\npitch_amplitude_deg = 0.0\nyaw_amplitude_deg = 45\n",
+        "[vehicle]\nroll_period_s = 0.5\npitch_period_s = 1e6\nyaw_period_s = 0.5\n",
+        "[vehicle]\nheading_deg = 360.0\n",
+        "[vehicle]\nheading_deg = -360.0\nroll_amplitude_deg = 0\nroll_period_s = 0.5\n",
+        "[vehicle]\nturns = [{ start_h = 0.0, angle_deg = 1e-9, rate_deg_s = -1000.0 }]\n",
+        "[vehicle]\nturns = [{ start_h = 1.0, angle_deg = 90.0, rate_deg_s = 0.001 }]\n",
+        // A turn that starts after the run ends never happens: no error.
+        "[run]\nduration_h = 2.0\n[vehicle]\nturns = [{ start_h = 1000.0, angle_deg = 30.0, rate_deg_s = 1.0 }]\n",
+        // Turns that touch (the second starts as the first ends, 90 s in), listed either way.
+        "[vehicle]\nturns = [{ start_h = 0.025, angle_deg = 9.0, rate_deg_s = 1.0 }, { start_h = 0.0, angle_deg = -90.0, rate_deg_s = 1.0 }]\n",
+        "[[vehicle.turns]]\nstart_h = 1.0\nangle_deg = 10.0\nrate_deg_s = 2.0\n[[vehicle.turns]]\nstart_h = 2.0\nangle_deg = 10.0\nrate_deg_s = 2.0\n",
+    ];
+    for text in ok {
+        let s = Scenario::from_toml_str(text, "ok").unwrap_or_else(|e| panic!("{e}\n{text}"));
+        assert!(s.to_input().is_ok(), "{text}");
+        assert_ne!(s, Scenario::default(), "{text}");
+    }
+}
+
+#[test]
+fn each_bad_vehicle_value_is_refused_naming_its_key_and_line() {
+    use rins_explorer::scenario::ScenarioError;
+    let turn = |t: &str| format!("[vehicle]\nturns = [{t}]\n");
+    let one = |key_and_value: &str| format!("name = \"v\"\n[vehicle]\n{key_and_value}\n");
+    // (file, dotted key, line, a word of the message)
+    let invalid: Vec<(String, &str, usize, &str)> =
+        vec![
+        (one("roll_amplitude_deg = 45.5"), "vehicle.roll_amplitude_deg", 3, "out of range"),
+        (one("pitch_amplitude_deg = -1"), "vehicle.pitch_amplitude_deg", 3, "out of range"),
+        (one("yaw_amplitude_deg = nan"), "vehicle.yaw_amplitude_deg", 3, "finite"),
+        (one("roll_period_s = 0"), "vehicle.roll_period_s", 3, "more than 0"),
+        (one("pitch_period_s = -3.0"), "vehicle.pitch_period_s", 3, "more than 0"),
+        (one("yaw_period_s = 0.4"), "vehicle.yaw_period_s", 3, "too short"),
+        (one("roll_period_s = inf"), "vehicle.roll_period_s", 3, "finite"),
+        (one("heading_deg = 360.5"), "vehicle.heading_deg", 3, "out of range"),
+        (one("heading_deg = -400"), "vehicle.heading_deg", 3, "out of range"),
+        (one("heading_deg = -inf"), "vehicle.heading_deg", 3, "finite"),
+        (
+            turn("{ start_h = 1.0, angle_deg = 90.0, rate_deg_s = 0.0 }"),
+            "vehicle.turns[0].rate_deg_s",
+            2,
+            "nonzero",
+        ),
+        (
+            turn("{ start_h = 1.0, angle_deg = 90.0, rate_deg_s = -1000.5 }"),
+            "vehicle.turns[0].rate_deg_s",
+            2,
+            "out of range",
+        ),
+        (
+            turn("{ start_h = 1.0, angle_deg = 90.0, rate_deg_s = 1e-9 }"),
+            "vehicle.turns[0].rate_deg_s",
+            2,
+            "too slow",
+        ),
+        (
+            turn("{ start_h = 1.0, angle_deg = 0.0, rate_deg_s = 1.0 }"),
+            "vehicle.turns[0].angle_deg",
+            2,
+            "nonzero",
+        ),
+        (
+            turn("{ start_h = 1.0, angle_deg = -inf, rate_deg_s = 1.0 }"),
+            "vehicle.turns[0].angle_deg",
+            2,
+            "finite",
+        ),
+        (
+            turn("{ start_h = -0.5, angle_deg = 10.0, rate_deg_s = 1.0 }"),
+            "vehicle.turns[0].start_h",
+            2,
+            "before the run starts",
+        ),
+        (
+            turn("{ start_h = nan, angle_deg = 10.0, rate_deg_s = 1.0 }"),
+            "vehicle.turns[0].start_h",
+            2,
+            "finite",
+        ),
+        // Turn 0 runs from 3600 s to 3690 s; turn 2, listed last, starts at 3672 s.
+        (
+            "[vehicle]\nturns = [\n  { start_h = 1.0, angle_deg = 90.0, rate_deg_s = 1.0 },\n  \
+             { start_h = 0.5, angle_deg = 90.0, rate_deg_s = 1.0 },\n  \
+             { start_h = 1.02, angle_deg = 10.0, rate_deg_s = 1.0 },\n]\n"
+                .to_owned(),
+            "vehicle.turns[2].start_h",
+            5,
+            "overlap",
+        ),
+        // Listed before the turn it overlaps, the later in time is still the one named.
+        (
+            "[vehicle]\nturns = [\n  { start_h = 2.01, angle_deg = 5.0, rate_deg_s = 1.0 },\n  \
+             { start_h = 2.0, angle_deg = -180.0, rate_deg_s = 2.0 },\n]\n"
+                .to_owned(),
+            "vehicle.turns[0].start_h",
+            3,
+            "overlap",
+        ),
+        (
+            "[vehicle]\n[[vehicle.turns]]\nstart_h = 1.0\nangle_deg = 10.0\nrate_deg_s = 2000.0\n"
+                .to_owned(),
+            "vehicle.turns[0].rate_deg_s",
+            5,
+            "out of range",
+        ),
+    ];
+    for (text, key, line, word) in &invalid {
+        match Scenario::from_toml_str(text, "bad") {
+            Err(ScenarioError::Invalid {
+                line: at, field, ..
+            }) => {
+                assert_eq!((field.key.as_str(), at), (*key, *line), "{text}");
+                assert!(field.message.contains(word), "{field} in\n{text}");
+            }
+            other => panic!("{other:?} for\n{text}"),
+        }
+    }
+    // Unknown keys and wrong types are the parser's: it names the key and the line too.
+    let unparsable: Vec<(String, &str, usize)> = vec![
+        (one("roll_amplitude = 1.0"), "roll_amplitude", 3),
+        (one("isolate_heading = 1"), "vehicle.isolate_heading", 3),
+        (one("roll_period_s = \"slow\""), "vehicle.roll_period_s", 3),
+        (one("turns = 3"), "vehicle.turns", 3),
+        (turn("{ start_h = 1.0, angle_deg = 90.0 }"), "rate_deg_s", 2),
+        (
+            turn("{ start_h = 1.0, angle_deg = 90.0, rate_deg_s = 1.0, speed = 2.0 }"),
+            "speed",
+            2,
+        ),
+        (
+            turn("{ start_h = \"noon\", angle_deg = 90.0, rate_deg_s = 1.0 }"),
+            "vehicle.turns[0].start_h",
+            2,
+        ),
+    ];
+    for (text, key, line) in &unparsable {
+        let e = Scenario::from_toml_str(text, "bad").unwrap_err();
+        assert!(matches!(e, ScenarioError::Parse { .. }), "{e:?}");
+        let message = e.to_string();
+        assert!(
+            message.starts_with(&format!("bad:{line}: ")) && message.contains(key),
+            "{message} should name {key} at line {line}"
+        );
+    }
 }
