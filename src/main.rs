@@ -7,10 +7,10 @@ use rins_explorer::design::compare::compare;
 use rins_explorer::design::sensitivity::{sensitivity_matrix, UnitSizes};
 use rins_explorer::design::SchemeChoice;
 use rins_explorer::engine::simulation::{simulate_streaming, PropagationOptions};
+use rins_explorer::engine::strapdown::simulate_exact;
 use rins_explorer::report::design::{
     budget_json, compare_json, monte_carlo_json, write_budget_csv, write_compare_csv, write_value,
 };
-use rins_explorer::engine::strapdown::simulate_exact;
 use rins_explorer::report::{
     run_and_write_json_with_final, write_csv_samples, write_summary, FirstPeriod,
 };

@@ -4,7 +4,7 @@
 //!
 //! 1. **Quadrature.** The run is cut into [`Piece`]s short enough for 8-point Gauss-Legendre
 //!    quadrature to be exact to rounding (at most 30 deg of gimbal travel or 120 s each, and on
-//!    a moving vehicle at most an eighth of the shortest sway period and 30 deg of a course
+//!    a moving vehicle at most a third of the shortest sway period and 30 deg of a course
 //!    change), never straddling a step boundary; over each piece the linear error model is
 //!    propagated exactly ([`IntervalMap`]). Where the forcing has a kink inside a piece, the
 //!    piece is split there: the asymmetry term `dKa_g |w|` where a body rate crosses zero (found
@@ -706,8 +706,12 @@ impl Quadrature {
         };
         if !self.vehicle.turns.is_empty() {
             let t0_s = self.run_time_s(at);
-            let jumps = self.vehicle.rate_jumps_inside(t0_s, t0_s + length_s);
-            cuts.extend(jumps.into_iter().map(|t| t - t0_s));
+            let before = cuts.len();
+            self.vehicle
+                .turn_cuts_inside(t0_s, t0_s + length_s, &mut cuts);
+            for t in &mut cuts[before..] {
+                *t -= t0_s;
+            }
         }
         if cuts.is_empty() {
             return cuts;
@@ -772,7 +776,7 @@ impl Quadrature {
 
     /// Where a component of `w_ib^b` changes sign within `length_s` of `at` on a moving vehicle,
     /// where the body rate has no closed form: sampled at [`RATE_SCAN_POINTS`] even steps
-    /// (a piece is at most an eighth of a sway period, so a component changes sign at most
+    /// (a piece is at most a third of a sway period, so a component changes sign at most
     /// once between samples), each sign change then bracketed to rounding.
     fn rate_sign_changes_numeric(&self, at: StepTime, length_s: f64) -> Vec<f64> {
         let w_at = |dt_s: f64| self.sources.w_ib_b(&self.motion(at.later(dt_s)));
@@ -797,7 +801,7 @@ impl Quadrature {
 
 /// Samples of the body rate per piece on a moving vehicle, in the search for the asymmetry's
 /// kinks.
-const RATE_SCAN_POINTS: usize = 8;
+const RATE_SCAN_POINTS: usize = 16;
 
 /// The zero of `f` between `lo` and `hi` (each `(t, f(t))`, of opposite signs), by the Illinois
 /// variant of regula falsi: superlinear on a smooth function, and never leaves the bracket.

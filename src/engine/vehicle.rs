@@ -263,23 +263,56 @@ impl VehicleMotion {
         jumps
     }
 
-    /// The longest quadrature piece the motion allows, s, or `None` when the vehicle does not
-    /// move: an eighth of the shortest sway period, and 30 deg of the fastest course change
-    /// (the same travel per piece as a gimbal's).
+    /// The longest quadrature piece the sway allows, s, or `None` when nothing sways: a third
+    /// of the shortest sway period. (A course change is linear in time, like a gimbal's turn;
+    /// the pieces it falls in are cut at every [`TURN_TRAVEL_PER_PIECE_RAD`] of it instead, so a
+    /// short fast turn does not shorten the pieces of the whole run:
+    /// [`Self::turn_cuts_inside`].)
     pub fn max_piece_s(&self) -> Option<f64> {
-        let sway = [self.roll, self.pitch, self.yaw]
+        [self.roll, self.pitch, self.yaw]
             .into_iter()
             .filter(|s| !s.is_still())
-            .map(|s| s.period_s / SWAY_PIECES_PER_PERIOD);
-        let turns = self.turns.iter().map(|turn| (PI / 6.0) / turn.speed_rad_s);
-        sway.chain(turns).reduce(f64::min)
+            .map(|s| s.period_s / SWAY_PIECES_PER_PERIOD)
+            .reduce(f64::min)
+    }
+
+    /// Where a quadrature interval `(t0_s, t1_s)` must be cut for the course changes: at each
+    /// start and end inside it (the rate jumps there) and every [`TURN_TRAVEL_PER_PIECE_RAD`]
+    /// of a turn's travel, as run times, unsorted.
+    pub fn turn_cuts_inside(&self, t0_s: f64, t1_s: f64, cuts: &mut Vec<f64>) {
+        for turn in &self.turns {
+            let (start_s, end_s) = (turn.start_s, turn.end_s());
+            if end_s <= t0_s || start_s >= t1_s {
+                continue;
+            }
+            let every_s = TURN_TRAVEL_PER_PIECE_RAD / turn.speed_rad_s;
+            let first = ((t0_s - start_s) / every_s).floor().max(0.0) as u64;
+            let mut k = first;
+            loop {
+                let t = (start_s + k as f64 * every_s).min(end_s);
+                if t >= t1_s {
+                    break;
+                }
+                if t > t0_s {
+                    cuts.push(t);
+                }
+                if t >= end_s {
+                    break;
+                }
+                k += 1;
+            }
+        }
     }
 }
 
-/// Quadrature pieces per sway period. 8-point Gauss-Legendre over an eighth of a period of a
-/// sinusoid (and of the few harmonics a 45 deg sway makes of it through the attitude) is exact
-/// to far below the model's own accuracy; a test checks the run against halved pieces.
-pub const SWAY_PIECES_PER_PERIOD: f64 = 8.0;
+/// Quadrature pieces per sway period. 8-point Gauss-Legendre over a third of a period of a
+/// sinusoid errs by about 1e-9 of it (and the few harmonics a 45 deg sway makes through the
+/// attitude are small), far below the model's own accuracy; a test checks the run against
+/// halved pieces (1e-8), and the pieces are what a run costs.
+pub const SWAY_PIECES_PER_PERIOD: f64 = 3.0;
+
+/// Most course-change travel inside one quadrature interval, rad (30 deg: the gimbals' rule).
+pub const TURN_TRAVEL_PER_PIECE_RAD: f64 = PI / 6.0;
 
 /// Right-handed rotation by `angle_rad` about the y axis.
 pub fn rot_y(angle_rad: f64) -> Matrix3<f64> {

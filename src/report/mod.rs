@@ -163,7 +163,10 @@ pub fn run_and_write_json_with_final(
             "closed_form_period_rad",
             &run.closed_form_period_rad.map(|v| [v.x, v.y, v.z]),
         )?;
-        m.serialize_entry("final", &Final(final_sample.as_ref().unwrap_or(&run.final_sample)))?;
+        m.serialize_entry(
+            "final",
+            &Final(final_sample.as_ref().unwrap_or(&run.final_sample)),
+        )?;
         SerializeMap::end(m)?;
     }
     writeln!(w)?;

@@ -74,7 +74,7 @@ pub const VEHICLE_HEADING_DEG: Limit = Limit::within(360.0, "deg");
 pub const SWAY_AMPLITUDE_DEG: Limit = Limit::up_to(45.0, "deg");
 /// The shortest sway period accepted, s. The engine cuts each sway period into
 /// [`SWAY_PIECES_PER_PERIOD`](crate::engine::vehicle::SWAY_PIECES_PER_PERIOD) quadrature pieces,
-/// so a 720 h run at a tiny period would take longer than anyone waits: at 0.5 s it is 41
+/// so a 720 h run at a tiny period would take longer than anyone waits: at 0.5 s it is 16
 /// million pieces, and no vehicle sways faster.
 pub const MIN_SWAY_PERIOD_S: f64 = 0.5;
 /// A sway period, s: at least [`MIN_SWAY_PERIOD_S`], any finite value above.

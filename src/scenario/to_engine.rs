@@ -54,6 +54,7 @@ impl Scenario {
             key: "scheme".into(),
             message: e.to_string(),
         })?;
+        let vehicle = VehicleMotion::from(&self.vehicle);
         Ok(SimulationInput {
             gyro: self.gyro_errors(),
             accel: self.accel_errors(),
@@ -65,7 +66,7 @@ impl Scenario {
             latitude_rad: self.latitude_deg.to_radians(),
             earth_model: self.earth,
             scheme,
-            vehicle: VehicleMotion::from(&self.vehicle),
+            vehicle,
             duration_s: self.run.duration_h * S_PER_H,
             initial_state: Default::default(),
         })

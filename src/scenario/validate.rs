@@ -10,9 +10,10 @@ use super::scheme::{SchemePreset, SchemeSpec, StepSpec};
 use super::spec::{ImuSpec, RunSpec, Scenario};
 use super::terms::ErrorTerm;
 use super::vehicle::{TurnSpec, VehicleSpec};
-use crate::engine::simulation::{step_pieces, MAX_PIECES_PER_PERIOD};
+use crate::engine::scheme::Scheme;
+use crate::engine::simulation::{pieces_per_period, step_pieces, MAX_PIECES_PER_PERIOD};
 use crate::engine::units::S_PER_H;
-use crate::engine::vehicle::{CourseChange, SWAY_PIECES_PER_PERIOD};
+use crate::engine::vehicle::{CourseChange, VehicleMotion, SWAY_PIECES_PER_PERIOD};
 
 impl Scenario {
     /// Checks every value against the ranges of `docs/scenario-format.md`; the first broken rule is returned.
@@ -22,7 +23,12 @@ impl Scenario {
         validate_imu(&self.imu)?;
         validate_scheme(&self.scheme)?;
         validate_run(&self.run)?;
-        validate_vehicle(&self.vehicle)
+        validate_vehicle(&self.vehicle)?;
+        match self.build_scheme() {
+            Ok(scheme) => check_pieces_on_vehicle(&scheme, &VehicleMotion::from(&self.vehicle)),
+            // A scheme that cannot be built is `to_input`'s to refuse, naming why.
+            Err(_) => Ok(()),
+        }
     }
 
     /// Every error term within its table's range, then every 1-sigma from 0 to that range.
@@ -324,6 +330,22 @@ fn check_rate(key: &str, v: f64, slow_hint: &str) -> Result<(), FieldError> {
             format!(
                 "{v} deg/s is too slow: at least {} deg/s ({slow_hint})",
                 RATE_DEG_S.min
+            ),
+        );
+    }
+    Ok(())
+}
+
+/// A moving vehicle cuts every step into pieces of at most a third of a sway period: one
+/// period of the scheme must still fit [`MAX_PIECES_PER_PERIOD`] (a day's dwell under a 0.5 s
+/// sway would be 1.4 million pieces, held in memory while the period is walked).
+fn check_pieces_on_vehicle(scheme: &Scheme, vehicle: &VehicleMotion) -> Result<(), FieldError> {
+    let pieces = pieces_per_period(scheme, vehicle);
+    if pieces > MAX_PIECES_PER_PERIOD {
+        return fail(
+            "vehicle",
+            format!(
+                "the sway is too fast for this scheme's steps: one period is {pieces:.3e} pieces of at most a third of a sway period, at most {MAX_PIECES_PER_PERIOD:.0} (longer sway periods or shorter steps)"
             ),
         );
     }

@@ -535,6 +535,15 @@ fn each_bad_vehicle_value_is_refused_naming_its_key_and_line() {
             5,
             "out of range",
         ),
+        // Each value in range, but a day's dwell under a 0.5 s roll is 518,400 pieces a period.
+        (
+            "[scheme]\npreset = \"custom\"\nsteps = [{ dwell_s = 86400.0 }]\n[vehicle]\n\
+             roll_amplitude_deg = 5.0\nroll_period_s = 0.5\n"
+                .to_owned(),
+            "vehicle",
+            4,
+            "too fast",
+        ),
     ];
     for (text, key, line, word) in &invalid {
         match Scenario::from_toml_str(text, "bad") {
