@@ -136,6 +136,10 @@ pub struct ErrorSources {
     pub w_ie_n: Vector3<f64>,
     /// `f^n`, m/s^2.
     pub f_n: Vector3<f64>,
+    /// `dK_g + dC` (computed once: the forcing evaluates it at every quadrature node).
+    gyro_linear: Matrix3<f64>,
+    /// `dK_a + dA`.
+    accel_linear: Matrix3<f64>,
 }
 
 impl ErrorSources {
@@ -152,6 +156,8 @@ impl ErrorSources {
             m,
             w_ie_n: earth.w_ie_n(),
             f_n: earth.f_n(),
+            gyro_linear: gyro.linear_matrix(),
+            accel_linear: accel.linear_matrix(),
         }
     }
 
@@ -165,8 +171,8 @@ impl ErrorSources {
         let w_ib_b = c_n_b * (self.w_ie_n + motion.w_nb_n);
         let f_b = c_n_b * self.f_n;
         (
-            c_b_n * self.gyro.rate_error_b(&w_ib_b),
-            c_b_n * self.accel.force_error_b(&f_b),
+            c_b_n * self.gyro.rate_error_b_with(&self.gyro_linear, &w_ib_b),
+            c_b_n * self.accel.force_error_b_with(&self.accel_linear, &f_b),
         )
     }
 

@@ -52,9 +52,13 @@ impl GyroErrors {
     /// The rate error `dw^b = b_g + (dK_g + dC) w + dKa_g |w|` for the true body rate `w_ib_b`,
     /// rad/s.
     pub fn rate_error_b(&self, w_ib_b: &Vector3<f64>) -> Vector3<f64> {
-        self.bias_rad_s
-            + self.linear_matrix() * w_ib_b
-            + self.scale_asymmetry.component_mul(&w_ib_b.abs())
+        self.rate_error_b_with(&self.linear_matrix(), w_ib_b)
+    }
+
+    /// [`Self::rate_error_b`] with `dK_g + dC` given ([`Self::linear_matrix`], computed once
+    /// by a caller that evaluates the error at many rates).
+    pub fn rate_error_b_with(&self, linear: &Matrix3<f64>, w_ib_b: &Vector3<f64>) -> Vector3<f64> {
+        self.bias_rad_s + linear * w_ib_b + self.scale_asymmetry.component_mul(&w_ib_b.abs())
     }
 }
 
@@ -85,7 +89,12 @@ impl AccelErrors {
 
     /// The force error `df^b = b_a + (dK_a + dA) f` for the true specific force `f_b`, m/s^2.
     pub fn force_error_b(&self, f_b: &Vector3<f64>) -> Vector3<f64> {
-        self.bias_mps2 + self.linear_matrix() * f_b
+        self.force_error_b_with(&self.linear_matrix(), f_b)
+    }
+
+    /// [`Self::force_error_b`] with `dK_a + dA` given ([`Self::linear_matrix`]).
+    pub fn force_error_b_with(&self, linear: &Matrix3<f64>, f_b: &Vector3<f64>) -> Vector3<f64> {
+        self.bias_mps2 + linear * f_b
     }
 }
 

@@ -26,7 +26,7 @@
 //! and at such a boundary the rate of the side the step lies on is used.
 
 use super::attitude::GimbalState;
-use super::earth::{EarthAtLatitude, EarthModel};
+use super::earth::{EarthAtLatitude, EarthModel, EARTH_RATE_RAD_S};
 use super::navigation::NavErrorState;
 use super::sensor_errors::{AccelErrors, GyroErrors};
 use super::simulation::{NavSample, SimulationInput};
@@ -64,6 +64,9 @@ struct Truth {
     m: Matrix3<f64>,
     gyro: GyroErrors,
     accel: AccelErrors,
+    /// `dK_g + dC` and `dK_a + dA`, computed once.
+    gyro_linear: Matrix3<f64>,
+    accel_linear: Matrix3<f64>,
     w_ie_n: Vector3<f64>,
     f_n: Vector3<f64>,
 }
@@ -77,6 +80,8 @@ impl Truth {
             m: input.imu.initial_attitude_m(),
             gyro: input.gyro,
             accel: input.accel,
+            gyro_linear: input.gyro.linear_matrix(),
+            accel_linear: input.accel.linear_matrix(),
             w_ie_n: earth.w_ie_n(),
             f_n: earth.f_n(),
         }
@@ -97,10 +102,10 @@ impl Truth {
         let c_n_b = motion.c_b_n.transpose();
         let w_ib_b = c_n_b * (self.w_ie_n + motion.w_nb_n);
         let f_b = c_n_b * self.f_n;
-        let dw_b = self.gyro.rate_error_b(&w_ib_b);
+        let dw_b = self.gyro.rate_error_b_with(&self.gyro_linear, &w_ib_b);
         let reading = Reading {
             w_ib_b: w_ib_b + dw_b,
-            f_b: f_b + self.accel.force_error_b(&f_b),
+            f_b: f_b + self.accel.force_error_b_with(&self.accel_linear, &f_b),
             eps_n: motion.c_b_n * dw_b,
         };
         (motion.c_b_n, reading)
@@ -123,19 +128,23 @@ struct Segment {
     done: usize,
 }
 
-/// The navigation computer's equations: the state's derivative for a reading.
+/// The navigation computer's equations: the state's derivative for a reading, on the Earth at
+/// the stage's own computed latitude. (Holding the step's first latitude for the whole step is
+/// a first-order error: it moved the 72 h position error by 1e-5 of itself.)
 fn derivative(x: &State, reading: &Reading, model: EarthModel) -> State {
     let q = Quaternion::new(x[Q], x[Q + 1], x[Q + 2], x[Q + 3]);
     let (v_e, v_n, lat) = (x[V], x[V + 1], x[LAT]);
-    let earth = model.at_latitude(lat);
-    let w_ie_n = earth.w_ie_n();
+    let earth = &model.at_latitude(lat);
+    let (sin_l, cos_l) = lat.sin_cos();
+    let w_ie_n = Vector3::new(0.0, EARTH_RATE_RAD_S * cos_l, EARTH_RATE_RAD_S * sin_l);
     let w_en_n = Vector3::new(
         -v_n / earth.r_m_m,
         v_e / earth.r_n_m,
-        v_e * lat.tan() / earth.r_n_m,
+        v_e * sin_l / cos_l / earth.r_n_m,
     );
     let pure = |w: Vector3<f64>| Quaternion::from_parts(0.0, w);
     let q_dot = (q * pure(reading.w_ib_b) - pure(w_ie_n + w_en_n) * q) * 0.5;
+    // A stage's quaternion is off unit by about (w h)^2: normalised, it is a rotation.
     let c_b_n = UnitQuaternion::new_normalize(q).to_rotation_matrix();
     let v = Vector3::new(v_e, v_n, 0.0);
     let a_n = c_b_n * reading.f_b - (2.0 * w_ie_n + w_en_n).cross(&v)
@@ -146,7 +155,7 @@ fn derivative(x: &State, reading: &Reading, model: EarthModel) -> State {
     dx[V] = a_n.x;
     dx[V + 1] = a_n.y;
     dx[LAT] = v_n / earth.r_m_m;
-    dx[LON] = v_e / (earth.r_n_m * lat.cos());
+    dx[LON] = v_e / (earth.r_n_m * cos_l);
     dx.fixed_rows_mut::<3>(ACC).copy_from(&reading.eps_n);
     dx
 }
@@ -179,6 +188,9 @@ pub struct ExactRun {
     c_true: Matrix3<f64>,
     t_s: f64,
     segment: Option<Segment>,
+    /// The reading at the walk's time inside the current segment (the next step's first), if
+    /// known.
+    carried: Option<Reading>,
     /// The next scheme step to cut into segments: (period, step index).
     next_step: (usize, usize),
     spacing_s: f64,
@@ -230,6 +242,7 @@ impl ExactRun {
             c_true,
             t_s: 0.0,
             segment: None,
+            carried: None,
             next_step: (0, 0),
             spacing_s: duration_s / (max_samples - 1) as f64,
             samples: Vec::with_capacity(max_samples),
@@ -326,15 +339,22 @@ impl ExactRun {
         let h = segment.length_s / segment.steps as f64;
         let s0 = segment.done as f64 * h;
         let last = segment.done + 1 == segment.steps;
-        let (_, r0) = self.truth.reading(segment, s0, Side::After);
+        // The first step of a segment reads its start from the segment's side of a jump; inside
+        // a segment a step starts where the last ended, whose reading is carried over.
+        let r0 = match self.carried.take() {
+            Some(r) if segment.done > 0 => r,
+            _ => self.truth.reading(segment, s0, Side::After).1,
+        };
         let (_, r_mid) = self.truth.reading(segment, s0 + 0.5 * h, Side::After);
         let end_s = if last { segment.length_s } else { s0 + h };
         let (c_end, r1) = self.truth.reading(segment, end_s, Side::Before);
+        let earth = self.model;
         let x = &self.x;
-        let k1 = derivative(x, &r0, self.model);
-        let k2 = derivative(&(x + k1 * (0.5 * h)), &r_mid, self.model);
-        let k3 = derivative(&(x + k2 * (0.5 * h)), &r_mid, self.model);
-        let k4 = derivative(&(x + k3 * h), &r1, self.model);
+        let k1 = derivative(x, &r0, earth);
+        let k2 = derivative(&(x + k1 * (0.5 * h)), &r_mid, earth);
+        let k3 = derivative(&(x + k2 * (0.5 * h)), &r_mid, earth);
+        let k4 = derivative(&(x + k3 * h), &r1, earth);
+        self.carried = (!last).then_some(r1);
         self.x += (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
         let q = quaternion_of(&self.x);
         self.x
