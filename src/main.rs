@@ -70,8 +70,8 @@ enum Command {
         /// Also run N Monte Carlo draws through the full engine, a check of the analytic sigma.
         #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
         monte_carlo: Option<u32>,
-        /// Seed of the Monte Carlo draws.
-        #[arg(long, default_value_t = 1)]
+        /// Seed of the Monte Carlo draws (by default the app's, which then draws the same).
+        #[arg(long, default_value_t = rins_explorer::design::monte_carlo::DEFAULT_SEED)]
         seed: u64,
     },
 }
@@ -341,12 +341,11 @@ fn run_budget(
                 )?;
             }
             if let Some(mc) = &draws {
-                let n = mc.position_errors_m.len() as f64;
-                let rms = (mc.position_errors_m.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
                 writeln!(
                     w,
-                    "Monte Carlo, {} draws: rms position error {rms:.1} m",
-                    mc.position_errors_m.len()
+                    "Monte Carlo, {} draws: rms position error {:.1} m",
+                    mc.position_errors_m.len(),
+                    mc.rms_position_error_m()
                 )?;
             }
             for t in &result.terms {

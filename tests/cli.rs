@@ -425,3 +425,55 @@ fn an_empty_file_is_the_default_scenario() {
     assert!((v["period_s"].as_f64().unwrap() - 60.0).abs() < 1e-9);
     assert_eq!(v["periods"].as_array().unwrap().len(), 1440);
 }
+
+/// `budget --monte-carlo N` adds the draws as `docs/scenario-format.md` describes them: the
+/// `monte_carlo` key, drawn with the app's seed unless `--seed` names another.
+#[test]
+fn budget_monte_carlo_draws_with_the_documented_seed() {
+    let dir = std::env::temp_dir().join(format!("rins-mc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("mc.toml");
+    std::fs::write(
+        &file,
+        "[gyro_bias_deg_h_sigma]\nz = 0.01\n[accel_bias_ug_sigma]\nx = 20\n[run]\nduration_h = 2\n",
+    )
+    .unwrap();
+    let f = file.to_str().unwrap();
+    let json = |args: &[&str]| -> Value {
+        let out = run(args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let seed = rins_explorer::design::monte_carlo::DEFAULT_SEED.to_string();
+    let default = json(&["budget", f, "--json", "--monte-carlo", "12"]);
+    let mc = &default["monte_carlo"];
+    assert_eq!(mc["draws"], 12);
+    assert!(mc["sigma"]["position_error_m_rms"].as_f64().unwrap() > 0.0);
+    assert_eq!(mc["mean"]["phi_rad"].as_array().unwrap().len(), 3);
+    let named = json(&[
+        "budget",
+        f,
+        "--json",
+        "--monte-carlo",
+        "12",
+        "--seed",
+        &seed,
+    ]);
+    assert_eq!(named, default);
+    let other = json(&["budget", f, "--json", "--monte-carlo", "12", "--seed", "7"]);
+    assert_ne!(other["monte_carlo"], default["monte_carlo"]);
+    assert!(json(&["budget", f, "--json"]).get("monte_carlo").is_none());
+
+    let docs = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenario-format.md"),
+    )
+    .unwrap();
+    for word in ["--monte-carlo N", "--seed S", "\"monte_carlo\"", &seed] {
+        assert!(docs.contains(word), "the docs name {word}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

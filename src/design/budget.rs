@@ -5,7 +5,8 @@
 //! `S` = I, and its mean is the run of the nominal values. No sampling is involved; the Monte
 //! Carlo of [`super::monte_carlo`] checks it.
 
-use super::{par_map, run};
+use super::run;
+use super::run_list::{out_of_range, run_all, RunList};
 use crate::engine::earth::EarthAtLatitude;
 use crate::engine::navigation::{NavErrorState, StateVector};
 use crate::engine::simulation::SimulationOutput;
@@ -130,15 +131,61 @@ pub fn term_specs(scenario: &Scenario) -> Vec<TermSpec> {
         .collect()
 }
 
+/// The budget's runs: the nominal run first, then one per term with a sigma.
+pub struct BudgetList {
+    /// The scenario (every term at its value).
+    pub scenario: Scenario,
+    /// The terms' one-sigma scenarios.
+    pub specs: Vec<TermSpec>,
+}
+
+impl BudgetList {
+    /// The runs of the budget of `scenario`.
+    pub fn new(scenario: &Scenario) -> Self {
+        Self {
+            scenario: scenario.clone(),
+            specs: term_specs(scenario),
+        }
+    }
+}
+
+impl RunList for BudgetList {
+    type Output = SimulationOutput;
+    type Result = Budget;
+    const LABEL: &'static str = "budget";
+
+    fn len(&self) -> usize {
+        1 + self.specs.len()
+    }
+
+    fn run(&self, index: usize) -> Result<SimulationOutput, FieldError> {
+        if index == 0 {
+            return run(&self.scenario);
+        }
+        let spec = self
+            .specs
+            .get(index - 1)
+            .ok_or_else(|| out_of_range(index))?;
+        run(&spec.scenario)
+    }
+
+    fn finish(&self, outputs: &[SimulationOutput]) -> Result<Budget, FieldError> {
+        let Some((nominal, terms)) = outputs.split_first() else {
+            return Err(out_of_range(0));
+        };
+        let earth = self.scenario.to_input()?.earth();
+        Ok(assemble(
+            nominal.clone(),
+            self.specs.clone(),
+            terms.to_vec(),
+            &earth,
+        ))
+    }
+}
+
 /// Computes the budget (the runs across the cores natively).
 pub fn budget(scenario: &Scenario) -> Result<Budget, FieldError> {
-    let specs = term_specs(scenario);
-    let nominal = run(scenario)?;
-    let outputs = par_map(&specs, |spec| run(&spec.scenario))
-        .into_iter()
-        .collect::<Result<Vec<_>, _>>()?;
-    let earth = scenario.to_input()?.earth();
-    Ok(assemble(nominal, specs, outputs, &earth))
+    run_all(&BudgetList::new(scenario))
 }
 
 /// Assembles the budget from the nominal run and the term runs (in the order of `specs`).

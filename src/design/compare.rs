@@ -1,6 +1,7 @@
 //! One IMU under several schemes: the runs, ranked by the run-length position error.
 
-use super::{max_position_error_m, par_map, run, SchemeChoice};
+use super::run_list::{out_of_range, run_all, RunList};
+use super::{max_position_error_m, run, DesignScheme, SchemeChoice};
 use crate::engine::simulation::SimulationOutput;
 use crate::engine::units::DEG_H_PER_RAD_S;
 use crate::scenario::{FieldError, Scenario};
@@ -20,6 +21,17 @@ pub struct SchemeRun {
 }
 
 impl SchemeRun {
+    /// Runs `scenario`, the user's IMU under the scheme `choice`.
+    pub fn run(choice: SchemeChoice, scenario: Scenario) -> Result<SchemeRun, FieldError> {
+        let output = run(&scenario)?;
+        Ok(SchemeRun {
+            choice,
+            max_position_error_m: max_position_error_m(&output),
+            scenario,
+            output,
+        })
+    }
+
     /// The mean per-period residual drift, `sum int eps^n dt / (periods T)`, deg/h (E, N, U):
     /// what the scheme leaves of the drift on average; `None` for a static IMU or a run shorter
     /// than one period.
@@ -33,6 +45,50 @@ impl SchemeRun {
     }
 }
 
+/// The comparison's runs: one IMU under each scheme, `C` the schemes as the caller keeps them
+/// (choices on the command line, the apps' labelled and coloured columns).
+pub struct CompareList<C = SchemeChoice> {
+    /// The schemes, in run order.
+    pub columns: Vec<C>,
+    /// The user's scenario under each scheme.
+    pub scenarios: Vec<Scenario>,
+}
+
+impl<C: DesignScheme + Clone> CompareList<C> {
+    /// `scenario` under each of `columns`.
+    pub fn new(scenario: &Scenario, columns: &[C]) -> Self {
+        Self {
+            columns: columns.to_vec(),
+            scenarios: columns.iter().map(|c| c.apply(scenario)).collect(),
+        }
+    }
+}
+
+impl<C: DesignScheme> RunList for CompareList<C> {
+    type Output = SchemeRun;
+    type Result = Vec<SchemeRun>;
+    const LABEL: &'static str = "compare";
+
+    fn len(&self) -> usize {
+        self.scenarios.len()
+    }
+
+    fn run(&self, index: usize) -> Result<SchemeRun, FieldError> {
+        let (Some(column), Some(scenario)) = (self.columns.get(index), self.scenarios.get(index))
+        else {
+            return Err(out_of_range(index));
+        };
+        SchemeRun::run(column.choice(), scenario.clone())
+    }
+
+    /// Ranked by the run-length position error, smallest first.
+    fn finish(&self, outputs: &[SchemeRun]) -> Result<Vec<SchemeRun>, FieldError> {
+        let mut runs = outputs.to_vec();
+        rank(&mut runs);
+        Ok(runs)
+    }
+}
+
 /// Runs `scenario` under each scheme and ranks the runs by the final position error, smallest
 /// first. A scheme the scenario cannot take (e.g. `file` of a preset scenario is just the
 /// scenario) is refused with the validator's message.
@@ -40,19 +96,7 @@ pub fn compare(
     scenario: &Scenario,
     choices: &[SchemeChoice],
 ) -> Result<Vec<SchemeRun>, FieldError> {
-    let runs = par_map(choices, |&choice| -> Result<SchemeRun, FieldError> {
-        let scenario = choice.apply(scenario);
-        let output = run(&scenario)?;
-        Ok(SchemeRun {
-            choice,
-            max_position_error_m: max_position_error_m(&output),
-            scenario,
-            output,
-        })
-    });
-    let mut runs = runs.into_iter().collect::<Result<Vec<_>, _>>()?;
-    rank(&mut runs);
-    Ok(runs)
+    run_all(&CompareList::new(scenario, choices))
 }
 
 /// Sorts by the final position error, smallest first (ties keep their order).

@@ -3,14 +3,17 @@
 //! error is under calibration uncertainty ([`budget`], checked by [`monte_carlo`]).
 //!
 //! Every view is a list of independent runs of the engine on scenarios derived from the user's
-//! one. That is what lets the apps compute them a few runs per frame (with progress, cancelled
-//! when the scenario changes) and the command line across cores ([`par_map`]). Everything rests
+//! one ([`run_list::RunList`]). That is what lets the apps compute them a few runs per frame
+//! ([`job::Job`], with progress, cancelled when the scenario changes) and the command line across
+//! cores ([`run_list::run_all`]), from the same lists. Everything rests
 //! on linearity (`docs/model.md`): the response to a sum of error terms is the sum of the
 //! responses, so one run per term gives the whole budget.
 
 pub mod budget;
 pub mod compare;
+pub mod job;
 pub mod monte_carlo;
+pub mod run_list;
 pub mod sensitivity;
 
 use crate::engine::simulation::{simulate, SimulationOutput};
@@ -74,6 +77,26 @@ impl SchemeChoice {
             }
         }
         s
+    }
+}
+
+/// What the runs of a design view need of one of its schemes (a row of the comparison, a column
+/// of the matrix): how the results name it, and the scenario it makes of the user's. A
+/// [`SchemeChoice`] is one; the apps' columns, which carry a label and a colour too, are others.
+pub trait DesignScheme: Sync {
+    /// How the engine's design functions and the outputs name the scheme.
+    fn choice(&self) -> SchemeChoice;
+    /// `scenario`'s IMU under this scheme.
+    fn apply(&self, scenario: &Scenario) -> Scenario;
+}
+
+impl DesignScheme for SchemeChoice {
+    fn choice(&self) -> SchemeChoice {
+        *self
+    }
+
+    fn apply(&self, scenario: &Scenario) -> Scenario {
+        SchemeChoice::apply(*self, scenario)
     }
 }
 

@@ -2,7 +2,7 @@
 //! times a standard normal draw, independently), each run through the full engine, not through
 //! the linear responses of [`super::budget`].
 
-use super::par_map;
+use super::run_list::{run_all, RunList};
 use crate::engine::navigation::NavErrorState;
 use crate::engine::simulation::simulate;
 use crate::scenario::{ErrorTerm, FieldError, Scenario};
@@ -12,6 +12,10 @@ use rand_distr::{Distribution, StandardNormal};
 /// Default number of draws.
 pub const DEFAULT_DRAWS: usize = 1000;
 
+/// The seed of the draws unless one is asked for (`--seed` on the command line; the apps always
+/// use it): fixed, so that one scenario gives the same histogram every time.
+pub const DEFAULT_SEED: u64 = 20_261_214;
+
 /// The final states of the draws.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MonteCarlo {
@@ -19,6 +23,19 @@ pub struct MonteCarlo {
     pub finals: Vec<NavErrorState>,
     /// Final position error of each draw, m.
     pub position_errors_m: Vec<f64>,
+}
+
+impl MonteCarlo {
+    /// The rms final position error over the draws, m.
+    pub fn rms_position_error_m(&self) -> f64 {
+        rms(&self.position_errors_m)
+    }
+}
+
+/// `sqrt(mean(x^2))` of `values` (0 for none): the rms of position errors, m.
+pub fn rms(values: &[f64]) -> f64 {
+    let n = values.len().max(1) as f64;
+    (values.iter().map(|r| r * r).sum::<f64>() / n).sqrt()
 }
 
 /// Draw `index` of a Monte Carlo run seeded by `seed`: each term with a nonzero sigma at its
@@ -53,15 +70,43 @@ pub fn run_draw(
     Ok((out.state, out.position_error_m))
 }
 
+/// The Monte Carlo check's draws.
+pub struct MonteCarloList {
+    /// The scenario the draws scatter around.
+    pub scenario: Scenario,
+    /// The seed of [`draw`].
+    pub seed: u64,
+    /// Number of draws.
+    pub draws: usize,
+}
+
+impl RunList for MonteCarloList {
+    type Output = (NavErrorState, f64);
+    type Result = MonteCarlo;
+    const LABEL: &'static str = "Monte Carlo";
+
+    fn len(&self) -> usize {
+        self.draws
+    }
+
+    fn run(&self, index: usize) -> Result<Self::Output, FieldError> {
+        run_draw(&self.scenario, self.seed, index)
+    }
+
+    fn finish(&self, outputs: &[Self::Output]) -> Result<MonteCarlo, FieldError> {
+        let (finals, position_errors_m) = outputs.iter().copied().unzip();
+        Ok(MonteCarlo {
+            finals,
+            position_errors_m,
+        })
+    }
+}
+
 /// `draws` runs (across the cores natively).
 pub fn monte_carlo(scenario: &Scenario, draws: usize, seed: u64) -> Result<MonteCarlo, FieldError> {
-    let indices: Vec<usize> = (0..draws).collect();
-    let results = par_map(&indices, |&i| run_draw(scenario, seed, i))
-        .into_iter()
-        .collect::<Result<Vec<_>, _>>()?;
-    let (finals, position_errors_m) = results.into_iter().unzip();
-    Ok(MonteCarlo {
-        finals,
-        position_errors_m,
+    run_all(&MonteCarloList {
+        scenario: scenario.clone(),
+        seed,
+        draws,
     })
 }

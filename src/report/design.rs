@@ -108,9 +108,8 @@ pub fn monte_carlo_json(mc: &MonteCarlo) -> Value {
         .map(|x| (x - mean).component_mul(&(x - mean)))
         .sum::<StateVector>()
         / (n - 1.0).max(1.0);
-    let rms = (mc.position_errors_m.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
     let mut sigma = state_json(&NavErrorState::from_vector(&var.map(f64::sqrt)));
-    sigma["position_error_m_rms"] = json!(rms);
+    sigma["position_error_m_rms"] = json!(mc.rms_position_error_m());
     json!({
         "draws": mc.finals.len(),
         "mean": state_json(&NavErrorState::from_vector(&mean)),

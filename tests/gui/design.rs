@@ -8,17 +8,17 @@
 use crate::harness::{accept_scenario, open, open_at, WINDOW};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
-use rins_explorer::design::budget::budget;
-use rins_explorer::design::compare::compare;
-use rins_explorer::design::monte_carlo::monte_carlo;
-use rins_explorer::design::sensitivity::{sensitivity_matrix, UnitSizes};
+use rins_explorer::design::budget::{budget, BudgetList};
+use rins_explorer::design::compare::{compare, CompareList};
+use rins_explorer::design::job::{Job, StepLimit};
+use rins_explorer::design::monte_carlo::{monte_carlo, MonteCarloList, DEFAULT_SEED};
+use rins_explorer::design::run_list::RunList;
+use rins_explorer::design::sensitivity::{sensitivity_matrix, SensitivityList, UnitSizes};
 use rins_explorer::design::SchemeChoice;
-use rins_explorer::gui::design::jobs::{
-    BudgetList, CompareList, Job, MonteCarloList, RunList, SensitivityList, StepLimit,
-};
+use rins_explorer::gui::clock::now_ms;
 use rins_explorer::gui::design::matrix_view::{self, colormap, LogColorScale};
 use rins_explorer::gui::design::{
-    compare_key, compare_view, scheme_label, DesignTab, CUSTOM_LABEL, MONTE_CARLO_SEED,
+    compare_key, compare_view, scheme_label, DesignTab, CUSTOM_LABEL,
 };
 use rins_explorer::gui::RinsApp;
 use rins_explorer::scenario::{ErrorTerm, Scenario, SchemePreset};
@@ -68,7 +68,7 @@ fn step_through<L: RunList>(job: &mut Job<L>, max_runs: usize) -> usize {
     let mut steps = 0;
     while !job.is_finished() {
         let before = job.done();
-        let ran = job.step(limit);
+        let ran = job.step(limit, now_ms);
         assert!(ran >= 1 && ran <= max_runs, "a step ran {ran}");
         assert_eq!(job.done(), before + ran);
         steps += 1;
@@ -103,13 +103,13 @@ fn the_jobs_advance_in_bounded_steps_to_the_batch_results() {
 
     let mut job = Job::new(MonteCarloList {
         scenario: s.clone(),
-        seed: MONTE_CARLO_SEED,
+        seed: DEFAULT_SEED,
         draws: 40,
     });
     step_through(&mut job, 9);
     assert_eq!(
         job.result(),
-        Some(&monte_carlo(&s, 40, MONTE_CARLO_SEED).expect("batch Monte Carlo"))
+        Some(&monte_carlo(&s, 40, DEFAULT_SEED).expect("batch Monte Carlo"))
     );
 }
 
@@ -124,16 +124,19 @@ fn the_time_box_bounds_a_step() {
         max_runs: usize::MAX,
         budget_ms: 0.0,
     };
-    assert_eq!(job.step(zero), 1);
-    assert_eq!(job.step(zero), 1);
+    assert_eq!(job.step(zero, now_ms), 1);
+    assert_eq!(job.step(zero, now_ms), 1);
     assert_eq!(
         job.progress_text(),
         format!("sensitivity: 2/{} runs", job.total())
     );
-    let ran = job.step(StepLimit {
-        max_runs: usize::MAX,
-        budget_ms: 2000.0,
-    });
+    let ran = job.step(
+        StepLimit {
+            max_runs: usize::MAX,
+            budget_ms: 2000.0,
+        },
+        now_ms,
+    );
     assert!(ran > 1, "{ran}");
 }
 

@@ -5,9 +5,11 @@
 //! the full engine as a check: the histogram of the final position error with the budget's
 //! density over it.
 
-use super::jobs::{BudgetList, Job, MonteCarloList};
 use super::{format_m, heading, DesignAction, MAX_DRAWS};
 use crate::design::budget::Budget;
+use crate::design::budget::BudgetList;
+use crate::design::job::Job;
+use crate::design::monte_carlo::MonteCarloList;
 use crate::engine::earth::EarthAtLatitude;
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::model::S_PER_H;

@@ -3,9 +3,10 @@
 //! error `phi_U`, level tilt) and ranked in a table by the position error at the end of the
 //! run. A click on a row makes its scheme the current one.
 
-use super::jobs::{CompareList, Job};
 use super::{format_m, heading, DesignAction, SchemeColumn};
+use crate::design::compare::CompareList;
 use crate::design::compare::SchemeRun;
+use crate::design::job::Job;
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::model::{M_PER_NMI, S_PER_H};
 use crate::gui::plots::{
@@ -87,7 +88,7 @@ pub fn ranking(runs: &[SchemeRun]) -> Vec<usize> {
 pub fn compare_ui(
     ui: &mut egui::Ui,
     state: &mut CompareUi,
-    job: Option<&Job<CompareList>>,
+    job: Option<&Job<CompareList<SchemeColumn>>>,
     scenario: &Scenario,
     added: &[SchemeColumn],
 ) -> Option<DesignAction> {

@@ -8,9 +8,9 @@
 //! The colours come from [`LogColorScale`], plain data a test checks without a GPU; the cells are
 //! rects of egui's painter.
 
-use super::jobs::{Job, SensitivityList};
 use super::{format_m, heading, DesignAction, SchemeColumn};
-use crate::design::sensitivity::{Cell, UnitSizes};
+use crate::design::job::Job;
+use crate::design::sensitivity::{Cell, SensitivityList, UnitSizes};
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::scenario::{ErrorTable, ErrorTerm, Scenario};
 use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Stroke, StrokeKind, Vec2};
@@ -140,7 +140,7 @@ fn unit_text(table: ErrorTable, size: f64) -> String {
 /// Draws the view; a click on a cell asks to load its one-term scenario.
 pub fn matrix_ui(
     ui: &mut egui::Ui,
-    job: Option<&Job<SensitivityList>>,
+    job: Option<&Job<SensitivityList<SchemeColumn>>>,
     sizes: &mut UnitSizes,
     scenario: &Scenario,
     extra: &[SchemeColumn],
@@ -160,7 +160,7 @@ pub fn matrix_ui(
         return None;
     }
     let list = job.list();
-    let ncols = list.choices.len();
+    let ncols = list.columns.len();
     if ncols == 0 {
         return None;
     }
@@ -306,12 +306,12 @@ fn legend_ui(ui: &mut egui::Ui, scale: Option<LogColorScale>) {
 /// The heatmap; returns the action of a clicked cell.
 fn heatmap_ui(
     ui: &mut egui::Ui,
-    job: &Job<SensitivityList>,
+    job: &Job<SensitivityList<SchemeColumn>>,
     scale: Option<LogColorScale>,
     scenario: &Scenario,
 ) -> Option<DesignAction> {
     let list = job.list();
-    let ncols = list.choices.len();
+    let ncols = list.columns.len();
     let terms = ErrorTerm::all();
     let nrows = terms.len();
     let label_w = 110.0;

@@ -2,26 +2,28 @@
 //! error survives which scheme ([`matrix_view`]), and the error budget under calibration
 //! uncertainty with its Monte Carlo check ([`budget_view`]).
 //!
-//! Each view is a [`jobs::Job`] over the independent runs of [`crate::design`], stepped a time
-//! box per frame while its tab is open: the UI stays live, progress shows, and a changed scenario
+//! Each view is a [`Job`] over a list of independent runs of [`crate::design`] (the lists the
+//! command line runs whole), stepped a time box per frame while its tab is open: the UI stays live, progress shows, and a changed scenario
 //! replaces the job (the old one is dropped unfinished, which is all cancelling takes). A job is
 //! keyed by the part of the scenario it depends on, so loading a cell's or a row's scenario into
 //! the main view does not throw away the matrix or the ranking it came from.
 
 pub mod budget_view;
 pub mod compare_view;
-pub mod jobs;
 pub mod matrix_view;
 
+use super::clock::now_ms;
 use super::RinsApp;
-use crate::design::sensitivity::UnitSizes;
-use crate::design::SchemeChoice;
+use crate::design::budget::BudgetList;
+use crate::design::compare::CompareList;
+use crate::design::job::{Job, StepLimit};
+use crate::design::monte_carlo::{MonteCarloList, DEFAULT_SEED};
+use crate::design::run_list::RunList;
+use crate::design::sensitivity::{SensitivityList, UnitSizes};
+use crate::design::{DesignScheme, SchemeChoice};
 use crate::scenario::{ErrorTerm, Scenario, SchemePreset, SchemeSpec};
 use eframe::egui::{self, Color32, RichText};
-use jobs::{BudgetList, CompareList, Job, MonteCarloList, RunList, SensitivityList, StepLimit};
 
-/// The seed of the Monte Carlo draws (fixed: the same histogram every time for one scenario).
-pub const MONTE_CARLO_SEED: u64 = 20_261_214;
 /// Most Monte Carlo draws the view accepts.
 pub const MAX_DRAWS: usize = 100_000;
 
@@ -141,8 +143,22 @@ impl SchemeColumn {
         }
     }
 
-    /// `scenario`'s IMU under this scheme.
-    pub fn apply(&self, scenario: &Scenario) -> Scenario {
+    /// Whether `scenario` runs this scheme (highlighted in the views).
+    pub fn is_current(&self, scenario: &Scenario) -> bool {
+        match &self.scheme {
+            Some(spec) => &scenario.scheme == spec,
+            None => is_current(self.choice, scenario),
+        }
+    }
+}
+
+impl DesignScheme for SchemeColumn {
+    fn choice(&self) -> SchemeChoice {
+        self.choice
+    }
+
+    /// The whole scheme put in, or the preset applied.
+    fn apply(&self, scenario: &Scenario) -> Scenario {
         match &self.scheme {
             Some(spec) => {
                 let mut s = scenario.clone();
@@ -150,14 +166,6 @@ impl SchemeColumn {
                 s
             }
             None => self.choice.apply(scenario),
-        }
-    }
-
-    /// Whether `scenario` runs this scheme (highlighted in the views).
-    pub fn is_current(&self, scenario: &Scenario) -> bool {
-        match &self.scheme {
-            Some(spec) => &scenario.scheme == spec,
-            None => is_current(self.choice, scenario),
         }
     }
 }
@@ -194,8 +202,8 @@ pub struct DesignViews {
     step_limit: StepLimit,
     sizes: UnitSizes,
     draws: usize,
-    compare: Option<Keyed<CompareList>>,
-    sensitivity: Option<Keyed<SensitivityList>>,
+    compare: Option<Keyed<CompareList<SchemeColumn>>>,
+    sensitivity: Option<Keyed<SensitivityList<SchemeColumn>>>,
     budget: Option<Keyed<BudgetList>>,
     monte_carlo: Option<Keyed<MonteCarloList>>,
     restarts: u64,
@@ -306,16 +314,6 @@ impl DesignViews {
         self.step_limit = limit;
     }
 
-    /// The sensitivity matrix's unit sizes.
-    pub fn unit_sizes(&self) -> &UnitSizes {
-        &self.sizes
-    }
-
-    /// Changes the unit sizes (the matrix restarts on the next frame it shows).
-    pub fn set_unit_sizes(&mut self, sizes: UnitSizes) {
-        self.sizes = sizes;
-    }
-
     /// Number of Monte Carlo draws.
     pub fn draws(&self) -> usize {
         self.draws
@@ -332,12 +330,12 @@ impl DesignViews {
     }
 
     /// The comparison's job, once the Compare tab has been shown.
-    pub fn compare_job(&self) -> Option<&Job<CompareList>> {
+    pub fn compare_job(&self) -> Option<&Job<CompareList<SchemeColumn>>> {
         self.compare.as_ref().map(|k| &k.job)
     }
 
     /// The sensitivity matrix's job.
-    pub fn sensitivity_job(&self) -> Option<&Job<SensitivityList>> {
+    pub fn sensitivity_job(&self) -> Option<&Job<SensitivityList<SchemeColumn>>> {
         self.sensitivity.as_ref().map(|k| &k.job)
     }
 
@@ -455,7 +453,7 @@ impl DesignViews {
                     &mut self.compare,
                     compare_key(scenario),
                     |l| l.columns == columns,
-                    || CompareList::from_columns(scenario, &columns),
+                    || CompareList::new(scenario, &columns),
                 ) {
                     self.restarts += 1;
                 }
@@ -468,7 +466,7 @@ impl DesignViews {
                     &mut self.sensitivity,
                     sensitivity_key(scenario),
                     |l| l.columns == columns && l.sizes == sizes,
-                    || SensitivityList::from_columns(scenario, &columns, &sizes),
+                    || SensitivityList::new(scenario, &columns, &sizes),
                 ) {
                     self.restarts += 1;
                 }
@@ -495,16 +493,16 @@ impl DesignViews {
                     |l| l.draws == draws,
                     || MonteCarloList {
                         scenario: scenario.clone(),
-                        seed: MONTE_CARLO_SEED,
+                        seed: DEFAULT_SEED,
                         draws,
                     },
                 ) {
                     self.restarts += 1;
                 }
                 // The analytic budget first (a few dozen runs), then the draws.
-                let started = super::clock::now_ms();
+                let started = now_ms();
                 let budget_running = step(&mut self.budget, limit);
-                let spent = super::clock::now_ms() - started;
+                let spent = now_ms() - started;
                 let rest = StepLimit {
                     budget_ms: (limit.budget_ms - spent).max(0.0),
                     ..limit
@@ -597,7 +595,7 @@ impl DesignViews {
 fn step<L: RunList>(slot: &mut Option<Keyed<L>>, limit: StepLimit) -> bool {
     match slot {
         Some(k) if !k.job.is_finished() => {
-            k.job.step(limit);
+            k.job.step(limit, now_ms);
             !k.job.is_finished()
         }
         _ => false,
