@@ -115,6 +115,79 @@ pub struct PlotsOutcome {
     pub follow_requested: bool,
 }
 
+/// Where the four plots go: two by two, or one per row, each cell `width` by `height` under a
+/// legend line.
+struct PlotGrid {
+    one_column: bool,
+    width: f32,
+    height: f32,
+}
+
+/// The height of a plot's legend line above it.
+const LEGEND_H: f32 = 20.0;
+
+impl PlotGrid {
+    fn new(ui: &egui::Ui, one_column: bool) -> Self {
+        let spacing = ui.spacing().item_spacing;
+        let (width, height) = if one_column {
+            (ui.available_width().max(120.0), 220.0)
+        } else {
+            (
+                ((ui.available_width() - spacing.x) / 2.0).max(120.0),
+                ((ui.available_height() - spacing.y) / 2.0 - LEGEND_H).max(100.0),
+            )
+        };
+        Self {
+            one_column,
+            width,
+            height,
+        }
+    }
+
+    /// A row of two cells (a column of them on a narrow window).
+    fn row<R>(&self, ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui) -> R) -> R {
+        if self.one_column {
+            add(ui)
+        } else {
+            ui.horizontal_top(add).inner
+        }
+    }
+
+    /// One plot's cell, its legend included.
+    fn cell<R>(&self, ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui) -> R) -> R {
+        let width = self.width;
+        ui.allocate_ui_with_layout(
+            egui::vec2(width, self.height + LEGEND_H),
+            egui::Layout::top_down(egui::Align::Min),
+            |ui| {
+                ui.set_width(width);
+                add(ui)
+            },
+        )
+        .inner
+    }
+}
+
+/// What every plot reads: the plotted run, the time, and the run-wide plots' shared axis.
+struct PlotFrame<'a> {
+    plotted: &'a Plotted,
+    /// The current time, s.
+    t_s: f64,
+    duration_s: f64,
+    /// The plots' width, points.
+    width: f32,
+    /// The run-wide plots' shared time axis.
+    link: egui::Id,
+    /// The envelope's window, h; `None` for a static IMU.
+    cycle_h: Option<f64>,
+}
+
+impl PlotFrame<'_> {
+    fn t_h(&self) -> f64 {
+        self.t_s / S_PER_H
+    }
+}
+
 /// Draws the four plots in `ui`, two by two, or one per row when `one_column`.
 /// `follow_eps` puts the `eps^n` plot back on the cursor's window (on Play, or when the window
 /// moved) after a drag or zoom detached it.
@@ -126,311 +199,336 @@ pub fn plots_ui(
     follow_eps: bool,
     one_column: bool,
 ) -> PlotsOutcome {
-    let mut out = PlotsOutcome::default();
-    let link = egui::Id::unique("run_time_axis");
-    let spacing = ui.spacing().item_spacing;
-    let legend_h = 20.0;
-    let (width, height) = if one_column {
-        (ui.available_width().max(120.0), 220.0)
-    } else {
+    let grid = PlotGrid::new(ui, one_column);
+    let frame = PlotFrame {
+        plotted,
+        t_s,
+        duration_s,
+        width: grid.width,
+        link: egui::Id::unique("run_time_axis"),
+        // An envelope's window: two scheme periods. Whole periods, so that the mean averages
+        // the swing within a period out; two, because the run's samples catch only some of a
+        // period's stops (2000 samples over 72 h are one every 130 s) and a window of one would
+        // leave the band's height to chance. A static IMU's series are smooth lines.
+        cycle_h: (plotted.rotates && plotted.period_s > 0.0)
+            .then(|| ENVELOPE_PERIODS * plotted.period_s / S_PER_H),
+    };
+    let (mut out, periods_clicked) = grid.row(ui, |ui| {
         (
-            ((ui.available_width() - spacing.x) / 2.0).max(120.0),
-            ((ui.available_height() - spacing.y) / 2.0 - legend_h).max(100.0),
+            grid.cell(ui, |ui| eps_plot(ui, &frame, follow_eps)),
+            grid.cell(ui, |ui| periods_plot(ui, &frame)),
         )
-    };
-    let t_h = t_s / S_PER_H;
-    // An envelope's window: two scheme periods. Whole periods, so that the mean averages the
-    // swing within a period out; two, because the run's samples catch only some of a period's
-    // stops (2000 samples over 72 h are one every 130 s) and a window of one would leave the
-    // band's height to chance. A static IMU's series are smooth lines.
-    let cycle_h = (plotted.rotates && plotted.period_s > 0.0)
-        .then(|| ENVELOPE_PERIODS * plotted.period_s / S_PER_H);
-    let row = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
-        if one_column {
-            add(ui);
-        } else {
-            ui.horizontal_top(|ui| add(ui));
+    });
+    let (phi_clicked, position_clicked) = grid.row(ui, |ui| {
+        (
+            grid.cell(ui, |ui| phi_plot(ui, &frame)),
+            grid.cell(ui, |ui| position_plot(ui, &frame)),
+        )
+    });
+    out.clicked_s = out
+        .clicked_s
+        .or(periods_clicked)
+        .or(phi_clicked)
+        .or(position_clicked);
+    out
+}
+
+/// `eps^n` over the window, time in s, with its legend; says so over the plot when a drag or
+/// zoom left the cursor's window.
+fn eps_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>, follow_eps: bool) -> PlotsOutcome {
+    let plotted = frame.plotted;
+    let entries: Vec<_> = (0..3)
+        .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("ε_{}", ENU[c])))
+        .collect();
+    legend_row(ui, &entries);
+    // Zero and the data's extremes in view: a constant drift (a bias on a static IMU) must read
+    // as its value, not as a line in a range egui picks for a flat series.
+    let (eps_lo, eps_hi) = plotted
+        .eps_n_deg_h
+        .iter()
+        .flat_map(|v| v[1..].iter().copied())
+        .filter(|v| v.is_finite())
+        .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let resp = plot(
+        "plot_eps",
+        frame.width,
+        ui.available_height().max(80.0),
+        false,
+    )
+    .include_y(eps_lo * 1.1)
+    .include_y(eps_hi * 1.1)
+    .custom_x_axes(vec![x_axis("t (s)", false)])
+    .custom_y_axes(vec![y_axis("ε^n (°/h)")])
+    .show(ui, |p| {
+        if follow_eps {
+            p.set_auto_bounds(true);
         }
-    };
-    let cell = |ui: &mut egui::Ui, add: &mut dyn FnMut(&mut egui::Ui)| {
-        ui.allocate_ui_with_layout(
-            egui::vec2(width, height + legend_h),
-            egui::Layout::top_down(egui::Align::Min),
-            |ui| {
-                ui.set_width(width);
-                add(ui)
-            },
-        );
-    };
+        for c in 0..3 {
+            p.line(
+                Line::new(
+                    format!("ε_{} (°/h)", ENU[c]),
+                    series(&plotted.eps_n_deg_h, c),
+                )
+                .color(ENU_COLORS[c]),
+            );
+        }
+        let clicked = time_cursor(p, Some(frame.t_s), |x_s| x_s);
+        (clicked, !p.auto_bounds().any())
+    });
+    let eps_detached = resp.inner.1;
+    PlotsOutcome {
+        clicked_s: resp.inner.0,
+        eps_detached,
+        follow_requested: eps_detached && follow_button(ui, resp.response.rect),
+    }
+}
 
-    row(ui, &mut |ui| {
-        cell(ui, &mut |ui| {
-            // eps^n over the window, time in s.
-            let entries: Vec<_> = (0..3)
-                .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("ε_{}", ENU[c])))
-                .collect();
-            legend_row(ui, &entries);
-            // Zero and the data's extremes in view: a constant drift (a bias on a static IMU)
-            // must read as its value, not as a line in a range egui picks for a flat series.
-            let (eps_lo, eps_hi) = plotted
-                .eps_n_deg_h
-                .iter()
-                .flat_map(|v| v[1..].iter().copied())
-                .filter(|v| v.is_finite())
-                .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-            let resp = plot("plot_eps", width, ui.available_height().max(80.0), false)
-                .include_y(eps_lo * 1.1)
-                .include_y(eps_hi * 1.1)
-                .custom_x_axes(vec![x_axis("t (s)", false)])
-                .custom_y_axes(vec![y_axis("ε^n (°/h)")])
-                .show(ui, |p| {
-                    if follow_eps {
-                        p.set_auto_bounds(true);
-                    }
-                    for c in 0..3 {
-                        p.line(
-                            Line::new(
-                                format!("ε_{} (°/h)", ENU[c]),
-                                series(&plotted.eps_n_deg_h, c),
-                            )
-                            .color(ENU_COLORS[c]),
-                        );
-                    }
-                    let clicked = time_cursor(p, Some(t_s), |x_s| x_s);
-                    (clicked, !p.auto_bounds().any())
-                });
-            out.clicked_s = out.clicked_s.or(resp.inner.0);
-            out.eps_detached = resp.inner.1;
-            if out.eps_detached {
-                // Say the view left the cursor, with the way back, over the plot's corner.
-                let r = resp.response.rect;
-                let size = egui::vec2(250.0f32.min(r.width() - 8.0), 18.0);
-                let at =
-                    egui::Rect::from_min_size(r.right_top() + egui::vec2(-size.x - 4.0, 4.0), size);
-                let button = egui::Button::new(
-                    egui::RichText::new("view detached from the cursor: follow")
-                        .small()
-                        .color(CURSOR),
-                );
-                if ui
-                    .put(at, button)
-                    .on_hover_text(
-                        "The plot was dragged or zoomed away from the current time. Click \
-                         (or Play, or double-click the plot) to follow the cursor again.",
-                    )
-                    .clicked()
-                {
-                    out.follow_requested = true;
-                }
-            }
-        });
+/// Over the `eps^n` plot's corner: the view left the cursor, with the way back. Returns whether
+/// it was clicked.
+fn follow_button(ui: &mut egui::Ui, plot_rect: egui::Rect) -> bool {
+    let r = plot_rect;
+    let size = egui::vec2(250.0f32.min(r.width() - 8.0), 18.0);
+    let at = egui::Rect::from_min_size(r.right_top() + egui::vec2(-size.x - 4.0, 4.0), size);
+    let button = egui::Button::new(
+        egui::RichText::new("view detached from the cursor: follow")
+            .small()
+            .color(CURSOR),
+    );
+    ui.put(at, button)
+        .on_hover_text(
+            "The plot was dragged or zoomed away from the current time. Click (or Play, or \
+             double-click the plot) to follow the cursor again.",
+        )
+        .clicked()
+}
 
-        cell(ui, &mut |ui| {
-            // Accumulation per period.
-            let mut entries: Vec<_> = (0..3)
-                .map(|c| {
-                    LegendEntry::new(
-                        ENU_COLORS[c],
-                        Dash::Bar,
-                        format!("∫ε_{} dt per period", ENU[c]),
-                    )
-                })
-                .collect();
-            if plotted.closed_form_arcsec.is_some() {
-                entries.push(LegendEntry::many(
-                    &ENU_LIGHT,
-                    Dash::Dashed,
-                    "eq. (17), E N U",
-                ));
-            }
-            if !plotted.rotates {
-                // A static IMU has no period: say so where the bars would be.
-                entries = vec![LegendEntry::new(
-                    Color32::GRAY,
-                    Dash::Bar,
-                    "static IMU: no rotation period, nothing accumulates per period",
-                )];
-            }
-            legend_row(ui, &entries);
-            let (lo, hi) = plotted
+/// The accumulation per period's legend: the three components and eq. (17), or what a static
+/// IMU has instead.
+fn periods_legend(ui: &mut egui::Ui, plotted: &Plotted) {
+    let mut entries: Vec<_> = (0..3)
+        .map(|c| {
+            LegendEntry::new(
+                ENU_COLORS[c],
+                Dash::Bar,
+                format!("∫ε_{} dt per period", ENU[c]),
+            )
+        })
+        .collect();
+    if plotted.closed_form_arcsec.is_some() {
+        entries.push(LegendEntry::many(
+            &ENU_LIGHT,
+            Dash::Dashed,
+            "eq. (17), E N U",
+        ));
+    }
+    if !plotted.rotates {
+        // A static IMU has no period: say so where the bars would be.
+        entries = vec![LegendEntry::new(
+            Color32::GRAY,
+            Dash::Bar,
+            "static IMU: no rotation period, nothing accumulates per period",
+        )];
+    }
+    legend_row(ui, &entries);
+}
+
+/// The y range of the period plot, arcsec: the accumulations and eq. (17), zero included.
+fn periods_range(plotted: &Plotted) -> (f64, f64) {
+    let (lo, hi) = plotted
+        .period_accumulation_arcsec
+        .iter()
+        .flat_map(|v| v[1..].iter().copied())
+        .chain(plotted.closed_form_arcsec.into_iter().flatten())
+        .filter(|v| v.is_finite())
+        .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    // A floor on the span: where the accumulations cancel (eq. 24) they are rounding, ~1e-13
+    // arcsec, and must read as zero, not fill the plot. Real residues are larger (eq. 22's is
+    // ~1e-4 arcsec per 60 s period).
+    if hi - lo < MIN_PERIOD_SPAN_ARCSEC {
+        (-MIN_PERIOD_SPAN_ARCSEC, MIN_PERIOD_SPAN_ARCSEC)
+    } else {
+        (lo * 1.05, hi * 1.05)
+    }
+}
+
+/// The accumulation per period beside eq. (17), with its legend; returns a clicked time, s.
+fn periods_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
+    let plotted = frame.plotted;
+    periods_legend(ui, plotted);
+    let (lo, hi) = periods_range(plotted);
+    let x_label = if plotted.period_stride > 1 {
+        format!("period k (every {} shown)", ordinal(plotted.period_stride))
+    } else {
+        "period k".to_owned()
+    };
+    plot(
+        "plot_periods",
+        frame.width,
+        ui.available_height().max(80.0),
+        true,
+    )
+    .include_y(lo)
+    .include_y(hi)
+    .custom_x_axes(vec![x_axis(&x_label, true)])
+    .custom_y_axes(vec![y_axis("per period (arcsec)")])
+    .show(ui, |p| {
+        period_series(p, plotted);
+        // The period the time is in, numbered from 1.
+        let k_now = (plotted.period_s > 0.0).then(|| (frame.t_s / plotted.period_s).floor() + 1.0);
+        time_cursor(p, k_now, |k| (k - 0.5).max(0.0) * plotted.period_s)
+    })
+    .inner
+}
+
+/// Each component's accumulation per period (bars while they fit, else a staircase) and
+/// eq. (17)'s closed form as dashed lines.
+fn period_series(p: &mut PlotUi<'_>, plotted: &Plotted) {
+    let n = plotted.period_accumulation_arcsec.len();
+    let bar_width = 0.28 * plotted.period_stride as f64;
+    for c in 0..3 {
+        let name = format!("∫ε_{} dt over period k", ENU[c]);
+        if n <= 60 {
+            let offset = (c as f64 - 1.0) * bar_width;
+            let bars: Vec<Bar> = plotted
                 .period_accumulation_arcsec
                 .iter()
-                .flat_map(|v| v[1..].iter().copied())
-                .chain(plotted.closed_form_arcsec.into_iter().flatten())
-                .filter(|v| v.is_finite())
-                .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-            // A floor on the span: where the accumulations cancel (eq. 24) they are rounding,
-            // ~1e-13 arcsec, and must read as zero, not fill the plot. Real residues are
-            // larger (eq. 22's is ~1e-4 arcsec per 60 s period).
-            let (lo, hi) = if hi - lo < MIN_PERIOD_SPAN_ARCSEC {
-                (-MIN_PERIOD_SPAN_ARCSEC, MIN_PERIOD_SPAN_ARCSEC)
-            } else {
-                (lo * 1.05, hi * 1.05)
-            };
-            let x_label = if plotted.period_stride > 1 {
-                format!("period k (every {} shown)", ordinal(plotted.period_stride))
-            } else {
-                "period k".to_owned()
-            };
-            let resp = plot("plot_periods", width, ui.available_height().max(80.0), true)
-                .include_y(lo)
-                .include_y(hi)
-                .custom_x_axes(vec![x_axis(&x_label, true)])
-                .custom_y_axes(vec![y_axis("per period (arcsec)")])
-                .show(ui, |p| {
-                    let n = plotted.period_accumulation_arcsec.len();
-                    let bar_width = 0.28 * plotted.period_stride as f64;
-                    for c in 0..3 {
-                        let name = format!("∫ε_{} dt over period k", ENU[c]);
-                        if n <= 60 {
-                            let offset = (c as f64 - 1.0) * bar_width;
-                            let bars: Vec<Bar> = plotted
-                                .period_accumulation_arcsec
-                                .iter()
-                                .map(|v| Bar::new(v[0] + offset, v[c + 1]).width(bar_width))
-                                .collect();
-                            p.bar_chart(BarChart::new(name, bars).color(ENU_COLORS[c]));
-                        } else {
-                            let points = steps(
-                                &plotted.period_accumulation_arcsec,
-                                c,
-                                plotted.period_stride,
-                            );
-                            p.line(Line::new(name, points).color(ENU_COLORS[c]));
-                        }
-                    }
-                    if let Some(cf) = plotted.closed_form_arcsec {
-                        for c in 0..3 {
-                            p.hline(
-                                HLine::new(format!("eq. (17) closed form, {}", ENU[c]), cf[c])
-                                    .color(ENU_LIGHT[c])
-                                    .style(LineStyle::dashed_loose()),
-                            );
-                        }
-                    }
-                    // The period the time is in, numbered from 1.
-                    let k_now =
-                        (plotted.period_s > 0.0).then(|| (t_s / plotted.period_s).floor() + 1.0);
-                    time_cursor(p, k_now, |k| (k - 0.5).max(0.0) * plotted.period_s)
-                });
-            out.clicked_s = out.clicked_s.or(resp.inner);
-        });
-    });
-
-    row(ui, &mut |ui| {
-        cell(ui, &mut |ui| {
-            let mut entries: Vec<_> = (0..3)
-                .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("φ_{}", ENU[c])))
+                .map(|v| Bar::new(v[0] + offset, v[c + 1]).width(bar_width))
                 .collect();
-            entries.push(
-                LegendEntry::many(&ENU_LIGHT, Dash::Dashed, "∫ε^n dt E N U").hover(
-                    "The paper's accumulated error angle, light shades of the same colours \
-                     (φ grows like −∫ε^n dt at first).",
-                ),
+            p.bar_chart(BarChart::new(name, bars).color(ENU_COLORS[c]));
+        } else {
+            let points = steps(
+                &plotted.period_accumulation_arcsec,
+                c,
+                plotted.period_stride,
             );
-            let band_id = egui::Id::unique("plot_phi_band");
-            legend_row(ui, &entries);
-            let resp = plot("plot_phi", width, ui.available_height().max(80.0), false)
-                .link_axis(link, [true, false])
-                .link_cursor(link, [true, false])
-                .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
-                .custom_y_axes(vec![y_axis("angle (arcsec)")])
-                .include_x(0.0)
-                .include_x(duration_s / S_PER_H)
-                .show(ui, |p| {
-                    let mut band = false;
-                    // The companions first, under the solid lines they are drawn beside.
-                    for c in 0..3 {
-                        band |= dense_series(
-                            p,
-                            &format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
-                            &component(&plotted.accumulated_arcsec, c),
-                            SeriesStyle::dashed(ENU_LIGHT[c], 1.0),
-                            cycle_h,
-                        );
-                    }
-                    for c in 0..3 {
-                        band |= dense_series(
-                            p,
-                            &format!("φ_{}: navigation error", ENU[c]),
-                            &component(&plotted.phi_arcsec, c),
-                            SeriesStyle::solid(ENU_COLORS[c], 2.0),
-                            cycle_h,
-                        );
-                    }
-                    let clicked = time_cursor(p, Some(t_h), |x_h| x_h * S_PER_H);
-                    (clicked, band)
-                });
-            set_band_drawn(ui, band_id, resp.inner.1);
-            out.clicked_s = out.clicked_s.or(resp.inner.0);
-        });
+            p.line(Line::new(name, points).color(ENU_COLORS[c]));
+        }
+    }
+    if let Some(cf) = plotted.closed_form_arcsec {
+        for c in 0..3 {
+            p.hline(
+                HLine::new(format!("eq. (17) closed form, {}", ENU[c]), cf[c])
+                    .color(ENU_LIGHT[c])
+                    .style(LineStyle::dashed_loose()),
+            );
+        }
+    }
+}
 
-        cell(ui, &mut |ui| {
-            let peak_m = plotted
-                .position_error_m
-                .iter()
-                .map(|v| v[1])
-                .filter(|v| v.is_finite())
-                .fold(0.0f64, f64::max);
-            let (unit, m_per_unit) = position_unit(peak_m);
-            let band_id = egui::Id::unique("plot_position_band");
-            legend_row(
-                ui,
-                &[LegendEntry::new(
-                    POSITION,
-                    Dash::Solid,
-                    format!("position error ({unit})"),
-                )],
+/// `phi` beside the paper's accumulated angle over the run, with its legend; returns a clicked
+/// time, s.
+fn phi_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
+    let plotted = frame.plotted;
+    let mut entries: Vec<_> = (0..3)
+        .map(|c| LegendEntry::new(ENU_COLORS[c], Dash::Solid, format!("φ_{}", ENU[c])))
+        .collect();
+    entries.push(
+        LegendEntry::many(&ENU_LIGHT, Dash::Dashed, "∫ε^n dt E N U").hover(
+            "The paper's accumulated error angle, light shades of the same colours (φ grows \
+             like −∫ε^n dt at first).",
+        ),
+    );
+    let band_id = egui::Id::unique("plot_phi_band");
+    legend_row(ui, &entries);
+    let resp = plot(
+        "plot_phi",
+        frame.width,
+        ui.available_height().max(80.0),
+        false,
+    )
+    .link_axis(frame.link, [true, false])
+    .link_cursor(frame.link, [true, false])
+    .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
+    .custom_y_axes(vec![y_axis("angle (arcsec)")])
+    .include_x(0.0)
+    .include_x(frame.duration_s / S_PER_H)
+    .show(ui, |p| {
+        let mut band = false;
+        // The companions first, under the solid lines they are drawn beside.
+        for c in 0..3 {
+            band |= dense_series(
+                p,
+                &format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
+                &component(&plotted.accumulated_arcsec, c),
+                SeriesStyle::dashed(ENU_LIGHT[c], 1.0),
+                frame.cycle_h,
             );
-            let resp = plot(
-                "plot_position",
-                width,
-                ui.available_height().max(80.0),
-                false,
-            )
-            .link_axis(link, [true, false])
-            .link_cursor(link, [true, false])
-            .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
-            .custom_y_axes(vec![
-                y_axis(&format!("position error ({unit})")).placement(HPlacement::Left)
-            ])
-            .label_formatter(|hover| {
-                let v = match hover {
-                    egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
-                    egui_plot::HoverPosition::Elsewhere { position } => position,
-                };
-                let m = v.y * m_per_unit;
-                Some(format!(
-                    "t = {:.3} h\n{:.2} m = {:.4} nmi",
-                    v.x,
-                    m,
-                    m / M_PER_NMI
-                ))
-            })
-            .include_y(0.0)
-            .include_x(0.0)
-            .include_x(duration_s / S_PER_H)
-            .show(ui, |p| {
-                let points: Vec<[f64; 2]> = plotted
-                    .position_error_m
-                    .iter()
-                    .map(|v| [v[0], v[1] / m_per_unit])
-                    .collect();
-                let band = dense_series(
-                    p,
-                    &format!("position error ({unit})"),
-                    &points,
-                    SeriesStyle::solid(POSITION, 1.5),
-                    cycle_h,
-                );
-                let clicked = time_cursor(p, Some(t_h), |x_h| x_h * S_PER_H);
-                (clicked, band)
-            });
-            set_band_drawn(ui, band_id, resp.inner.1);
-            out.clicked_s = out.clicked_s.or(resp.inner.0);
-        });
+        }
+        for c in 0..3 {
+            band |= dense_series(
+                p,
+                &format!("φ_{}: navigation error", ENU[c]),
+                &component(&plotted.phi_arcsec, c),
+                SeriesStyle::solid(ENU_COLORS[c], 2.0),
+                frame.cycle_h,
+            );
+        }
+        let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
+        (clicked, band)
     });
-    out
+    set_band_drawn(ui, band_id, resp.inner.1);
+    resp.inner.0
+}
+
+/// The hover text of the position plot: the time and the error in both units.
+fn position_hover(hover: &egui_plot::HoverPosition<'_>, m_per_unit: f64) -> Option<String> {
+    let v = match hover {
+        egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
+        egui_plot::HoverPosition::Elsewhere { position } => position,
+    };
+    let m = v.y * m_per_unit;
+    Some(format!(
+        "t = {:.3} h\n{:.2} m = {:.4} nmi",
+        v.x,
+        m,
+        m / M_PER_NMI
+    ))
+}
+
+/// The position error over the run, in metres or nautical miles as its size reads best, with
+/// its legend; returns a clicked time, s.
+fn position_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
+    let plotted = frame.plotted;
+    let peak_m = plotted
+        .position_error_m
+        .iter()
+        .map(|v| v[1])
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    let (unit, m_per_unit) = position_unit(peak_m);
+    let band_id = egui::Id::unique("plot_position_band");
+    let label = format!("position error ({unit})");
+    legend_row(
+        ui,
+        &[LegendEntry::new(POSITION, Dash::Solid, label.clone())],
+    );
+    let resp = plot(
+        "plot_position",
+        frame.width,
+        ui.available_height().max(80.0),
+        false,
+    )
+    .link_axis(frame.link, [true, false])
+    .link_cursor(frame.link, [true, false])
+    .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
+    .custom_y_axes(vec![y_axis(&label).placement(HPlacement::Left)])
+    .label_formatter(|hover| position_hover(hover, m_per_unit))
+    .include_y(0.0)
+    .include_x(0.0)
+    .include_x(frame.duration_s / S_PER_H)
+    .show(ui, |p| {
+        let points: Vec<[f64; 2]> = plotted
+            .position_error_m
+            .iter()
+            .map(|v| [v[0], v[1] / m_per_unit])
+            .collect();
+        let style = SeriesStyle::solid(POSITION, 1.5);
+        let band = dense_series(p, &label, &points, style, frame.cycle_h);
+        let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
+        (clicked, band)
+    });
+    set_band_drawn(ui, band_id, resp.inner.1);
+    resp.inner.0
 }
 
 #[cfg(test)]

@@ -65,6 +65,27 @@ const INSTANCE_ATTRIBUTES: [wgpu::VertexAttribute; 8] = wgpu::vertex_attr_array!
 const LINE_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
 
+/// The mesh pipeline's vertex buffers: the meshes' vertices, the instances.
+const MESH_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 2] = [
+    Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<MeshVertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &MESH_VERTEX_ATTRIBUTES,
+    }),
+    Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<InstanceRaw>() as u64,
+        step_mode: wgpu::VertexStepMode::Instance,
+        attributes: &INSTANCE_ATTRIBUTES,
+    }),
+];
+/// The line pipeline's vertex buffer.
+const LINE_BUFFERS: [Option<wgpu::VertexBufferLayout<'static>>; 1] =
+    [Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<LineVertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &LINE_VERTEX_ATTRIBUTES,
+    })];
+
 /// The offscreen image's format: plain 8-bit, gamma-space like egui's own textures.
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// The offscreen depth buffer's format.
@@ -115,203 +136,29 @@ impl SceneRenderer {
         adapter: &wgpu::Adapter,
         target_format: wgpu::TextureFormat,
     ) -> Self {
-        // MSAA where the adapter can do it on our formats (lavapipe and WebGL2 can).
-        let sample_count = if adapter
-            .get_texture_format_features(COLOR_FORMAT)
-            .flags
-            .sample_count_supported(4)
-            && adapter
-                .get_texture_format_features(DEPTH_FORMAT)
-                .flags
-                .sample_count_supported(4)
-        {
-            4
-        } else {
-            1
-        };
-        let scene_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("rins_scene"),
-            source: wgpu::ShaderSource::Wgsl(SCENE_WGSL.into()),
-        });
-        let blit_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("rins_blit"),
-            source: wgpu::ShaderSource::Wgsl(BLIT_WGSL.into()),
-        });
-        let globals_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("rins_globals_layout"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
-        let globals_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("rins_globals"),
-            size: std::mem::size_of::<Globals>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let globals_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("rins_globals_bind_group"),
-            layout: &globals_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: globals_buffer.as_entire_binding(),
-            }],
-        });
-        let scene_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("rins_scene_layout"),
-            bind_group_layouts: &[Some(&globals_layout)],
-            immediate_size: 0,
-        });
-        let mesh_buffers = [
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<MeshVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &MESH_VERTEX_ATTRIBUTES,
-            }),
-            Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<InstanceRaw>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &INSTANCE_ATTRIBUTES,
-            }),
-        ];
-        let line_buffers = [Some(wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<LineVertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &LINE_VERTEX_ATTRIBUTES,
-        })];
-        // The meshes and the lines share the shader, the depth test and the offscreen target.
-        let scene = |label, vertex_entry, fragment_entry, buffers, topology| {
-            build_pipeline(
-                device,
-                &PipelineSpec {
-                    label,
-                    layout: &scene_layout,
-                    module: &scene_module,
-                    vertex_entry,
-                    fragment_entry,
-                    buffers,
-                    topology,
-                    depth_stencil: Some(wgpu::DepthStencilState {
-                        format: DEPTH_FORMAT,
-                        depth_write_enabled: Some(true),
-                        depth_compare: Some(wgpu::CompareFunction::Less),
-                        stencil: wgpu::StencilState::default(),
-                        bias: wgpu::DepthBiasState::default(),
-                    }),
-                    multisample: wgpu::MultisampleState {
-                        count: sample_count,
-                        mask: !0,
-                        alpha_to_coverage_enabled: false,
-                    },
-                    target: wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
-                        blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    },
-                },
-            )
-        };
-        let mesh_pipeline = scene(
-            "rins_mesh_pipeline",
-            "vs_mesh",
-            "fs_mesh",
-            &mesh_buffers[..],
-            wgpu::PrimitiveTopology::TriangleList,
-        );
-        let line_pipeline = scene(
-            "rins_line_pipeline",
-            "vs_line",
-            "fs_line",
-            &line_buffers[..],
-            wgpu::PrimitiveTopology::LineList,
-        );
-        let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("rins_blit_layout"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        multisampled: false,
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
-        let blit_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("rins_blit_pipeline_layout"),
-            bind_group_layouts: &[Some(&blit_layout)],
-            immediate_size: 0,
-        });
-        let blit_pipeline = build_pipeline(
-            device,
-            &PipelineSpec {
-                label: "rins_blit_pipeline",
-                layout: &blit_pipeline_layout,
-                module: &blit_module,
-                vertex_entry: "vs_blit",
-                fragment_entry: if target_format.is_srgb() {
-                    "fs_blit_linear"
-                } else {
-                    "fs_blit_gamma"
-                },
-                buffers: &[],
-                topology: wgpu::PrimitiveTopology::TriangleList,
-                depth_stencil: None,
-                // egui's pass: eframe's default of no MSAA and no depth buffer, kept by
-                // `run_native`.
-                multisample: wgpu::MultisampleState::default(),
-                target: wgpu::ColorTargetState {
-                    format: target_format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                },
-            },
-        );
+        let sample_count = sample_count(adapter);
+        let scene_module = shader_module(device, "rins_scene", SCENE_WGSL);
+        let blit_module = shader_module(device, "rins_blit", BLIT_WGSL);
+        let globals = GlobalsBinding::new(device);
+        let [mesh_pipeline, line_pipeline] =
+            scene_pipelines(device, &globals.layout, &scene_module, sample_count);
+        let blit_layout = blit_layout(device);
+        let blit_pipeline = blit_pipeline(device, &blit_layout, &blit_module, target_format);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("rins_blit_sampler"),
             mag_filter: wgpu::FilterMode::Linear,
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-
-        let mut vertices: Vec<MeshVertex> = Vec::new();
-        let mut mesh_ranges = Vec::new();
-        for kind in MESH_KINDS {
-            let start = vertices.len() as u32;
-            vertices.extend(build_mesh(kind));
-            mesh_ranges.push((kind, start..vertices.len() as u32));
-        }
-        let mesh_buffer = vertex_buffer(
-            device,
-            "rins_meshes",
-            vertices.len() * std::mem::size_of::<MeshVertex>(),
-        );
-        // Written through the queue (not mapped at creation): the simplest path on every backend.
-        queue.write_buffer(&mesh_buffer, 0, bytemuck::cast_slice(&vertices));
+        let (mesh_buffer, mesh_ranges) = mesh_buffer(device, queue);
         let instance_capacity = 64;
         let line_capacity = 1024;
         Self {
             mesh_pipeline,
             line_pipeline,
             blit_pipeline,
-            globals_buffer,
-            globals_bind_group,
+            globals_buffer: globals.buffer,
+            globals_bind_group: globals.bind_group,
             mesh_buffer,
             mesh_ranges,
             instance_buffer: instance_buffer(device, instance_capacity),
@@ -409,8 +256,20 @@ impl SceneRenderer {
             eye: [frame.eye.x, frame.eye.y, frame.eye.z, 1.0],
         };
         queue.write_buffer(&self.globals_buffer, 0, bytemuck::bytes_of(&globals));
+        self.upload_instances(device, queue, &frame.meshes);
+        let line_count = self.upload_lines(device, queue, &frame.lines);
+        self.record_pass(encoder, frame.clear_color, line_count);
+    }
 
-        let mut sorted: Vec<&MeshInstance> = frame.meshes.iter().collect();
+    /// Writes the mesh instances, sorted by mesh, into the instance buffer (grown to fit) and
+    /// notes each mesh's range of them in `drawn`.
+    fn upload_instances(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        meshes: &[MeshInstance],
+    ) {
+        let mut sorted: Vec<&MeshInstance> = meshes.iter().collect();
         sorted.sort_by_key(|m| m.mesh);
         let raw: Vec<InstanceRaw> = sorted.iter().map(|m| InstanceRaw::new(m)).collect();
         self.drawn.clear();
@@ -429,7 +288,17 @@ impl SceneRenderer {
         if !raw.is_empty() {
             queue.write_buffer(&self.instance_buffer, 0, bytemuck::cast_slice(&raw));
         }
-        let line_count = frame.lines.len() & !1;
+    }
+
+    /// Writes the line vertices (whole segments) into the line buffer, grown to fit; returns
+    /// how many it holds.
+    fn upload_lines(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        lines: &[LineVertex],
+    ) -> usize {
+        let line_count = lines.len() & !1;
         if line_count > self.line_capacity {
             self.line_capacity = line_count.next_power_of_two();
             self.line_buffer = line_buffer(device, self.line_capacity);
@@ -438,14 +307,24 @@ impl SceneRenderer {
             queue.write_buffer(
                 &self.line_buffer,
                 0,
-                bytemuck::cast_slice(&frame.lines[..line_count]),
+                bytemuck::cast_slice(&lines[..line_count]),
             );
         }
+        line_count
+    }
 
+    /// The scene's pass into the offscreen target: cleared to `clear_color`, the meshes of
+    /// `drawn`, then `line_count` line vertices.
+    fn record_pass(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        clear_color: [f32; 4],
+        line_count: usize,
+    ) {
         let Some(target) = &self.target else {
             return;
         };
-        let [r, g, b, a] = frame.clear_color.map(f64::from);
+        let [r, g, b, a] = clear_color.map(f64::from);
         let (view, resolve_target) = match &target.msaa_view {
             Some(msaa) => (msaa, Some(&target.resolve_view)),
             None => (&target.resolve_view, None),
@@ -499,6 +378,220 @@ impl SceneRenderer {
             render_pass.draw(0..3, 0..1);
         }
     }
+}
+
+/// 4x MSAA where the adapter can do it on our formats (lavapipe and WebGL2 can), else none.
+fn sample_count(adapter: &wgpu::Adapter) -> u32 {
+    let msaa4 = |format| {
+        adapter
+            .get_texture_format_features(format)
+            .flags
+            .sample_count_supported(4)
+    };
+    if msaa4(COLOR_FORMAT) && msaa4(DEPTH_FORMAT) {
+        4
+    } else {
+        1
+    }
+}
+
+fn shader_module(device: &wgpu::Device, label: &str, wgsl: &'static str) -> wgpu::ShaderModule {
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(label),
+        source: wgpu::ShaderSource::Wgsl(wgsl.into()),
+    })
+}
+
+/// The scene shader's uniform buffer ([`Globals`]) and its binding.
+struct GlobalsBinding {
+    layout: wgpu::BindGroupLayout,
+    buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl GlobalsBinding {
+    fn new(device: &wgpu::Device) -> Self {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("rins_globals_layout"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("rins_globals"),
+            size: std::mem::size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("rins_globals_bind_group"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            }],
+        });
+        Self {
+            layout,
+            buffer,
+            bind_group,
+        }
+    }
+}
+
+/// The mesh pipeline (instanced, lit) and the line pipeline (unlit), into the offscreen target.
+fn scene_pipelines(
+    device: &wgpu::Device,
+    globals_layout: &wgpu::BindGroupLayout,
+    module: &wgpu::ShaderModule,
+    sample_count: u32,
+) -> [wgpu::RenderPipeline; 2] {
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("rins_scene_layout"),
+        bind_group_layouts: &[Some(globals_layout)],
+        immediate_size: 0,
+    });
+    // The meshes and the lines share the shader, the depth test and the offscreen target.
+    let scene = |label, vertex_entry, fragment_entry, buffers, topology| {
+        build_pipeline(
+            device,
+            &PipelineSpec {
+                label,
+                layout: &layout,
+                module,
+                vertex_entry,
+                fragment_entry,
+                buffers,
+                topology,
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: sample_count,
+                    mask: !0,
+                    alpha_to_coverage_enabled: false,
+                },
+                target: wgpu::ColorTargetState {
+                    format: COLOR_FORMAT,
+                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                },
+            },
+        )
+    };
+    [
+        scene(
+            "rins_mesh_pipeline",
+            "vs_mesh",
+            "fs_mesh",
+            &MESH_BUFFERS[..],
+            wgpu::PrimitiveTopology::TriangleList,
+        ),
+        scene(
+            "rins_line_pipeline",
+            "vs_line",
+            "fs_line",
+            &LINE_BUFFERS[..],
+            wgpu::PrimitiveTopology::LineList,
+        ),
+    ]
+}
+
+/// The blit's bindings: the resolved offscreen image and its sampler.
+fn blit_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("rins_blit_layout"),
+        entries: &[
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    multisampled: false,
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+        ],
+    })
+}
+
+/// The pipeline that copies the offscreen image into egui's pass of `target_format`.
+fn blit_pipeline(
+    device: &wgpu::Device,
+    blit_layout: &wgpu::BindGroupLayout,
+    module: &wgpu::ShaderModule,
+    target_format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("rins_blit_pipeline_layout"),
+        bind_group_layouts: &[Some(blit_layout)],
+        immediate_size: 0,
+    });
+    build_pipeline(
+        device,
+        &PipelineSpec {
+            label: "rins_blit_pipeline",
+            layout: &layout,
+            module,
+            vertex_entry: "vs_blit",
+            fragment_entry: if target_format.is_srgb() {
+                "fs_blit_linear"
+            } else {
+                "fs_blit_gamma"
+            },
+            buffers: &[],
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            depth_stencil: None,
+            // egui's pass: eframe's default of no MSAA and no depth buffer, kept by
+            // `run_native`.
+            multisample: wgpu::MultisampleState::default(),
+            target: wgpu::ColorTargetState {
+                format: target_format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            },
+        },
+    )
+}
+
+/// Every mesh of [`MESH_KINDS`] in one vertex buffer, and each one's vertex range in it.
+fn mesh_buffer(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+) -> (wgpu::Buffer, Vec<(MeshKind, Range<u32>)>) {
+    let mut vertices: Vec<MeshVertex> = Vec::new();
+    let mut mesh_ranges = Vec::new();
+    for kind in MESH_KINDS {
+        let start = vertices.len() as u32;
+        vertices.extend(build_mesh(kind));
+        mesh_ranges.push((kind, start..vertices.len() as u32));
+    }
+    let buffer = vertex_buffer(
+        device,
+        "rins_meshes",
+        vertices.len() * std::mem::size_of::<MeshVertex>(),
+    );
+    // Written through the queue (not mapped at creation): the simplest path on every backend.
+    queue.write_buffer(&buffer, 0, bytemuck::cast_slice(&vertices));
+    (buffer, mesh_ranges)
 }
 
 /// What differs between the renderer's pipelines.
