@@ -3,7 +3,7 @@
 //! axes, the ENU frame and the Earth-rate vector. World coordinates are ENU (z up).
 
 use super::render::{LineVertex, MeshInstance, MeshKind, SceneFrame};
-use crate::engine::attitude::{rot_x, rot_z};
+use crate::engine::attitude::{rot_x, rot_z, GimbalState};
 use crate::engine::simulation::SimulationInput;
 use nalgebra::{Matrix3, Matrix4, Point3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -266,6 +266,9 @@ pub const OUTER_RING_RADIUS: f32 = 1.9;
 /// Radius of the inner gimbal ring, scene units.
 pub const INNER_RING_RADIUS: f32 = 1.5;
 
+/// The height of the ground grid, under the gimbals; the ENU frame stands on it.
+const FLOOR: f32 = -2.3;
+
 /// Builds the scene for `input` at time `t_s`, gyro mounting errors drawn `exaggeration` times
 /// their size, seen by `camera` in a viewport of `aspect` = width / height.
 pub fn build_scene(
@@ -281,34 +284,60 @@ pub fn build_scene(
         labels: Vec::new(),
     };
     let state = input.scheme.state_at(t_s);
-    let m = input.imu.initial_attitude_m();
-    let c_b_n = state.c_b_n(&m);
-    let l_outer = rot_z(state.angles.outer_rad);
-    let inner_frame = l_outer * rot_x(state.angles.inner_rad);
+    let c_b_n = state.c_b_n(&input.imu.initial_attitude_m());
+    ground_grid(&mut b);
+    gimbals(&mut b, &state);
+    // The IMU block in the body frame.
+    b.mesh(
+        MeshKind::Cube,
+        m3_to_m4(&c_b_n) * scale(0.62, 0.48, 0.36),
+        palette::IMU,
+    );
+    body_and_gyro_axes(&mut b, &c_b_n, &input.gyro.mounting.matrix(), exaggeration);
+    bias_glyphs(&mut b, input, &c_b_n);
+    enu_and_earth_rate(&mut b, input);
+    SceneSnapshot {
+        frame: SceneFrame {
+            view_proj: camera.view_proj(aspect),
+            eye: camera.eye(),
+            light_dir: Vector3::new(0.45, -0.35, 0.82).normalize(),
+            clear_color: palette::BACKGROUND,
+            meshes: b.meshes,
+            lines: b.lines,
+        },
+        labels: b.labels,
+    }
+}
 
-    // Ground grid below the gimbals, for depth.
-    let floor = -2.3f32;
+/// The ground grid below the gimbals, for depth.
+fn ground_grid(b: &mut Builder) {
     let half = 3.0f32;
     let steps = 12;
     for i in 0..=steps {
         let u = -half + 2.0 * half * i as f32 / steps as f32;
         b.line(
-            Vector3::new(u, -half, floor),
-            Vector3::new(u, half, floor),
+            Vector3::new(u, -half, FLOOR),
+            Vector3::new(u, half, FLOOR),
             palette::GRID,
         );
         b.line(
-            Vector3::new(-half, u, floor),
-            Vector3::new(half, u, floor),
+            Vector3::new(-half, u, FLOOR),
+            Vector3::new(half, u, FLOOR),
             palette::GRID,
         );
     }
+}
 
+/// The outer axis (the vertical shaft) and ring, the inner axis and ring, at the gimbal
+/// angles of `state`.
+fn gimbals(b: &mut Builder, state: &GimbalState) {
+    let l_outer = rot_z(state.angles.outer_rad);
+    let inner_frame = l_outer * rot_x(state.angles.inner_rad);
     // Outer axis: the vertical shaft, fixed along U.
     b.mesh(
         MeshKind::Cylinder,
-        translation(Vector3::new(0.0, 0.0, floor))
-            * scale(0.035, 0.035, -floor + OUTER_RING_RADIUS + 0.25),
+        translation(Vector3::new(0.0, 0.0, FLOOR))
+            * scale(0.035, 0.035, -FLOOR + OUTER_RING_RADIUS + 0.25),
         palette::SHAFT,
     );
     b.label(
@@ -344,16 +373,13 @@ pub fn build_scene(
         m3_to_m4(&inner_frame) * scale(INNER_RING_RADIUS, INNER_RING_RADIUS, INNER_RING_RADIUS),
         palette::INNER_RING,
     );
-    // The IMU block in the body frame.
-    b.mesh(
-        MeshKind::Cube,
-        m3_to_m4(&c_b_n) * scale(0.62, 0.48, 0.36),
-        palette::IMU,
-    );
+}
 
+/// Each body axis, and beside it the gyro's sensing axis with the mounting error `dc` drawn
+/// `exaggeration` times its size.
+fn body_and_gyro_axes(b: &mut Builder, c_b_n: &Matrix3<f64>, dc: &Matrix3<f64>, exaggeration: f64) {
     let names_body = ["x_b", "y_b", "z_b"];
     let names_gyro = ["gyro x", "gyro y", "gyro z"];
-    let dc = input.gyro.mounting.matrix();
     for i in 0..3 {
         let e_b = Vector3::ith(i, 1.0);
         let body_n = (c_b_n * e_b).cast::<f32>();
@@ -370,8 +396,11 @@ pub fn build_scene(
             LabelPlacement::Below,
         );
     }
+}
 
-    // The biases, when on: a vector on the IMU along the body-frame bias, its length by decade.
+/// The biases, when on: a vector on the IMU along the body-frame bias, its length by decade,
+/// labelled with its value.
+fn bias_glyphs(b: &mut Builder, input: &SimulationInput, c_b_n: &Matrix3<f64>) {
     let biases = [
         (
             input.gyro.bias_rad_s,
@@ -406,10 +435,12 @@ pub fn build_scene(
             b.label(dir_n * (length + 0.12), &text, color);
         }
     }
+}
 
-    // ENU frame and Earth rate on the floor, off to one side so they stay readable.
+/// The ENU frame and the Earth rate on the floor, off to one side so they stay readable.
+fn enu_and_earth_rate(b: &mut Builder, input: &SimulationInput) {
     // Placed so that every label of the default view is inside it (tests/gui/scene.rs).
-    let corner = Vector3::new(-2.8f32, -1.7, floor);
+    let corner = Vector3::new(-2.8f32, -1.7, FLOOR);
     let enu = ["E", "N", "U"];
     for (i, name) in enu.iter().enumerate() {
         let axis = Vector3::ith(i, 1.0f32);
@@ -428,16 +459,4 @@ pub fn build_scene(
         ),
         palette::EARTH_RATE,
     );
-
-    SceneSnapshot {
-        frame: SceneFrame {
-            view_proj: camera.view_proj(aspect),
-            eye: camera.eye(),
-            light_dir: Vector3::new(0.45, -0.35, 0.82).normalize(),
-            clear_color: palette::BACKGROUND,
-            meshes: b.meshes,
-            lines: b.lines,
-        },
-        labels: b.labels,
-    }
 }
