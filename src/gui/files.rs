@@ -216,154 +216,195 @@ impl Files {
         let Some(window) = &mut self.window else {
             return;
         };
-        let title = match &window.purpose {
-            Purpose::Open => "Open a scenario file".to_owned(),
-            Purpose::Save { what, .. } => format!("Save the {what}"),
-        };
         let mut open = true;
         let mut confirmed = false;
-        egui::Window::new(title)
+        egui::Window::new(window.title())
             .id(egui::Id::unique("rins_path_window"))
             .collapsible(false)
             .resizable(false)
             .open(&mut open)
             .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
-            .show(ctx, |ui| {
-                ui.label("Path (relative to the working directory or absolute):");
-                let edit = ui.add(
-                    egui::TextEdit::singleline(&mut window.path)
-                        .desired_width(460.0)
-                        .hint_text("scenario.toml"),
-                );
-                if edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
-                    confirmed = true;
-                }
-                if let Ok(cwd) = std::env::current_dir() {
-                    ui.weak(format!("working directory: {}", cwd.display()));
-                }
-                let extensions: &'static [&'static str] = match &window.purpose {
-                    Purpose::Open => &["toml"],
-                    Purpose::Save { .. } => {
-                        match std::path::Path::new(window.path.trim()).extension() {
-                            Some(x) if x == "csv" => &["csv"],
-                            Some(x) if x == "png" => &["png"],
-                            _ => &["toml"],
-                        }
-                    }
-                };
-                let folder = folder_of(&window.path);
-                if window
-                    .listing
-                    .as_ref()
-                    .is_none_or(|l| l.folder != folder || l.extensions != extensions)
-                {
-                    let entries = list_folder(&folder, extensions);
-                    window.listing = Some(Listing {
-                        folder: folder.clone(),
-                        extensions,
-                        entries,
-                    });
-                }
-                if let Some(Listing {
-                    entries: listing, ..
-                }) = &window.listing
-                {
-                    ui.separator();
-                    ui.weak(format!("in {}:", folder.display()));
-                    egui::ScrollArea::vertical()
-                        .max_height(180.0)
-                        .auto_shrink([false, true])
-                        .show(ui, |ui| match listing {
-                            Err(e) => {
-                                ui.colored_label(ui.visuals().error_fg_color, e);
-                            }
-                            Ok(entries) => {
-                                if ui.selectable_label(false, "../ (up a folder)").clicked() {
-                                    window.path = format!("{}/", folder.join("..").display());
-                                }
-                                for entry in entries {
-                                    let shown = if entry.is_dir {
-                                        format!("{}/", entry.name)
-                                    } else {
-                                        entry.name.clone()
-                                    };
-                                    let path = folder.join(&entry.name);
-                                    let selected = std::path::Path::new(window.path.trim()) == path;
-                                    let r = ui.selectable_label(selected, shown);
-                                    if r.clicked() {
-                                        window.path = if entry.is_dir {
-                                            format!("{}/", path.display())
-                                        } else {
-                                            path.display().to_string()
-                                        };
-                                    }
-                                    if r.double_clicked() && !entry.is_dir {
-                                        confirmed = true;
-                                    }
-                                }
-                                if entries.is_empty() {
-                                    ui.weak("(no matching files)");
-                                }
-                            }
-                        });
-                    ui.separator();
-                }
-                if let Some(e) = &window.error {
-                    ui.colored_label(ui.visuals().error_fg_color, e);
-                }
-                ui.horizontal(|ui| {
-                    let verb = match window.purpose {
-                        Purpose::Open => "Open",
-                        Purpose::Save { .. } => "Save",
-                    };
-                    if ui.button(verb).clicked() {
-                        confirmed = true;
-                    }
-                });
-            });
+            .show(ctx, |ui| confirmed = window.contents(ui));
         if confirmed {
-            let path = std::path::PathBuf::from(window.path.trim());
-            match &window.purpose {
-                _ if path.is_dir() => {
-                    window.path = format!("{}/", path.display().to_string().trim_end_matches('/'));
-                    window.error = None;
-                }
-                Purpose::Open => match crate::scenario::read_scenario_bytes(&path) {
-                    Ok(bytes) => {
-                        let _ = self.tx.send(FileEvent::Opened {
-                            name: path.display().to_string(),
-                            bytes,
-                        });
-                        self.window = None;
-                    }
-                    Err(e) => window.error = Some(e.to_string()),
-                },
-                Purpose::Save { .. }
-                    if path.exists() && window.confirm_overwrite.as_ref() != Some(&path) =>
-                {
-                    // Nothing the user made is lost: replacing a file takes a second click.
-                    window.error = Some(format!(
-                        "{} exists: press Save again to replace it",
-                        path.display()
-                    ));
-                    window.confirm_overwrite = Some(path);
-                }
-                Purpose::Save { bytes, what } => match write_atomically(&path, bytes) {
-                    Ok(()) => {
-                        let shown = std::fs::canonicalize(&path).unwrap_or(path);
-                        let _ = self.tx.send(FileEvent::Notice(Notice::info(format!(
-                            "{what} written to {}",
-                            shown.display()
-                        ))));
-                        self.window = None;
-                    }
-                    Err(e) => window.error = Some(e),
-                },
+            if window.confirm(&self.tx) {
+                self.window = None;
             }
         } else if !open {
             self.window = None;
         }
     }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+impl PathWindow {
+    fn title(&self) -> String {
+        match &self.purpose {
+            Purpose::Open => "Open a scenario file".to_owned(),
+            Purpose::Save { what, .. } => format!("Save the {what}"),
+        }
+    }
+
+    /// The file types the listing shows: scenarios to open; to save, the type the path ends
+    /// with.
+    fn extensions(&self) -> &'static [&'static str] {
+        match &self.purpose {
+            Purpose::Open => &["toml"],
+            Purpose::Save { .. } => match std::path::Path::new(self.path.trim()).extension() {
+                Some(x) if x == "csv" => &["csv"],
+                Some(x) if x == "png" => &["png"],
+                _ => &["toml"],
+            },
+        }
+    }
+
+    /// The window's contents: the path, the folder's listing, the error, the button. Returns
+    /// whether the user confirmed the path (Enter, a double click, the button).
+    fn contents(&mut self, ui: &mut egui::Ui) -> bool {
+        ui.label("Path (relative to the working directory or absolute):");
+        let edit = ui.add(
+            egui::TextEdit::singleline(&mut self.path)
+                .desired_width(460.0)
+                .hint_text("scenario.toml"),
+        );
+        let mut confirmed = edit.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        if let Ok(cwd) = std::env::current_dir() {
+            ui.weak(format!("working directory: {}", cwd.display()));
+        }
+        let folder = folder_of(&self.path);
+        let extensions = self.extensions();
+        if self
+            .listing
+            .as_ref()
+            .is_none_or(|l| l.folder != folder || l.extensions != extensions)
+        {
+            let entries = list_folder(&folder, extensions);
+            self.listing = Some(Listing {
+                folder: folder.clone(),
+                extensions,
+                entries,
+            });
+        }
+        if let Some(Listing {
+            entries: listing, ..
+        }) = &self.listing
+        {
+            ui.separator();
+            ui.weak(format!("in {}:", folder.display()));
+            egui::ScrollArea::vertical()
+                .max_height(180.0)
+                .auto_shrink([false, true])
+                .show(ui, |ui| match listing {
+                    Err(e) => {
+                        ui.colored_label(ui.visuals().error_fg_color, e);
+                    }
+                    Ok(entries) => confirmed |= entries_ui(ui, entries, &folder, &mut self.path),
+                });
+            ui.separator();
+        }
+        if let Some(e) = &self.error {
+            ui.colored_label(ui.visuals().error_fg_color, e);
+        }
+        ui.horizontal(|ui| {
+            let verb = match self.purpose {
+                Purpose::Open => "Open",
+                Purpose::Save { .. } => "Save",
+            };
+            if ui.button(verb).clicked() {
+                confirmed = true;
+            }
+        });
+        confirmed
+    }
+
+    /// Does what the confirmed path asks: a folder is entered, a file opened (sent on `tx`) or
+    /// written. Returns whether the window is done (else it shows why not, or asks again).
+    fn confirm(&mut self, tx: &mpsc::Sender<FileEvent>) -> bool {
+        let path = std::path::PathBuf::from(self.path.trim());
+        match &self.purpose {
+            _ if path.is_dir() => {
+                self.path = format!("{}/", path.display().to_string().trim_end_matches('/'));
+                self.error = None;
+                false
+            }
+            Purpose::Open => match crate::scenario::read_scenario_bytes(&path) {
+                Ok(bytes) => {
+                    let _ = tx.send(FileEvent::Opened {
+                        name: path.display().to_string(),
+                        bytes,
+                    });
+                    true
+                }
+                Err(e) => {
+                    self.error = Some(e.to_string());
+                    false
+                }
+            },
+            Purpose::Save { .. }
+                if path.exists() && self.confirm_overwrite.as_ref() != Some(&path) =>
+            {
+                // Nothing the user made is lost: replacing a file takes a second click.
+                self.error = Some(format!(
+                    "{} exists: press Save again to replace it",
+                    path.display()
+                ));
+                self.confirm_overwrite = Some(path);
+                false
+            }
+            Purpose::Save { bytes, what } => match write_atomically(&path, bytes) {
+                Ok(()) => {
+                    let shown = std::fs::canonicalize(&path).unwrap_or(path);
+                    let _ = tx.send(FileEvent::Notice(Notice::info(format!(
+                        "{what} written to {}",
+                        shown.display()
+                    ))));
+                    true
+                }
+                Err(e) => {
+                    self.error = Some(e);
+                    false
+                }
+            },
+        }
+    }
+}
+
+/// The folder's entries, `../` first: a click puts one in `path`; returns whether a file was
+/// double-clicked (opened or saved over at once).
+#[cfg(not(target_arch = "wasm32"))]
+fn entries_ui(
+    ui: &mut egui::Ui,
+    entries: &[Entry],
+    folder: &std::path::Path,
+    path: &mut String,
+) -> bool {
+    let mut confirmed = false;
+    if ui.selectable_label(false, "../ (up a folder)").clicked() {
+        *path = format!("{}/", folder.join("..").display());
+    }
+    for entry in entries {
+        let shown = if entry.is_dir {
+            format!("{}/", entry.name)
+        } else {
+            entry.name.clone()
+        };
+        let entry_path = folder.join(&entry.name);
+        let selected = std::path::Path::new(path.trim()) == entry_path;
+        let r = ui.selectable_label(selected, shown);
+        if r.clicked() {
+            *path = if entry.is_dir {
+                format!("{}/", entry_path.display())
+            } else {
+                entry_path.display().to_string()
+            };
+        }
+        if r.double_clicked() && !entry.is_dir {
+            confirmed = true;
+        }
+    }
+    if entries.is_empty() {
+        ui.weak("(no matching files)");
+    }
+    confirmed
 }
 
 /// Writes the scenario (and the open lesson's id) into the page URL, so that a copied link
