@@ -9,7 +9,7 @@ use super::{format_m, heading, DesignAction, MAX_DRAWS};
 use crate::design::budget::Budget;
 use crate::design::budget::BudgetList;
 use crate::design::job::Job;
-use crate::design::monte_carlo::MonteCarloList;
+use crate::design::monte_carlo::{rms, MonteCarloList};
 use crate::engine::earth::EarthAtLatitude;
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::model::S_PER_H;
@@ -243,62 +243,14 @@ fn sigma_editor(
     state: &mut BudgetUi,
     scenario: &Scenario,
 ) -> Option<DesignAction> {
-    let mut edited: Option<Scenario> = None;
     ui.label(RichText::new("1-sigma of each term").strong())
         .on_hover_text("The scenario's [<table>_sigma] tables; zero: the term is known exactly.");
-    // Buttons that set every sigma at once, each from the term.
-    let every_sigma: [(&str, &str, SigmaOf); 2] = [
-        (
-            "all at unit size",
-            "Every sigma at the matrix's unit size: 1\", 0.01 °/h, 10 ppm, 10 µg.",
-            |t| t.table.unit_size(),
-        ),
-        ("clear", "Every sigma zero.", |_| 0.0),
-    ];
-    ui.horizontal(|ui| {
-        for (label, tooltip, sigma_of) in every_sigma {
-            if ui.small_button(label).on_hover_text(tooltip).clicked() {
-                let mut s = scenario.clone();
-                for t in ErrorTerm::all() {
-                    *s.sigma_mut(t) = sigma_of(t);
-                }
-                edited = Some(s);
-            }
-        }
-    });
+    let mut edited = every_sigma_buttons(ui, scenario);
     if let Some(e) = &state.sigma_error {
         ui.colored_label(ui.visuals().error_fg_color, format!("refused: {e}"));
     }
     for table in ErrorTable::ALL {
-        ui.add_space(3.0);
-        ui.label(RichText::new(format!("{}  ({})", table.key(), table.unit())).strong());
-        egui::Grid::new(("sigma_grid", table.key()))
-            .num_columns(3)
-            .spacing([8.0, 2.0])
-            .show(ui, |ui| {
-                for (component, key) in table.components().iter().enumerate() {
-                    let term = ErrorTerm { table, component };
-                    let label = ui.label(super::matrix_view::term_label(term));
-                    let mut sigma = scenario.sigma(term);
-                    let r = ui
-                        .add(
-                            egui::DragValue::new(&mut sigma)
-                                .range(0.0..=table.max_abs())
-                                .speed(table.unit_size() * 0.05)
-                                .prefix("σ "),
-                        )
-                        .labelled_by(label.id)
-                        .on_hover_text(term.sigma_name());
-                    ui.weak(format!("value {:+}", scenario.value(term)))
-                        .on_hover_text(format!("{}.{key}: the nominal value", table.key()));
-                    ui.end_row();
-                    if r.changed() {
-                        let mut s = scenario.clone();
-                        *s.sigma_mut(term) = sigma;
-                        edited = Some(s);
-                    }
-                }
-            });
+        edited = table_sigmas_ui(ui, table, scenario).or(edited);
     }
     let s = edited?;
     match s.validate() {
@@ -315,6 +267,66 @@ fn sigma_editor(
             None
         }
     }
+}
+
+/// Buttons that set every sigma at once, each from the term; returns the scenario a click made.
+fn every_sigma_buttons(ui: &mut egui::Ui, scenario: &Scenario) -> Option<Scenario> {
+    let every_sigma: [(&str, &str, SigmaOf); 2] = [
+        (
+            "all at unit size",
+            "Every sigma at the matrix's unit size: 1\", 0.01 °/h, 10 ppm, 10 µg.",
+            |t| t.table.unit_size(),
+        ),
+        ("clear", "Every sigma zero.", |_| 0.0),
+    ];
+    let mut edited = None;
+    ui.horizontal(|ui| {
+        for (label, tooltip, sigma_of) in every_sigma {
+            if ui.small_button(label).on_hover_text(tooltip).clicked() {
+                let mut s = scenario.clone();
+                for t in ErrorTerm::all() {
+                    *s.sigma_mut(t) = sigma_of(t);
+                }
+                edited = Some(s);
+            }
+        }
+    });
+    edited
+}
+
+/// One table's sigmas beside their values; returns the scenario an edit made.
+fn table_sigmas_ui(ui: &mut egui::Ui, table: ErrorTable, scenario: &Scenario) -> Option<Scenario> {
+    let mut edited = None;
+    ui.add_space(3.0);
+    ui.label(RichText::new(format!("{}  ({})", table.key(), table.unit())).strong());
+    egui::Grid::new(("sigma_grid", table.key()))
+        .num_columns(3)
+        .spacing([8.0, 2.0])
+        .show(ui, |ui| {
+            for (component, key) in table.components().iter().enumerate() {
+                let term = ErrorTerm { table, component };
+                let label = ui.label(super::matrix_view::term_label(term));
+                let mut sigma = scenario.sigma(term);
+                let r = ui
+                    .add(
+                        egui::DragValue::new(&mut sigma)
+                            .range(0.0..=table.max_abs())
+                            .speed(table.unit_size() * 0.05)
+                            .prefix("σ "),
+                    )
+                    .labelled_by(label.id)
+                    .on_hover_text(term.sigma_name());
+                ui.weak(format!("value {:+}", scenario.value(term)))
+                    .on_hover_text(format!("{}.{key}: the nominal value", table.key()));
+                ui.end_row();
+                if r.changed() {
+                    let mut s = scenario.clone();
+                    *s.sigma_mut(term) = sigma;
+                    edited = Some(s);
+                }
+            }
+        });
+    edited
 }
 
 /// Opacity of the 95 % and the 1-sigma bands.
@@ -367,6 +379,29 @@ fn bands_into(
     dense_series(p, &format!("{name} mean"), &mean, style, window_h);
 }
 
+/// What the two band plots share: their size, the run's time range and linked axis, and the
+/// mean's envelope window.
+struct BandsFrame {
+    width: f32,
+    height: f32,
+    duration_h: f64,
+    link: egui::Id,
+    /// Two scheme periods, as in the main plots; `None` for a static IMU.
+    window_h: Option<f64>,
+}
+
+impl BandsFrame {
+    /// A plot over the run, its time axis linked to the other's.
+    fn plot(&self, id: &str, y_label: &str) -> egui_plot::Plot<'static> {
+        plots::plot(id, self.width, self.height, false)
+            .link_axis(self.link, [true, false])
+            .custom_x_axes(vec![plots::x_axis("t (h)", false)])
+            .custom_y_axes(vec![plots::y_axis(y_label)])
+            .include_x(0.0)
+            .include_x(self.duration_h)
+    }
+}
+
 fn results_ui(
     ui: &mut egui::Ui,
     state: &mut BudgetUi,
@@ -399,16 +434,35 @@ fn results_ui(
         return;
     };
     let spacing = ui.spacing().item_spacing;
-    let width = ((ui.available_width() - spacing.x) / 2.0).max(200.0);
-    let height = ((ui.available_height() - spacing.y - 30.0) / 2.0).max(160.0);
-    let duration_h = job.list().scenario.run.duration_h;
-    let link = egui::Id::unique("budget_time_axis");
-    let hours = || vec![plots::x_axis("t (h)", false)];
-    // The mean's envelope window: two scheme periods, as in the main plots.
-    let window_h = budget
-        .nominal
-        .rotation_period_s
-        .map(|p| plots::ENVELOPE_PERIODS * p / S_PER_H);
+    let frame = BandsFrame {
+        width: ((ui.available_width() - spacing.x) / 2.0).max(200.0),
+        height: ((ui.available_height() - spacing.y - 30.0) / 2.0).max(160.0),
+        duration_h: job.list().scenario.run.duration_h,
+        link: egui::Id::unique("budget_time_axis"),
+        window_h: budget
+            .nominal
+            .rotation_period_s
+            .map(|p| plots::ENVELOPE_PERIODS * p / S_PER_H),
+    };
+    angle_choice_ui(ui, state, budget);
+    ui.horizontal_top(|ui| {
+        let c = state.angle_component.min(2);
+        ui.vertical(|ui| angle_bands_ui(ui, &frame, budget, c));
+        ui.vertical(|ui| position_bands_ui(ui, &frame, budget, &earth));
+    });
+    ui.horizontal_top(|ui| {
+        ui.vertical(|ui| {
+            ui.set_width(frame.width);
+            shares_ui(ui, budget);
+        });
+        ui.vertical(|ui| {
+            monte_carlo_ui(ui, state, budget, mc_job, draws, frame.width, frame.height);
+        });
+    });
+}
+
+/// The angle plot's component, and the budget's numbers at the end of the run.
+fn angle_choice_ui(ui: &mut egui::Ui, state: &mut BudgetUi, budget: &Budget) {
     ui.horizontal(|ui| {
         ui.label("angle:");
         for (c, name) in ENU.iter().enumerate() {
@@ -423,66 +477,62 @@ fn results_ui(
             f.sigma.phi_n.z * ARCSEC_PER_RAD
         ));
     });
-    ui.horizontal_top(|ui| {
-        let c = state.angle_component.min(2);
-        let bands = angle_bands(budget, c);
-        ui.vertical(|ui| {
-            ui.set_width(width);
-            legend_row(ui, &band_entries(&format!("φ_{}", ENU[c]), ENU_COLORS[c]));
-            plots::plot("budget_angle", width, height, false)
-                .link_axis(link, [true, false])
-                .custom_x_axes(hours())
-                .custom_y_axes(vec![plots::y_axis(&format!("φ_{} (arcsec)", ENU[c]))])
-                .include_x(0.0)
-                .include_x(duration_h)
-                .show(ui, |p| {
-                    bands_into(p, &format!("φ_{}", ENU[c]), &bands, ENU_COLORS[c], window_h)
-                });
+}
+
+/// `phi` component `c`'s mean and bands over the run, with its legend.
+fn angle_bands_ui(ui: &mut egui::Ui, frame: &BandsFrame, budget: &Budget, c: usize) {
+    let bands = angle_bands(budget, c);
+    ui.set_width(frame.width);
+    legend_row(ui, &band_entries(&format!("φ_{}", ENU[c]), ENU_COLORS[c]));
+    frame
+        .plot("budget_angle", &format!("φ_{} (arcsec)", ENU[c]))
+        .show(ui, |p| {
+            bands_into(
+                p,
+                &format!("φ_{}", ENU[c]),
+                &bands,
+                ENU_COLORS[c],
+                frame.window_h,
+            )
         });
-        let north = position_bands(budget, &earth, true);
-        let east = position_bands(budget, &earth, false);
-        let rms: PlotPoints<'static> = budget
-            .series
-            .iter()
-            .map(|s| [s.t_s / S_PER_H, s.position_error_m_rms])
-            .collect();
-        ui.vertical(|ui| {
-            ui.set_width(width);
-            let mut entries = band_entries("north", ENU_COLORS[1]).to_vec();
-            entries.extend(band_entries("east", ENU_COLORS[0]));
-            entries.push(LegendEntry::new(
-                RMS_COLOR,
-                Dash::Dashed,
-                "rms |position error|",
-            ));
-            legend_row(ui, &entries);
-            plots::plot("budget_position", width, height, false)
-                .link_axis(link, [true, false])
-                .custom_x_axes(hours())
-                .custom_y_axes(vec![plots::y_axis("position error (m)")])
-                .include_x(0.0)
-                .include_x(duration_h)
-                .include_y(0.0)
-                .show(ui, |p| {
-                    bands_into(p, "north", &north, ENU_COLORS[1], window_h);
-                    bands_into(p, "east", &east, ENU_COLORS[0], window_h);
-                    p.line(
-                        Line::new("rms |position error|", rms)
-                            .color(RMS_COLOR)
-                            .style(egui_plot::LineStyle::dashed_loose()),
-                    );
-                });
+}
+
+/// The North and East position errors' means and bands over the run, and the rms position
+/// error, with their legend.
+fn position_bands_ui(
+    ui: &mut egui::Ui,
+    frame: &BandsFrame,
+    budget: &Budget,
+    earth: &EarthAtLatitude,
+) {
+    let north = position_bands(budget, earth, true);
+    let east = position_bands(budget, earth, false);
+    let rms: PlotPoints<'static> = budget
+        .series
+        .iter()
+        .map(|s| [s.t_s / S_PER_H, s.position_error_m_rms])
+        .collect();
+    ui.set_width(frame.width);
+    let mut entries = band_entries("north", ENU_COLORS[1]).to_vec();
+    entries.extend(band_entries("east", ENU_COLORS[0]));
+    entries.push(LegendEntry::new(
+        RMS_COLOR,
+        Dash::Dashed,
+        "rms |position error|",
+    ));
+    legend_row(ui, &entries);
+    frame
+        .plot("budget_position", "position error (m)")
+        .include_y(0.0)
+        .show(ui, |p| {
+            bands_into(p, "north", &north, ENU_COLORS[1], frame.window_h);
+            bands_into(p, "east", &east, ENU_COLORS[0], frame.window_h);
+            p.line(
+                Line::new("rms |position error|", rms)
+                    .color(RMS_COLOR)
+                    .style(egui_plot::LineStyle::dashed_loose()),
+            );
         });
-    });
-    ui.horizontal_top(|ui| {
-        ui.vertical(|ui| {
-            ui.set_width(width);
-            shares_ui(ui, budget);
-        });
-        ui.vertical(|ui| {
-            monte_carlo_ui(ui, state, budget, mc_job, draws, width, height);
-        });
-    });
 }
 
 /// The sorted share chart: "what to calibrate first".
@@ -496,48 +546,20 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
         ui.weak("no term has a sigma");
         return;
     }
-    let text = ui.visuals().text_color();
     let label_w = 130.0;
     let value_w = 60.0;
     let bar_w = (ui.available_width() - label_w - value_w - 10.0).max(60.0);
     let row_h = 17.0;
-    let top = budget.terms.iter().take(SHARE_ROWS);
-    let rest: f64 = budget
-        .terms
-        .iter()
-        .skip(SHARE_ROWS)
-        .map(|t| t.position_variance_share)
-        .sum();
     let max = budget
         .terms
         .first()
         .map_or(1.0, |t| t.position_variance_share)
         .max(1e-12);
-    let mut rows: Vec<(String, String, f64)> = top
-        .map(|t| {
-            (
-                super::matrix_view::term_label(t.term),
-                format!(
-                    "{} = σ {} {}",
-                    t.term.sigma_name(),
-                    t.sigma,
-                    t.term.table.unit()
-                ),
-                t.position_variance_share,
-            )
-        })
-        .collect();
-    if budget.terms.len() > SHARE_ROWS {
-        rows.push((
-            format!("{} others", budget.terms.len() - SHARE_ROWS),
-            "the rest together".to_owned(),
-            rest,
-        ));
-    }
-    for (label, hover, share) in rows {
+    for (label, hover, share) in share_rows(budget) {
         let (rect, response) =
             ui.allocate_exact_size(Vec2::new(label_w + bar_w + value_w, row_h), Sense::hover());
         let painter = ui.painter_at(rect);
+        let text = ui.visuals().text_color();
         painter.text(
             Pos2::new(rect.left(), rect.center().y),
             egui::Align2::LEFT_CENTER,
@@ -562,6 +584,42 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
     }
 }
 
+/// The share chart's rows, `(label, hover, share)`: the first [`SHARE_ROWS`] terms, then the
+/// rest together.
+fn share_rows(budget: &Budget) -> Vec<(String, String, f64)> {
+    let mut rows: Vec<(String, String, f64)> = budget
+        .terms
+        .iter()
+        .take(SHARE_ROWS)
+        .map(|t| {
+            (
+                super::matrix_view::term_label(t.term),
+                format!(
+                    "{} = σ {} {}",
+                    t.term.sigma_name(),
+                    t.sigma,
+                    t.term.table.unit()
+                ),
+                t.position_variance_share,
+            )
+        })
+        .collect();
+    if budget.terms.len() > SHARE_ROWS {
+        let rest: f64 = budget
+            .terms
+            .iter()
+            .skip(SHARE_ROWS)
+            .map(|t| t.position_variance_share)
+            .sum();
+        rows.push((
+            format!("{} others", budget.terms.len() - SHARE_ROWS),
+            "the rest together".to_owned(),
+            rest,
+        ));
+    }
+    rows
+}
+
 fn monte_carlo_ui(
     ui: &mut egui::Ui,
     state: &mut BudgetUi,
@@ -571,6 +629,44 @@ fn monte_carlo_ui(
     width: f32,
     height: f32,
 ) {
+    draws_header(ui, job, draws);
+    let Some(job) = job else {
+        return;
+    };
+    let values: Vec<f64> = job.outputs().iter().map(|(_, r)| *r).collect();
+    if values.is_empty() {
+        ui.weak("no draws (no term has a sigma)");
+        return;
+    }
+    // Five sigma (the whole spread, sqrt of the covariance's trace) either side of the mean
+    // distance: past it lies less than 1e-6 of the draws, and a range that does not move with
+    // each draw keeps the density's points cached.
+    let spread_m = budget.final_position_covariance_m2.trace().max(0.0).sqrt();
+    let mean_m = budget.final_position_mean_m.norm();
+    let min = (mean_m - 5.0 * spread_m).max(0.0);
+    let max = (mean_m + 5.0 * spread_m).max(min + 1e-9);
+    let bins = histogram(&values, HISTOGRAM_BINS, min, max);
+    rms_line(ui, &values, budget.final_sample().position_error_m_rms);
+    // Kilometres past 10 km: the axis labels of metres would not fit.
+    let unit = if max >= 1e4 { (1e3, "km") } else { (1.0, "m") };
+    let pdf = cached_pdf(&mut state.pdf_cache, budget, min, max).map(|points| -> Vec<[f64; 2]> {
+        points
+            .iter()
+            .map(|&[r, p]| [r / unit.0, p * unit.0])
+            .collect()
+    });
+    legend_row(
+        ui,
+        &[
+            LegendEntry::new(MC_COLOR, Dash::Bar, "Monte Carlo draws"),
+            LegendEntry::new(RMS_COLOR, Dash::Solid, "budget density"),
+        ],
+    );
+    histogram_plot(ui, &bins, pdf, unit, width, (height - 72.0).max(120.0));
+}
+
+/// The check's heading, the number of draws (editable: it restarts the check) and its progress.
+fn draws_header(ui: &mut egui::Ui, job: Option<&Job<MonteCarloList>>, draws: &mut usize) {
     ui.horizontal(|ui| {
         ui.label(RichText::new("Monte Carlo check").strong())
             .on_hover_text(
@@ -599,25 +695,11 @@ fn monte_carlo_ui(
             }
         }
     });
-    let Some(job) = job else {
-        return;
-    };
-    let values: Vec<f64> = job.outputs().iter().map(|(_, r)| *r).collect();
-    if values.is_empty() {
-        ui.weak("no draws (no term has a sigma)");
-        return;
-    }
-    let analytic_rms = budget.final_sample().position_error_m_rms;
-    let n = values.len() as f64;
-    let mc_rms = (values.iter().map(|r| r * r).sum::<f64>() / n).sqrt();
-    // Five sigma (the whole spread, sqrt of the covariance's trace) either side of the mean
-    // distance: past it lies less than 1e-6 of the draws, and a range that does not move with
-    // each draw keeps the density's points cached.
-    let spread_m = budget.final_position_covariance_m2.trace().max(0.0).sqrt();
-    let mean_m = budget.final_position_mean_m.norm();
-    let min = (mean_m - 5.0 * spread_m).max(0.0);
-    let max = (mean_m + 5.0 * spread_m).max(min + 1e-9);
-    let bins = histogram(&values, HISTOGRAM_BINS, min, max);
+}
+
+/// The draws' rms position error beside the budget's exact one.
+fn rms_line(ui: &mut egui::Ui, values: &[f64], analytic_rms: f64) {
+    let mc_rms = rms(values);
     ui.label(format!(
         "rms: Monte Carlo {} ({} draws) vs budget {} ({:+.1} %)",
         format_m(mc_rms),
@@ -633,46 +715,38 @@ fn monte_carlo_ui(
         "The sample rms scatters by about 1/sqrt(2N) relative (2 % at N = 1000) around the \
          budget's exact value.",
     );
-    // Kilometres past 10 km: the axis labels of metres would not fit.
-    let (unit_m, unit) = if max >= 1e4 { (1e3, "km") } else { (1.0, "m") };
-    let pdf = cached_pdf(&mut state.pdf_cache, budget, min, max).map(|points| -> Vec<[f64; 2]> {
-        points
-            .iter()
-            .map(|&[r, p]| [r / unit_m, p * unit_m])
-            .collect()
-    });
-    legend_row(
-        ui,
-        &[
-            LegendEntry::new(MC_COLOR, Dash::Bar, "Monte Carlo draws"),
-            LegendEntry::new(RMS_COLOR, Dash::Solid, "budget density"),
-        ],
-    );
-    plots::plot(
-        "budget_monte_carlo",
-        width,
-        (height - 72.0).max(120.0),
-        false,
-    )
-    .custom_x_axes(vec![plots::x_axis(
-        &format!("final position error ({unit})"),
-        false,
-    )])
-    .custom_y_axes(vec![plots::y_axis(&format!("density (1/{unit})"))])
-    .include_y(0.0)
-    .show(ui, |p| {
-        let bars: Vec<Bar> = bins
-            .iter()
-            .map(|&(c, w, d)| Bar::new(c / unit_m, d * unit_m).width(w / unit_m * 0.95))
-            .collect();
-        p.bar_chart(BarChart::new("Monte Carlo draws", bars).color(MC_COLOR));
-        if let Some(pdf) = pdf {
-            let points: PlotPoints<'static> = pdf.into_iter().collect();
-            p.line(
-                Line::new("budget density", points)
-                    .color(RMS_COLOR)
-                    .width(2.0),
-            );
-        }
-    });
+}
+
+/// The histogram of the draws' final position errors with the budget's density over it, in
+/// `(metres per unit, unit)`.
+fn histogram_plot(
+    ui: &mut egui::Ui,
+    bins: &[(f64, f64, f64)],
+    pdf: Option<Vec<[f64; 2]>>,
+    (unit_m, unit): (f64, &str),
+    width: f32,
+    height: f32,
+) {
+    plots::plot("budget_monte_carlo", width, height, false)
+        .custom_x_axes(vec![plots::x_axis(
+            &format!("final position error ({unit})"),
+            false,
+        )])
+        .custom_y_axes(vec![plots::y_axis(&format!("density (1/{unit})"))])
+        .include_y(0.0)
+        .show(ui, |p| {
+            let bars: Vec<Bar> = bins
+                .iter()
+                .map(|&(c, w, d)| Bar::new(c / unit_m, d * unit_m).width(w / unit_m * 0.95))
+                .collect();
+            p.bar_chart(BarChart::new("Monte Carlo draws", bars).color(MC_COLOR));
+            if let Some(pdf) = pdf {
+                let points: PlotPoints<'static> = pdf.into_iter().collect();
+                p.line(
+                    Line::new("budget density", points)
+                        .color(RMS_COLOR)
+                        .width(2.0),
+                );
+            }
+        });
 }

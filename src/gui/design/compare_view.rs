@@ -190,6 +190,51 @@ fn log_tick_label(value: f64) -> String {
     }
 }
 
+/// One run's series beside its column, as the plots draw them.
+type RunSeries<'a> = (&'a SchemeRun, &'a SchemeColumn, CompareSeries);
+
+/// What the three plots share: their size, time range and linked axis, and the scenario whose
+/// scheme is drawn thicker.
+struct PlotFrame<'a> {
+    width: f32,
+    height: f32,
+    duration_h: f64,
+    link: egui::Id,
+    scenario: &'a Scenario,
+}
+
+impl PlotFrame<'_> {
+    /// A plot of the run over time, its x axis linked to the others'.
+    fn time_plot(
+        &self,
+        id: &str,
+        y_axis: egui_plot::AxisHints<'static>,
+    ) -> egui_plot::Plot<'static> {
+        plots::plot(id, self.width, self.height, false)
+            .link_axis(self.link, [true, false])
+            .link_cursor(self.link, [true, false])
+            .custom_x_axes(vec![plots::x_axis("t (h)", false)])
+            .custom_y_axes(vec![y_axis])
+            .include_x(0.0)
+            .include_x(self.duration_h)
+    }
+
+    /// A run's line: thicker for the current scheme, its envelope over two of the run's
+    /// periods (see the main plots); a static run's lines are smooth.
+    fn style(&self, run: &SchemeRun, column: &SchemeColumn) -> (SeriesStyle, Option<f64>) {
+        let width = if column.is_current(self.scenario) {
+            2.5
+        } else {
+            1.5
+        };
+        let window_h = run
+            .output
+            .rotation_period_s
+            .map(|p| ENVELOPE_PERIODS * p / S_PER_H);
+        (SeriesStyle::solid(column.color, width), window_h)
+    }
+}
+
 fn plots_ui(
     ui: &mut egui::Ui,
     state: &mut CompareUi,
@@ -205,8 +250,48 @@ fn plots_ui(
             );
         ui.weak("the current scheme drawn thicker");
     });
-    // One legend for the three plots, above them, in the table's order.
     let band_id = egui::Id::unique("compare_band");
+    plots_legend(ui, columns, order, band_id);
+    let series: Vec<RunSeries<'_>> = runs
+        .iter()
+        .zip(columns)
+        .map(|(r, c)| (r, c, CompareSeries::of(r)))
+        .collect();
+    let spacing = ui.spacing().item_spacing.x;
+    let frame = PlotFrame {
+        width: ((ui.available_width() - 2.0 * spacing) / 3.0).max(160.0),
+        height: (ui.available_height() - 4.0).max(180.0),
+        duration_h: scenario.run.duration_h,
+        link: egui::Id::unique("compare_time_axis"),
+        scenario,
+    };
+    let log = state.log_position;
+    let band = ui
+        .horizontal(|ui| {
+            let position = position_plot(ui, &frame, &series, log);
+            let phi_u = angle_plot(
+                ui,
+                &frame,
+                ("compare_phi_u", "heading error φ_U (arcsec)"),
+                &series,
+                |s| &s.phi_u_arcsec,
+            );
+            let tilt = angle_plot(
+                ui,
+                &frame,
+                ("compare_tilt", "level tilt |φ_E, φ_N| (arcsec)"),
+                &series,
+                |s| &s.tilt_arcsec,
+            );
+            position | phi_u | tilt
+        })
+        .inner;
+    ui.data_mut(|d| d.insert_temp(band_id, band));
+}
+
+/// One legend for the three plots, above them, in the table's order; the envelope's entry when
+/// a plot drew one last frame (noted under `band_id`).
+fn plots_legend(ui: &mut egui::Ui, columns: &[SchemeColumn], order: &[usize], band_id: egui::Id) {
     let mut entries: Vec<LegendEntry> = order
         .iter()
         .filter_map(|&i| columns.get(i))
@@ -216,101 +301,73 @@ fn plots_ui(
         entries.push(LegendEntry::band(Color32::GRAY));
     }
     legend_row(ui, &entries);
-    let series: Vec<(&SchemeRun, &SchemeColumn, CompareSeries)> = runs
-        .iter()
-        .zip(columns)
-        .map(|(r, c)| (r, c, CompareSeries::of(r)))
-        .collect();
-    let spacing = ui.spacing().item_spacing.x;
-    let width = ((ui.available_width() - 2.0 * spacing) / 3.0).max(160.0);
-    let height = (ui.available_height() - 4.0).max(180.0);
-    let duration_h = scenario.run.duration_h;
-    let link = egui::Id::unique("compare_time_axis");
-    let log = state.log_position;
-    let style = |run: &SchemeRun, column: &SchemeColumn| {
-        let width = if column.is_current(scenario) {
-            2.5
-        } else {
-            1.5
-        };
-        // The envelope's window: two of the run's periods (see the main plots); a static run's
-        // lines are smooth.
-        let window_h = run
-            .output
-            .rotation_period_s
-            .map(|p| ENVELOPE_PERIODS * p / S_PER_H);
-        (SeriesStyle::solid(column.color, width), window_h)
+}
+
+/// Every run's position error, on a log axis (whole decades) or a linear one from zero;
+/// returns whether a run drew an envelope.
+fn position_plot(
+    ui: &mut egui::Ui,
+    frame: &PlotFrame<'_>,
+    series: &[RunSeries<'_>],
+    log: bool,
+) -> bool {
+    let position_label = if log {
+        "position error (log scale)"
+    } else {
+        "position error (m)"
+    };
+    let mut y_axis = plots::y_axis(position_label);
+    if log {
+        y_axis = y_axis.formatter(|mark, _| log_tick_label(mark.value));
+    }
+    let mut plot = frame.time_plot("compare_position", y_axis);
+    plot = if log {
+        // Ticks on whole decades (1-2-5 steps of decades when they crowd).
+        plot.y_grid_spacer(|input| plots::tick_marks(input, plots::Y_LABEL_PX, true))
+    } else {
+        plot.include_y(0.0)
     };
     let mut band = false;
-    ui.horizontal(|ui| {
-        let position_label = if log {
-            "position error (log scale)"
-        } else {
-            "position error (m)"
-        };
-        let mut y_axis = plots::y_axis(position_label);
-        if log {
-            y_axis = y_axis.formatter(|mark, _| log_tick_label(mark.value));
-        }
-        let mut plot = plots::plot("compare_position", width, height, false)
-            .link_axis(link, [true, false])
-            .link_cursor(link, [true, false])
-            .custom_x_axes(vec![plots::x_axis("t (h)", false)])
-            .custom_y_axes(vec![y_axis])
-            .include_x(0.0)
-            .include_x(duration_h);
-        plot = if log {
-            // Ticks on whole decades (1-2-5 steps of decades when they crowd).
-            plot.y_grid_spacer(|input| plots::tick_marks(input, plots::Y_LABEL_PX, true))
-        } else {
-            plot.include_y(0.0)
-        };
-        plot.show(ui, |p| {
-            for (run, column, s) in &series {
-                let points: Vec<[f64; 2]> = s
-                    .position_m
-                    .iter()
-                    .map(|&[t, m]| {
-                        if log {
-                            [t, m.max(LOG_FLOOR_M).log10()]
-                        } else {
-                            [t, m]
-                        }
-                    })
-                    .collect();
-                let (style, window) = style(run, column);
-                band |= dense_series(p, &column.label, &points, style, window);
-            }
-        });
-        for (id, label, pick) in [
-            (
-                "compare_phi_u",
-                "heading error φ_U (arcsec)",
-                (|s: &CompareSeries| &s.phi_u_arcsec) as fn(&CompareSeries) -> &Vec<[f64; 2]>,
-            ),
-            (
-                "compare_tilt",
-                "level tilt |φ_E, φ_N| (arcsec)",
-                |s: &CompareSeries| &s.tilt_arcsec,
-            ),
-        ] {
-            plots::plot(id, width, height, false)
-                .link_axis(link, [true, false])
-                .link_cursor(link, [true, false])
-                .custom_x_axes(vec![plots::x_axis("t (h)", false)])
-                .custom_y_axes(vec![plots::y_axis(label)])
-                .include_x(0.0)
-                .include_x(duration_h)
-                .include_y(0.0)
-                .show(ui, |p| {
-                    for (run, column, s) in &series {
-                        let (style, window) = style(run, column);
-                        band |= dense_series(p, &column.label, pick(s), style, window);
+    plot.show(ui, |p| {
+        for (run, column, s) in series {
+            let points: Vec<[f64; 2]> = s
+                .position_m
+                .iter()
+                .map(|&[t, m]| {
+                    if log {
+                        [t, m.max(LOG_FLOOR_M).log10()]
+                    } else {
+                        [t, m]
                     }
-                });
+                })
+                .collect();
+            let (style, window) = frame.style(run, column);
+            band |= dense_series(p, &column.label, &points, style, window);
         }
     });
-    ui.data_mut(|d| d.insert_temp(band_id, band));
+    band
+}
+
+/// One angle of every run (`pick` of its series) under `(id, label)`, from zero; returns
+/// whether a run drew an envelope.
+fn angle_plot(
+    ui: &mut egui::Ui,
+    frame: &PlotFrame<'_>,
+    (id, label): (&str, &str),
+    series: &[RunSeries<'_>],
+    pick: fn(&CompareSeries) -> &Vec<[f64; 2]>,
+) -> bool {
+    let mut band = false;
+    frame
+        .time_plot(id, plots::y_axis(label))
+        .include_y(0.0)
+        .show(ui, |p| {
+            for (run, column, s) in series {
+                let (style, window) = frame.style(run, column);
+                band |= dense_series(p, &column.label, pick(s), style, window);
+            }
+        });
+    band
 }
 
 #[cfg(test)]

@@ -303,6 +303,68 @@ fn legend_ui(ui: &mut egui::Ui, scale: Option<LogColorScale>) {
     });
 }
 
+/// Where the heatmap's parts go: the row labels down the left, the column headers along the
+/// top, the cells from `origin`.
+#[derive(Clone, Copy)]
+struct HeatmapGrid {
+    rect: Rect,
+    origin: Pos2,
+    cell_w: f32,
+    cell_h: f32,
+    nrows: usize,
+    ncols: usize,
+}
+
+/// Width of the row labels, points.
+const ROW_LABEL_W: f32 = 110.0;
+/// Height of the column headers, points.
+const HEADER_H: f32 = 22.0;
+/// Height of a row, points.
+const CELL_H: f32 = 19.0;
+/// The narrowest cell, points: one that still holds its value.
+const MIN_CELL_W: f32 = 56.0;
+
+impl HeatmapGrid {
+    /// The size of `nrows` by `ncols` cells in a width of `available_w`.
+    fn size(available_w: f32, nrows: usize, ncols: usize) -> Vec2 {
+        let cell_w = Self::cell_w(available_w, ncols);
+        Vec2::new(
+            ROW_LABEL_W + cell_w * ncols as f32,
+            HEADER_H + CELL_H * nrows as f32,
+        )
+    }
+
+    fn cell_w(available_w: f32, ncols: usize) -> f32 {
+        ((available_w - ROW_LABEL_W - 8.0) / ncols as f32).clamp(MIN_CELL_W, 120.0)
+    }
+
+    fn new(rect: Rect, available_w: f32, nrows: usize, ncols: usize) -> Self {
+        Self {
+            rect,
+            origin: rect.min + Vec2::new(ROW_LABEL_W, HEADER_H),
+            cell_w: Self::cell_w(available_w, ncols),
+            cell_h: CELL_H,
+            nrows,
+            ncols,
+        }
+    }
+
+    fn cell_rect(&self, i: usize, j: usize) -> Rect {
+        Rect::from_min_size(
+            self.origin + Vec2::new(j as f32 * self.cell_w, i as f32 * self.cell_h),
+            Vec2::new(self.cell_w, self.cell_h),
+        )
+    }
+
+    /// The row and column of the cell under `pointer`.
+    fn cell_at(&self, pointer: Pos2) -> Option<(usize, usize)> {
+        let d = pointer - self.origin;
+        (d.x >= 0.0 && d.y >= 0.0)
+            .then(|| ((d.y / self.cell_h) as usize, (d.x / self.cell_w) as usize))
+            .filter(|&(i, j)| i < self.nrows && j < self.ncols)
+    }
+}
+
 /// The heatmap; returns the action of a clicked cell.
 fn heatmap_ui(
     ui: &mut egui::Ui,
@@ -311,37 +373,66 @@ fn heatmap_ui(
     scenario: &Scenario,
 ) -> Option<DesignAction> {
     let list = job.list();
-    let ncols = list.columns.len();
     let terms = ErrorTerm::all();
-    let nrows = terms.len();
-    let label_w = 110.0;
-    let header_h = 22.0;
-    let cell_w = ((ui.available_width() - label_w - 8.0) / ncols as f32).clamp(56.0, 120.0);
-    let cell_h = 19.0;
-    let size = Vec2::new(
-        label_w + cell_w * ncols as f32,
-        header_h + cell_h * nrows as f32,
-    );
+    let (nrows, ncols) = (terms.len(), list.columns.len());
+    let available_w = ui.available_width();
+    let size = HeatmapGrid::size(available_w, nrows, ncols);
     let (rect, response) = ui.allocate_exact_size(size, Sense::click());
+    let grid = HeatmapGrid::new(rect, available_w, nrows, ncols);
     let painter = ui.painter_at(rect);
-    let text = ui.visuals().text_color();
-    let weak = ui.visuals().weak_text_color();
-    let font = egui::FontId::proportional(12.0);
-    let small = egui::FontId::proportional(11.0);
-    let origin = rect.min + Vec2::new(label_w, header_h);
-    let cell_rect = |i: usize, j: usize| {
-        Rect::from_min_size(
-            origin + Vec2::new(j as f32 * cell_w, i as f32 * cell_h),
-            Vec2::new(cell_w, cell_h),
-        )
+    column_headers(ui, &painter, &grid, &list.columns, scenario);
+    let show_values = grid.cell_w >= MIN_CELL_W;
+    for (i, term) in terms.iter().enumerate() {
+        // A line between tables, drawn before the row's cells as they overlap it.
+        let new_table = i > 0 && terms[i - 1].table != term.table;
+        row_label(ui, &painter, &grid, i, *term, new_table);
+        for j in 0..ncols {
+            let cell = job.outputs().get(i * ncols + j);
+            let r = grid.cell_rect(i, j).shrink(0.5);
+            cell_ui(ui, &painter, r, cell, scale, show_values);
+        }
+    }
+    // The row and column under the pointer.
+    let (i, j) = response.hover_pos().and_then(|p| grid.cell_at(p))?;
+    painter.rect_stroke(
+        grid.cell_rect(i, j),
+        1.0,
+        Stroke::new(2.0, Color32::WHITE),
+        StrokeKind::Inside,
+    );
+    let index = i * ncols + j;
+    let (Some(term), Some(column), Some(spec)) =
+        (terms.get(i), list.columns.get(j), list.specs.get(index))
+    else {
+        return None;
     };
-    for (j, column) in list.columns.iter().enumerate() {
-        let x = origin.x + (j as f32 + 0.5) * cell_w;
+    let size = list.sizes.get(term.table);
+    let cell = job.outputs().get(index).copied();
+    let response = response.on_hover_ui_at_pointer(|ui| {
+        cell_tooltip(ui, *term, size, &column.label, cell);
+    });
+    response
+        .clicked()
+        .then(|| cell_action(*term, size, column, spec))
+}
+
+/// The columns' labels, in their colour when current or not a preset.
+fn column_headers(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    grid: &HeatmapGrid,
+    columns: &[SchemeColumn],
+    scenario: &Scenario,
+) {
+    let text = ui.visuals().text_color();
+    let font = egui::FontId::proportional(12.0);
+    for (j, column) in columns.iter().enumerate() {
+        let x = grid.origin.x + (j as f32 + 0.5) * grid.cell_w;
         let current = column.is_current(scenario);
         painter.text(
-            Pos2::new(x, rect.top() + header_h * 0.5),
+            Pos2::new(x, grid.rect.top() + HEADER_H * 0.5),
             egui::Align2::CENTER_CENTER,
-            fit_text(&painter, &column.label, &font, cell_w - 4.0),
+            fit_text(painter, &column.label, &font, grid.cell_w - 4.0),
             font.clone(),
             if current || column.scheme.is_some() {
                 column.color
@@ -350,85 +441,73 @@ fn heatmap_ui(
             },
         );
     }
-    let mut previous_table = None;
-    for (i, term) in terms.iter().enumerate() {
-        let y = origin.y + (i as f32 + 0.5) * cell_h;
-        painter.text(
-            Pos2::new(rect.left() + 4.0, y),
-            egui::Align2::LEFT_CENTER,
-            term_label(*term),
-            font.clone(),
-            text,
+}
+
+/// Row `i`'s term at the left, with a line above the row where a new table starts.
+fn row_label(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    grid: &HeatmapGrid,
+    i: usize,
+    term: ErrorTerm,
+    new_table: bool,
+) {
+    let y = grid.origin.y + (i as f32 + 0.5) * grid.cell_h;
+    painter.text(
+        Pos2::new(grid.rect.left() + 4.0, y),
+        egui::Align2::LEFT_CENTER,
+        term_label(term),
+        egui::FontId::proportional(12.0),
+        ui.visuals().text_color(),
+    );
+    if new_table {
+        let y0 = grid.origin.y + i as f32 * grid.cell_h;
+        painter.line_segment(
+            [
+                Pos2::new(grid.rect.left(), y0),
+                Pos2::new(grid.rect.right(), y0),
+            ],
+            Stroke::new(1.5, ui.visuals().window_fill()),
         );
-        if previous_table.is_some_and(|t| t != term.table) {
-            let y0 = origin.y + i as f32 * cell_h;
-            painter.line_segment(
-                [Pos2::new(rect.left(), y0), Pos2::new(rect.right(), y0)],
-                Stroke::new(1.5, ui.visuals().window_fill()),
-            );
-        }
-        previous_table = Some(term.table);
-        for j in 0..ncols {
-            let r = cell_rect(i, j).shrink(0.5);
-            match (job.outputs().get(i * ncols + j), scale) {
-                (Some(cell), Some(scale)) => {
-                    let fill = scale.color(cell.position_error_m);
-                    painter.rect_filled(r, 1.0, fill);
-                    if cell_w >= 56.0 {
-                        painter.text(
-                            r.center(),
-                            egui::Align2::CENTER_CENTER,
-                            format_m(cell.position_error_m),
-                            small.clone(),
-                            text_color_on(fill),
-                        );
-                    }
-                }
-                _ => {
-                    painter.rect_filled(r, 1.0, ui.visuals().faint_bg_color);
-                    painter.text(
-                        r.center(),
-                        egui::Align2::CENTER_CENTER,
-                        "…",
-                        small.clone(),
-                        weak,
-                    );
-                }
+    }
+}
+
+/// One cell in `r`: its colour and (with `show_value`) its value, or a placeholder until it is
+/// computed.
+fn cell_ui(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    r: Rect,
+    cell: Option<&Cell>,
+    scale: Option<LogColorScale>,
+    show_value: bool,
+) {
+    let small = egui::FontId::proportional(11.0);
+    match (cell, scale) {
+        (Some(cell), Some(scale)) => {
+            let fill = scale.color(cell.position_error_m);
+            painter.rect_filled(r, 1.0, fill);
+            if show_value {
+                painter.text(
+                    r.center(),
+                    egui::Align2::CENTER_CENTER,
+                    format_m(cell.position_error_m),
+                    small,
+                    text_color_on(fill),
+                );
             }
         }
-    }
-    // The row and column under the pointer.
-    let hovered = response.hover_pos().and_then(|p| {
-        let d = p - origin;
-        (d.x >= 0.0 && d.y >= 0.0).then(|| ((d.y / cell_h) as usize, (d.x / cell_w) as usize))
-    });
-    let hovered = hovered.filter(|&(i, j)| i < nrows && j < ncols);
-    if let Some((i, j)) = hovered {
-        painter.rect_stroke(
-            cell_rect(i, j),
-            1.0,
-            Stroke::new(2.0, Color32::WHITE),
-            StrokeKind::Inside,
-        );
-    }
-    let mut action = None;
-    if let Some((i, j)) = hovered {
-        let index = i * ncols + j;
-        let (Some(term), Some(column), Some(spec)) =
-            (terms.get(i), list.columns.get(j), list.specs.get(index))
-        else {
-            return None;
-        };
-        let size = list.sizes.get(term.table);
-        let cell = job.outputs().get(index).copied();
-        let response = response.on_hover_ui_at_pointer(|ui| {
-            cell_tooltip(ui, *term, size, &column.label, cell);
-        });
-        if response.clicked() {
-            action = Some(cell_action(*term, size, column, spec));
+        _ => {
+            painter.rect_filled(r, 1.0, ui.visuals().faint_bg_color);
+            painter.text(
+                r.center(),
+                egui::Align2::CENTER_CENTER,
+                "…",
+                small,
+                ui.visuals().weak_text_color(),
+            );
         }
     }
-    action
 }
 
 /// What a click on a cell asks: its one-term scenario, named after the cell, in the main view.
