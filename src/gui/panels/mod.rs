@@ -108,80 +108,87 @@ impl RinsApp {
             ui.add_space(3.0);
         });
         match mode {
-            LayoutMode::Wide => {
-                let left = egui::Panel::left("controls")
-                    .resizable(true)
-                    .default_size(CONTROLS_WIDTH_PX)
-                    .min_size(280.0)
-                    .show(ui, |ui| {
-                        // Full width, not the content's: the panel keeps its width whatever
-                        // the scenario shows (issue 10.5).
-                        egui::ScrollArea::vertical()
-                            .auto_shrink([false, true])
-                            .show(ui, |ui| {
-                                ui.add_space(4.0);
-                                ui.heading("Scenario");
-                                self.controls_ui(ui);
-                            });
-                    });
-                self.layout.controls_width = left.response.rect.width();
-                // The design views need the width: the lessons step aside while one is open.
-                let mut lessons_shown = self.design.tab() == design::DesignTab::Run;
-                let right = egui::Panel::right("lessons")
-                    .resizable(true)
-                    .default_size(LESSONS_WIDTH_PX)
-                    .min_size(240.0)
-                    .show_collapsible(ui, &mut lessons_shown, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| {
-                            ui.add_space(4.0);
-                            self.lesson_panel(ui, true);
-                        });
-                    });
-                if let Some(right) = right {
-                    self.layout.lessons_width = right.response.rect.width();
-                }
-                egui::CentralPanel::default_margins().show(ui, |ui| self.center(ui, false));
-            }
-            LayoutMode::Medium => {
-                // One side panel, the scenario or the lessons: both beside the view and plots
-                // leave the plots too narrow to read below this width.
-                let side = egui::Panel::left("side")
-                    .resizable(true)
-                    .default_size(LESSONS_WIDTH_PX)
-                    .min_size(260.0)
+            LayoutMode::Wide => self.wide_panels(ui),
+            LayoutMode::Medium => self.medium_panels(ui),
+            LayoutMode::Narrow => self.narrow_column(ui),
+        }
+    }
+
+    /// Scenario | view and plots | lessons (the lessons step aside for a design view).
+    fn wide_panels(&mut self, ui: &mut egui::Ui) {
+        let left = egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(CONTROLS_WIDTH_PX)
+            .min_size(280.0)
+            .show(ui, |ui| {
+                // Full width, not the content's: the panel keeps its width whatever the
+                // scenario shows (issue 10.5).
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, true])
                     .show(ui, |ui| {
                         ui.add_space(4.0);
-                        self.side_tabs(ui);
-                        ui.separator();
-                        egui::ScrollArea::vertical().show(ui, |ui| match self.side_tab {
-                            SideTab::Scenario => self.controls_ui(ui),
-                            SideTab::Lessons => self.lesson_panel(ui, false),
-                        });
+                        ui.heading("Scenario");
+                        self.controls_ui(ui);
                     });
-                match self.side_tab {
-                    SideTab::Scenario => self.layout.controls_width = side.response.rect.width(),
-                    SideTab::Lessons => self.layout.lessons_width = side.response.rect.width(),
-                }
-                egui::CentralPanel::default_margins().show(ui, |ui| self.center(ui, false));
-            }
-            LayoutMode::Narrow => {
-                // A phone: one column, everything reachable by scrolling.
-                egui::CentralPanel::default_margins().show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        egui::CollapsingHeader::new(RichText::new("Lessons and readout").heading())
-                            .default_open(self.view.lesson.is_some())
-                            .show(ui, |ui| self.lesson_panel(ui, false));
-                        egui::CollapsingHeader::new(RichText::new("Scenario").heading())
-                            .default_open(false)
-                            .show(ui, |ui| self.controls_ui(ui));
-                        ui.separator();
-                        self.center(ui, true);
-                    });
+            });
+        self.layout.controls_width = left.response.rect.width();
+        // The design views need the width: the lessons step aside while one is open.
+        let mut lessons_shown = self.design.tab() == design::DesignTab::Run;
+        let right = egui::Panel::right("lessons")
+            .resizable(true)
+            .default_size(LESSONS_WIDTH_PX)
+            .min_size(240.0)
+            .show_collapsible(ui, &mut lessons_shown, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.add_space(4.0);
+                    self.lesson_panel(ui, true);
                 });
-                self.layout.controls_width = self.layout.window.width();
-                self.layout.lessons_width = self.layout.window.width();
-            }
+            });
+        if let Some(right) = right {
+            self.layout.lessons_width = right.response.rect.width();
         }
+        egui::CentralPanel::default_margins().show(ui, |ui| self.center(ui, false));
+    }
+
+    /// One side panel, the scenario or the lessons, beside the view and plots: both leave the
+    /// plots too narrow to read below [`LayoutMode::WIDE_MIN_PX`].
+    fn medium_panels(&mut self, ui: &mut egui::Ui) {
+        let side = egui::Panel::left("side")
+            .resizable(true)
+            .default_size(LESSONS_WIDTH_PX)
+            .min_size(260.0)
+            .show(ui, |ui| {
+                ui.add_space(4.0);
+                self.side_tabs(ui);
+                ui.separator();
+                egui::ScrollArea::vertical().show(ui, |ui| match self.side_tab {
+                    SideTab::Scenario => self.controls_ui(ui),
+                    SideTab::Lessons => self.lesson_panel(ui, false),
+                });
+            });
+        match self.side_tab {
+            SideTab::Scenario => self.layout.controls_width = side.response.rect.width(),
+            SideTab::Lessons => self.layout.lessons_width = side.response.rect.width(),
+        }
+        egui::CentralPanel::default_margins().show(ui, |ui| self.center(ui, false));
+    }
+
+    /// A phone: one column, everything reachable by scrolling.
+    fn narrow_column(&mut self, ui: &mut egui::Ui) {
+        egui::CentralPanel::default_margins().show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                egui::CollapsingHeader::new(RichText::new("Lessons and readout").heading())
+                    .default_open(self.view.lesson.is_some())
+                    .show(ui, |ui| self.lesson_panel(ui, false));
+                egui::CollapsingHeader::new(RichText::new("Scenario").heading())
+                    .default_open(false)
+                    .show(ui, |ui| self.controls_ui(ui));
+                ui.separator();
+                self.center(ui, true);
+            });
+        });
+        self.layout.controls_width = self.layout.window.width();
+        self.layout.lessons_width = self.layout.window.width();
     }
 
     /// The scenario controls; an edit recomputes and keeps the lesson open (its text then

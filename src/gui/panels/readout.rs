@@ -1,9 +1,10 @@
 //! The readout: the run's numbers (the period, the accumulated error angle per period, per
 //! cycle and at the end, the attitude and position errors) as text beside the lessons.
 
-use super::super::model::{M_PER_NMI, S_PER_H};
+use super::super::model::{Run, M_PER_NMI, S_PER_H};
 use super::super::RinsApp;
 use crate::engine::mounting::ARCSEC_PER_RAD;
+use crate::engine::simulation::NavSample;
 use eframe::egui::{self, RichText};
 use nalgebra::Vector3;
 
@@ -29,92 +30,107 @@ impl RinsApp {
         let Some(run) = &self.run else {
             return;
         };
-        let out = &run.output;
-        let a = ARCSEC_PER_RAD;
         // A name line above each value, not a grid: a grid's columns widen the panel when a
         // scheme adds rows with longer names or values.
         ui.vertical(|ui| {
-            ui.label("period T");
-            match out.rotation_period_s {
-                Some(period_s) => {
-                    ui.monospace(format!("{:.1} s ({} whole)", period_s, out.periods.len()))
-                }
-                None => ui.monospace("none: static IMU"),
-            };
-            ui.add_space(3.0);
-            // A scheme back at its start only every few periods: each period of the cycle,
-            // and the cycle, so that the readout tells the same story as the period plot.
-            let cycle = run.cycle_periods.unwrap_or(1);
-            let whole_cycle_run = cycle > 1 && out.periods.len() >= cycle;
-            let shown = if whole_cycle_run { cycle } else { 1 };
-            for k in 0..shown {
-                if let Some(p) = out.periods.get(k) {
-                    let name = format!("∫ε^n dt, period {}", k + 1);
-                    vector_row(ui, name, "E, N, U, arcsec", p * a, 4);
-                }
-            }
-            if whole_cycle_run {
-                let mut sum = Vector3::zeros();
-                for k in 0..cycle {
-                    sum += out.periods.get(k).unwrap_or_else(Vector3::zeros);
-                }
-                vector_row(
-                    ui,
-                    format!("per cycle ({cycle} periods)"),
-                    "The scheme is back at its start only after this many periods: \
-                     ∫ε^n dt over one cycle, E, N, U, arcsec",
-                    sum * a,
-                    4,
-                );
-            }
-            if let Some(c) = out.closed_form_period_rad {
-                vector_row(ui, "eq. (17)", "closed form, E, N, U, arcsec", c * a, 4);
-            }
-            let (whole, at_whole) = run.whole_cycles;
-            // Only where the run ends inside a period: otherwise it is the end value.
-            let whole_end_s = whole as f64 * out.period_s;
-            let inside = run.input.duration_s - whole_end_s > 1e-9 * run.input.duration_s;
-            if whole > 0 && out.period_s > 0.0 && inside {
-                vector_row(
-                    ui,
-                    format!("∫ε^n dt, {:.1} h", whole as f64 * out.period_s / S_PER_H),
-                    format!(
-                        "At the end of the last whole cycle ({whole} periods): without the \
-                         swing inside an unfinished period. E, N, U, arcsec"
-                    ),
-                    at_whole * a,
-                    1,
-                );
-            }
-            let f = &out.final_sample;
-            let acc = f.state.eps_integral_n * a;
-            vector_row(
-                ui,
-                format!("∫ε^n dt, {:.0} h (end)", f.t_s / S_PER_H),
-                "The paper's accumulated error angle at the end of the run, E, N, U, \
-                 arcsec (may fall inside a period)",
-                acc,
-                1,
-            );
-            ui.label("  = U in degrees");
-            ui.monospace(format!("{:+.4}°", acc.z / 3600.0));
-            ui.add_space(3.0);
-            vector_row(
-                ui,
-                format!("φ at {:.0} h", f.t_s / S_PER_H),
-                "The navigation attitude error, E, N, U, arcsec (grows like −∫ε^n dt)",
-                f.state.phi_n * a,
-                1,
-            );
-            ui.label("position error");
-            ui.monospace(format!(
-                "{:.1} m = {:.3} nmi",
-                f.position_error_m,
-                f.position_error_m / M_PER_NMI
-            ));
-            ui.add_space(3.0);
+            period_rows(ui, run);
+            whole_cycles_row(ui, run);
+            end_rows(ui, &run.output.final_sample);
         });
     }
+}
+
+/// The period, the accumulation over each period of a cycle (the first period for most
+/// schemes) and over the cycle, and eq. (17).
+fn period_rows(ui: &mut egui::Ui, run: &Run) {
+    let out = &run.output;
+    let a = ARCSEC_PER_RAD;
+    ui.label("period T");
+    match out.rotation_period_s {
+        Some(period_s) => ui.monospace(format!("{:.1} s ({} whole)", period_s, out.periods.len())),
+        None => ui.monospace("none: static IMU"),
+    };
+    ui.add_space(3.0);
+    // A scheme back at its start only every few periods: each period of the cycle, and the
+    // cycle, so that the readout tells the same story as the period plot.
+    let cycle = run.cycle_periods.unwrap_or(1);
+    let whole_cycle_run = cycle > 1 && out.periods.len() >= cycle;
+    let shown = if whole_cycle_run { cycle } else { 1 };
+    for k in 0..shown {
+        if let Some(p) = out.periods.get(k) {
+            let name = format!("∫ε^n dt, period {}", k + 1);
+            vector_row(ui, name, "E, N, U, arcsec", p * a, 4);
+        }
+    }
+    if whole_cycle_run {
+        let mut sum = Vector3::zeros();
+        for k in 0..cycle {
+            sum += out.periods.get(k).unwrap_or_else(Vector3::zeros);
+        }
+        vector_row(
+            ui,
+            format!("per cycle ({cycle} periods)"),
+            "The scheme is back at its start only after this many periods: ∫ε^n dt over one \
+             cycle, E, N, U, arcsec",
+            sum * a,
+            4,
+        );
+    }
+    if let Some(c) = out.closed_form_period_rad {
+        vector_row(ui, "eq. (17)", "closed form, E, N, U, arcsec", c * a, 4);
+    }
+}
+
+/// The accumulation at the end of the last whole cycle, where the run ends inside a period
+/// (otherwise it is the end value).
+fn whole_cycles_row(ui: &mut egui::Ui, run: &Run) {
+    let out = &run.output;
+    let (whole, at_whole) = run.whole_cycles;
+    let whole_end_s = whole as f64 * out.period_s;
+    let inside = run.input.duration_s - whole_end_s > 1e-9 * run.input.duration_s;
+    if whole > 0 && out.period_s > 0.0 && inside {
+        vector_row(
+            ui,
+            format!("∫ε^n dt, {:.1} h", whole as f64 * out.period_s / S_PER_H),
+            format!(
+                "At the end of the last whole cycle ({whole} periods): without the swing \
+                 inside an unfinished period. E, N, U, arcsec"
+            ),
+            at_whole * ARCSEC_PER_RAD,
+            1,
+        );
+    }
+}
+
+/// The accumulated angle, the attitude error and the position error at the end of the run.
+fn end_rows(ui: &mut egui::Ui, f: &NavSample) {
+    let a = ARCSEC_PER_RAD;
+    let acc = f.state.eps_integral_n * a;
+    vector_row(
+        ui,
+        format!("∫ε^n dt, {:.0} h (end)", f.t_s / S_PER_H),
+        "The paper's accumulated error angle at the end of the run, E, N, U, arcsec (may fall \
+         inside a period)",
+        acc,
+        1,
+    );
+    ui.label("  = U in degrees");
+    ui.monospace(format!("{:+.4}°", acc.z / 3600.0));
+    ui.add_space(3.0);
+    vector_row(
+        ui,
+        format!("φ at {:.0} h", f.t_s / S_PER_H),
+        "The navigation attitude error, E, N, U, arcsec (grows like −∫ε^n dt)",
+        f.state.phi_n * a,
+        1,
+    );
+    ui.label("position error");
+    ui.monospace(format!(
+        "{:.1} m = {:.3} nmi",
+        f.position_error_m,
+        f.position_error_m / M_PER_NMI
+    ));
+    ui.add_space(3.0);
 }
 
 /// One quantity of the readout: its `name` (what it is on hover) on one line, the E, N, U
