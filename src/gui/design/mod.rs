@@ -437,7 +437,6 @@ impl DesignViews {
     /// Makes sure the open tab's jobs are for `scenario` (restarting them if not) and steps
     /// them within the frame's limit. Returns whether a job is still running.
     pub fn update(&mut self, scenario: &Scenario) -> bool {
-        let limit = self.step_limit;
         // The user's custom scheme is the one the scenario has when it is custom; a preset
         // loaded from a cell or a row leaves it a column.
         if scenario.scheme.preset == SchemePreset::Custom
@@ -447,74 +446,84 @@ impl DesignViews {
         }
         match self.tab {
             DesignTab::Run => false,
-            DesignTab::Compare => {
-                let columns = self.columns();
-                if ensure(
-                    &mut self.compare,
-                    compare_key(scenario),
-                    |l| l.columns == columns,
-                    || CompareList::new(scenario, &columns),
-                ) {
-                    self.restarts += 1;
-                }
-                step(&mut self.compare, limit)
-            }
-            DesignTab::Sensitivity => {
-                let columns = self.columns();
-                let sizes = self.sizes;
-                if ensure(
-                    &mut self.sensitivity,
-                    sensitivity_key(scenario),
-                    |l| l.columns == columns && l.sizes == sizes,
-                    || SensitivityList::new(scenario, &columns, &sizes),
-                ) {
-                    self.restarts += 1;
-                }
-                step(&mut self.sensitivity, limit)
-            }
-            DesignTab::Budget => {
-                let key = budget_key(scenario);
-                if ensure(
-                    &mut self.budget,
-                    key.clone(),
-                    |_| true,
-                    || BudgetList::new(scenario),
-                ) {
-                    self.restarts += 1;
-                }
-                // Without a sigma every draw is the nominal run: nothing to check.
-                let has_sigma = ErrorTerm::all()
-                    .into_iter()
-                    .any(|t| scenario.sigma(t) > 0.0);
-                let draws = if has_sigma { self.draws } else { 0 };
-                if ensure(
-                    &mut self.monte_carlo,
-                    key,
-                    |l| l.draws == draws,
-                    || MonteCarloList {
-                        scenario: scenario.clone(),
-                        seed: DEFAULT_SEED,
-                        draws,
-                    },
-                ) {
-                    self.restarts += 1;
-                }
-                // The analytic budget first (a few dozen runs), then the draws.
-                let started = now_ms();
-                let budget_running = step(&mut self.budget, limit);
-                let spent = now_ms() - started;
-                let rest = StepLimit {
-                    budget_ms: (limit.budget_ms - spent).max(0.0),
-                    ..limit
-                };
-                let mc_running = if budget_running {
-                    true
-                } else {
-                    step(&mut self.monte_carlo, rest)
-                };
-                budget_running || mc_running
-            }
+            DesignTab::Compare => self.update_compare(scenario),
+            DesignTab::Sensitivity => self.update_sensitivity(scenario),
+            DesignTab::Budget => self.update_budget(scenario),
         }
+    }
+
+    /// The comparison's job for `scenario` and the columns, stepped.
+    fn update_compare(&mut self, scenario: &Scenario) -> bool {
+        let columns = self.columns();
+        if ensure(
+            &mut self.compare,
+            compare_key(scenario),
+            |l| l.columns == columns,
+            || CompareList::new(scenario, &columns),
+        ) {
+            self.restarts += 1;
+        }
+        step(&mut self.compare, self.step_limit)
+    }
+
+    /// The matrix's job for `scenario`, the columns and the unit sizes, stepped.
+    fn update_sensitivity(&mut self, scenario: &Scenario) -> bool {
+        let columns = self.columns();
+        let sizes = self.sizes;
+        if ensure(
+            &mut self.sensitivity,
+            sensitivity_key(scenario),
+            |l| l.columns == columns && l.sizes == sizes,
+            || SensitivityList::new(scenario, &columns, &sizes),
+        ) {
+            self.restarts += 1;
+        }
+        step(&mut self.sensitivity, self.step_limit)
+    }
+
+    /// The budget's and the Monte Carlo check's jobs for `scenario`, stepped: the analytic
+    /// budget first (a few dozen runs), then the draws in what is left of the frame's box.
+    fn update_budget(&mut self, scenario: &Scenario) -> bool {
+        let limit = self.step_limit;
+        let key = budget_key(scenario);
+        if ensure(
+            &mut self.budget,
+            key.clone(),
+            |_| true,
+            || BudgetList::new(scenario),
+        ) {
+            self.restarts += 1;
+        }
+        // Without a sigma every draw is the nominal run: nothing to check.
+        let has_sigma = ErrorTerm::all()
+            .into_iter()
+            .any(|t| scenario.sigma(t) > 0.0);
+        let draws = if has_sigma { self.draws } else { 0 };
+        if ensure(
+            &mut self.monte_carlo,
+            key,
+            |l| l.draws == draws,
+            || MonteCarloList {
+                scenario: scenario.clone(),
+                seed: DEFAULT_SEED,
+                draws,
+            },
+        ) {
+            self.restarts += 1;
+        }
+        let started = now_ms();
+        let budget_running = step(&mut self.budget, limit);
+        let spent = now_ms() - started;
+        let rest = StepLimit {
+            budget_ms: (limit.budget_ms - spent).max(0.0),
+            ..limit
+        };
+        let mc_running = if budget_running {
+            true
+        } else {
+            step(&mut self.monte_carlo, rest)
+        };
+        budget_running || mc_running
     }
 
     /// The open tab's progress line, while its jobs run.
