@@ -186,6 +186,24 @@ impl PlotFrame<'_> {
     fn t_h(&self) -> f64 {
         self.t_s / S_PER_H
     }
+
+    /// A plot over the whole run, in hours, its time axis linked to the other run-wide plot's;
+    /// `band_id` notes whether it drew an envelope (its axis label says so).
+    fn run_plot(
+        &self,
+        ui: &egui::Ui,
+        id: &str,
+        band_id: egui::Id,
+        y_axis: AxisHints<'static>,
+    ) -> egui_plot::Plot<'static> {
+        plot(id, self.width, ui.available_height().max(80.0), false)
+            .link_axis(self.link, [true, false])
+            .link_cursor(self.link, [true, false])
+            .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
+            .custom_y_axes(vec![y_axis])
+            .include_x(0.0)
+            .include_x(self.duration_s / S_PER_H)
+    }
 }
 
 /// Draws the four plots in `ui`, two by two, or one per row when `one_column`.
@@ -430,42 +448,32 @@ fn phi_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
     );
     let band_id = egui::Id::unique("plot_phi_band");
     legend_row(ui, &entries);
-    let resp = plot(
-        "plot_phi",
-        frame.width,
-        ui.available_height().max(80.0),
-        false,
-    )
-    .link_axis(frame.link, [true, false])
-    .link_cursor(frame.link, [true, false])
-    .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
-    .custom_y_axes(vec![y_axis("angle (arcsec)")])
-    .include_x(0.0)
-    .include_x(frame.duration_s / S_PER_H)
-    .show(ui, |p| {
-        let mut band = false;
-        // The companions first, under the solid lines they are drawn beside.
-        for c in 0..3 {
-            band |= dense_series(
-                p,
-                &format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
-                &component(&plotted.accumulated_arcsec, c),
-                SeriesStyle::dashed(ENU_LIGHT[c], 1.0),
-                frame.cycle_h,
-            );
-        }
-        for c in 0..3 {
-            band |= dense_series(
-                p,
-                &format!("φ_{}: navigation error", ENU[c]),
-                &component(&plotted.phi_arcsec, c),
-                SeriesStyle::solid(ENU_COLORS[c], 2.0),
-                frame.cycle_h,
-            );
-        }
-        let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
-        (clicked, band)
-    });
+    let resp = frame
+        .run_plot(ui, "plot_phi", band_id, y_axis("angle (arcsec)"))
+        .show(ui, |p| {
+            let mut band = false;
+            // The companions first, under the solid lines they are drawn beside.
+            for c in 0..3 {
+                band |= dense_series(
+                    p,
+                    &format!("∫ε_{} dt: the paper's accumulated angle", ENU[c]),
+                    &component(&plotted.accumulated_arcsec, c),
+                    SeriesStyle::dashed(ENU_LIGHT[c], 1.0),
+                    frame.cycle_h,
+                );
+            }
+            for c in 0..3 {
+                band |= dense_series(
+                    p,
+                    &format!("φ_{}: navigation error", ENU[c]),
+                    &component(&plotted.phi_arcsec, c),
+                    SeriesStyle::solid(ENU_COLORS[c], 2.0),
+                    frame.cycle_h,
+                );
+            }
+            let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
+            (clicked, band)
+        });
     set_band_drawn(ui, band_id, resp.inner.1);
     resp.inner.0
 }
@@ -502,31 +510,22 @@ fn position_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
         ui,
         &[LegendEntry::new(POSITION, Dash::Solid, label.clone())],
     );
-    let resp = plot(
-        "plot_position",
-        frame.width,
-        ui.available_height().max(80.0),
-        false,
-    )
-    .link_axis(frame.link, [true, false])
-    .link_cursor(frame.link, [true, false])
-    .custom_x_axes(vec![hours_axis(band_drawn(ui, band_id))])
-    .custom_y_axes(vec![y_axis(&label).placement(HPlacement::Left)])
-    .label_formatter(|hover| position_hover(hover, m_per_unit))
-    .include_y(0.0)
-    .include_x(0.0)
-    .include_x(frame.duration_s / S_PER_H)
-    .show(ui, |p| {
-        let points: Vec<[f64; 2]> = plotted
-            .position_error_m
-            .iter()
-            .map(|v| [v[0], v[1] / m_per_unit])
-            .collect();
-        let style = SeriesStyle::solid(POSITION, 1.5);
-        let band = dense_series(p, &label, &points, style, frame.cycle_h);
-        let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
-        (clicked, band)
-    });
+    let y = y_axis(&label).placement(HPlacement::Left);
+    let resp = frame
+        .run_plot(ui, "plot_position", band_id, y)
+        .label_formatter(|hover| position_hover(hover, m_per_unit))
+        .include_y(0.0)
+        .show(ui, |p| {
+            let points: Vec<[f64; 2]> = plotted
+                .position_error_m
+                .iter()
+                .map(|v| [v[0], v[1] / m_per_unit])
+                .collect();
+            let style = SeriesStyle::solid(POSITION, 1.5);
+            let band = dense_series(p, &label, &points, style, frame.cycle_h);
+            let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
+            (clicked, band)
+        });
     set_band_drawn(ui, band_id, resp.inner.1);
     resp.inner.0
 }
