@@ -416,16 +416,6 @@ fn compare_and_budget_print_their_json_and_refuse_bad_input() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-#[test]
-fn an_empty_file_is_the_default_scenario() {
-    let out = simulate_bytes("empty.toml", b"");
-    assert!(out.status.success());
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["name"], "what-if");
-    assert!((v["period_s"].as_f64().unwrap() - 60.0).abs() < 1e-9);
-    assert_eq!(v["periods"].as_array().unwrap().len(), 1440);
-}
-
 /// `budget --monte-carlo N` adds the draws as `docs/scenario-format.md` describes them: the
 /// `monte_carlo` key, drawn with the app's seed unless `--seed` names another.
 #[test]
@@ -476,4 +466,14 @@ fn budget_monte_carlo_draws_with_the_documented_seed() {
         assert!(docs.contains(word), "the docs name {word}");
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn an_empty_file_is_the_default_scenario() {
+    let out = simulate_bytes("empty.toml", b"");
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["name"], "what-if");
+    assert!((v["period_s"].as_f64().unwrap() - 60.0).abs() < 1e-9);
+    assert_eq!(v["periods"].as_array().unwrap().len(), 1440);
 }
