@@ -2,26 +2,28 @@
 //! error survives which scheme ([`matrix_view`]), and the error budget under calibration
 //! uncertainty with its Monte Carlo check ([`budget_view`]).
 //!
-//! Each view is a [`jobs::Job`] over the independent runs of [`crate::design`], stepped a time
-//! box per frame while its tab is open: the UI stays live, progress shows, and a changed scenario
+//! Each view is a [`Job`] over a list of independent runs of [`crate::design`] (the lists the
+//! command line runs whole), stepped a time box per frame while its tab is open: the UI stays live, progress shows, and a changed scenario
 //! replaces the job (the old one is dropped unfinished, which is all cancelling takes). A job is
 //! keyed by the part of the scenario it depends on, so loading a cell's or a row's scenario into
 //! the main view does not throw away the matrix or the ranking it came from.
 
 pub mod budget_view;
 pub mod compare_view;
-pub mod jobs;
 pub mod matrix_view;
 
+use super::clock::now_ms;
 use super::RinsApp;
-use crate::design::sensitivity::UnitSizes;
-use crate::design::SchemeChoice;
+use crate::design::budget::BudgetList;
+use crate::design::compare::CompareList;
+use crate::design::job::{Job, StepLimit};
+use crate::design::monte_carlo::{MonteCarloList, DEFAULT_SEED};
+use crate::design::run_list::RunList;
+use crate::design::sensitivity::{SensitivityList, UnitSizes};
+use crate::design::{DesignScheme, SchemeChoice};
 use crate::scenario::{ErrorTerm, Scenario, SchemePreset, SchemeSpec};
 use eframe::egui::{self, Color32, RichText};
-use jobs::{BudgetList, CompareList, Job, MonteCarloList, RunList, SensitivityList, StepLimit};
 
-/// The seed of the Monte Carlo draws (fixed: the same histogram every time for one scenario).
-pub const MONTE_CARLO_SEED: u64 = 20_261_214;
 /// Most Monte Carlo draws the view accepts.
 pub const MAX_DRAWS: usize = 100_000;
 
@@ -141,8 +143,22 @@ impl SchemeColumn {
         }
     }
 
-    /// `scenario`'s IMU under this scheme.
-    pub fn apply(&self, scenario: &Scenario) -> Scenario {
+    /// Whether `scenario` runs this scheme (highlighted in the views).
+    pub fn is_current(&self, scenario: &Scenario) -> bool {
+        match &self.scheme {
+            Some(spec) => &scenario.scheme == spec,
+            None => is_current(self.choice, scenario),
+        }
+    }
+}
+
+impl DesignScheme for SchemeColumn {
+    fn choice(&self) -> SchemeChoice {
+        self.choice
+    }
+
+    /// The whole scheme put in, or the preset applied.
+    fn apply(&self, scenario: &Scenario) -> Scenario {
         match &self.scheme {
             Some(spec) => {
                 let mut s = scenario.clone();
@@ -150,14 +166,6 @@ impl SchemeColumn {
                 s
             }
             None => self.choice.apply(scenario),
-        }
-    }
-
-    /// Whether `scenario` runs this scheme (highlighted in the views).
-    pub fn is_current(&self, scenario: &Scenario) -> bool {
-        match &self.scheme {
-            Some(spec) => &scenario.scheme == spec,
-            None => is_current(self.choice, scenario),
         }
     }
 }
@@ -194,8 +202,8 @@ pub struct DesignViews {
     step_limit: StepLimit,
     sizes: UnitSizes,
     draws: usize,
-    compare: Option<Keyed<CompareList>>,
-    sensitivity: Option<Keyed<SensitivityList>>,
+    compare: Option<Keyed<CompareList<SchemeColumn>>>,
+    sensitivity: Option<Keyed<SensitivityList<SchemeColumn>>>,
     budget: Option<Keyed<BudgetList>>,
     monte_carlo: Option<Keyed<MonteCarloList>>,
     restarts: u64,
@@ -306,16 +314,6 @@ impl DesignViews {
         self.step_limit = limit;
     }
 
-    /// The sensitivity matrix's unit sizes.
-    pub fn unit_sizes(&self) -> &UnitSizes {
-        &self.sizes
-    }
-
-    /// Changes the unit sizes (the matrix restarts on the next frame it shows).
-    pub fn set_unit_sizes(&mut self, sizes: UnitSizes) {
-        self.sizes = sizes;
-    }
-
     /// Number of Monte Carlo draws.
     pub fn draws(&self) -> usize {
         self.draws
@@ -332,12 +330,12 @@ impl DesignViews {
     }
 
     /// The comparison's job, once the Compare tab has been shown.
-    pub fn compare_job(&self) -> Option<&Job<CompareList>> {
+    pub fn compare_job(&self) -> Option<&Job<CompareList<SchemeColumn>>> {
         self.compare.as_ref().map(|k| &k.job)
     }
 
     /// The sensitivity matrix's job.
-    pub fn sensitivity_job(&self) -> Option<&Job<SensitivityList>> {
+    pub fn sensitivity_job(&self) -> Option<&Job<SensitivityList<SchemeColumn>>> {
         self.sensitivity.as_ref().map(|k| &k.job)
     }
 
@@ -439,7 +437,6 @@ impl DesignViews {
     /// Makes sure the open tab's jobs are for `scenario` (restarting them if not) and steps
     /// them within the frame's limit. Returns whether a job is still running.
     pub fn update(&mut self, scenario: &Scenario) -> bool {
-        let limit = self.step_limit;
         // The user's custom scheme is the one the scenario has when it is custom; a preset
         // loaded from a cell or a row leaves it a column.
         if scenario.scheme.preset == SchemePreset::Custom
@@ -449,74 +446,84 @@ impl DesignViews {
         }
         match self.tab {
             DesignTab::Run => false,
-            DesignTab::Compare => {
-                let columns = self.columns();
-                if ensure(
-                    &mut self.compare,
-                    compare_key(scenario),
-                    |l| l.columns == columns,
-                    || CompareList::from_columns(scenario, &columns),
-                ) {
-                    self.restarts += 1;
-                }
-                step(&mut self.compare, limit)
-            }
-            DesignTab::Sensitivity => {
-                let columns = self.columns();
-                let sizes = self.sizes;
-                if ensure(
-                    &mut self.sensitivity,
-                    sensitivity_key(scenario),
-                    |l| l.columns == columns && l.sizes == sizes,
-                    || SensitivityList::from_columns(scenario, &columns, &sizes),
-                ) {
-                    self.restarts += 1;
-                }
-                step(&mut self.sensitivity, limit)
-            }
-            DesignTab::Budget => {
-                let key = budget_key(scenario);
-                if ensure(
-                    &mut self.budget,
-                    key.clone(),
-                    |_| true,
-                    || BudgetList::new(scenario),
-                ) {
-                    self.restarts += 1;
-                }
-                // Without a sigma every draw is the nominal run: nothing to check.
-                let has_sigma = ErrorTerm::all()
-                    .into_iter()
-                    .any(|t| scenario.sigma(t) > 0.0);
-                let draws = if has_sigma { self.draws } else { 0 };
-                if ensure(
-                    &mut self.monte_carlo,
-                    key,
-                    |l| l.draws == draws,
-                    || MonteCarloList {
-                        scenario: scenario.clone(),
-                        seed: MONTE_CARLO_SEED,
-                        draws,
-                    },
-                ) {
-                    self.restarts += 1;
-                }
-                // The analytic budget first (a few dozen runs), then the draws.
-                let started = super::clock::now_ms();
-                let budget_running = step(&mut self.budget, limit);
-                let spent = super::clock::now_ms() - started;
-                let rest = StepLimit {
-                    budget_ms: (limit.budget_ms - spent).max(0.0),
-                    ..limit
-                };
-                let mc_running = if budget_running {
-                    true
-                } else {
-                    step(&mut self.monte_carlo, rest)
-                };
-                budget_running || mc_running
-            }
+            DesignTab::Compare => self.update_compare(scenario),
+            DesignTab::Sensitivity => self.update_sensitivity(scenario),
+            DesignTab::Budget => self.update_budget(scenario),
         }
+    }
+
+    /// The comparison's job for `scenario` and the columns, stepped.
+    fn update_compare(&mut self, scenario: &Scenario) -> bool {
+        let columns = self.columns();
+        if ensure(
+            &mut self.compare,
+            compare_key(scenario),
+            |l| l.columns == columns,
+            || CompareList::new(scenario, &columns),
+        ) {
+            self.restarts += 1;
+        }
+        step(&mut self.compare, self.step_limit)
+    }
+
+    /// The matrix's job for `scenario`, the columns and the unit sizes, stepped.
+    fn update_sensitivity(&mut self, scenario: &Scenario) -> bool {
+        let columns = self.columns();
+        let sizes = self.sizes;
+        if ensure(
+            &mut self.sensitivity,
+            sensitivity_key(scenario),
+            |l| l.columns == columns && l.sizes == sizes,
+            || SensitivityList::new(scenario, &columns, &sizes),
+        ) {
+            self.restarts += 1;
+        }
+        step(&mut self.sensitivity, self.step_limit)
+    }
+
+    /// The budget's and the Monte Carlo check's jobs for `scenario`, stepped: the analytic
+    /// budget first (a few dozen runs), then the draws in what is left of the frame's box.
+    fn update_budget(&mut self, scenario: &Scenario) -> bool {
+        let limit = self.step_limit;
+        let key = budget_key(scenario);
+        if ensure(
+            &mut self.budget,
+            key.clone(),
+            |_| true,
+            || BudgetList::new(scenario),
+        ) {
+            self.restarts += 1;
+        }
+        // Without a sigma every draw is the nominal run: nothing to check.
+        let has_sigma = ErrorTerm::all()
+            .into_iter()
+            .any(|t| scenario.sigma(t) > 0.0);
+        let draws = if has_sigma { self.draws } else { 0 };
+        if ensure(
+            &mut self.monte_carlo,
+            key,
+            |l| l.draws == draws,
+            || MonteCarloList {
+                scenario: scenario.clone(),
+                seed: DEFAULT_SEED,
+                draws,
+            },
+        ) {
+            self.restarts += 1;
+        }
+        let started = now_ms();
+        let budget_running = step(&mut self.budget, limit);
+        let spent = now_ms() - started;
+        let rest = StepLimit {
+            budget_ms: (limit.budget_ms - spent).max(0.0),
+            ..limit
+        };
+        let mc_running = if budget_running {
+            true
+        } else {
+            step(&mut self.monte_carlo, rest)
+        };
+        budget_running || mc_running
     }
 
     /// The open tab's progress line, while its jobs run.
@@ -597,7 +604,7 @@ impl DesignViews {
 fn step<L: RunList>(slot: &mut Option<Keyed<L>>, limit: StepLimit) -> bool {
     match slot {
         Some(k) if !k.job.is_finished() => {
-            k.job.step(limit);
+            k.job.step(limit, now_ms);
             !k.job.is_finished()
         }
         _ => false,
