@@ -185,6 +185,51 @@ impl IntervalMap {
     }
 }
 
+/// `e^{A tau} v` by the Taylor series applied to the vector, summed until a term no longer
+/// changes the sum: the cheap exponential a cut piece's parts need (a matrix exponential for
+/// every part of every cut piece cost seconds on a swaying ship, whose body rates cross zero
+/// several times a sway period). The error model's fastest mode is the Schuler frequency,
+/// `1.24e-3` rad/s, so over a piece (at most 120 s) the terms fall at least as fast as
+/// `0.15^k / k!`.
+pub fn exp_times(a: &StateMatrix, tau_s: f64, v: &StateVector) -> StateVector {
+    let mut sum = *v;
+    let mut term = *v;
+    for k in 1..MAX_TAYLOR_TERMS {
+        term = a * term * (tau_s / k as f64);
+        let before = sum;
+        sum += term;
+        if sum == before {
+            break;
+        }
+    }
+    sum
+}
+
+/// Most terms [`exp_times`] sums (it stops earlier as soon as a term adds nothing).
+const MAX_TAYLOR_TERMS: usize = 40;
+
+/// The forced response `int_0^h e^{A (h - s)} b(s) ds` of an interval whose forcing `b` has
+/// kinks at `cuts` (offsets, sorted, strictly inside): 8-point Gauss-Legendre on each part
+/// between kinks, `e^{A (h - s_k)}` applied by [`exp_times`], so no interval map is built.
+pub fn forced_response_in_parts(
+    a: &StateMatrix,
+    h_s: f64,
+    cuts: &[f64],
+    mut forcing_at: impl FnMut(f64) -> StateVector,
+) -> StateVector {
+    let mut g = StateVector::zeros();
+    let mut start_s = 0.0;
+    for &end_s in cuts.iter().chain(std::iter::once(&h_s)) {
+        let half = 0.5 * (end_s - start_s);
+        for (x, w) in GL_NODES.iter().zip(GL_WEIGHTS) {
+            let s = start_s + half * (1.0 + x);
+            g += exp_times(a, h_s - s, &forcing_at(s)) * (w * half);
+        }
+        start_s = end_s;
+    }
+    g
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -200,6 +245,42 @@ mod tests {
             .map(|(x, w)| w * x.powi(14))
             .sum();
         assert_relative_eq!(x14, 2.0 / 15.0, epsilon = 1e-14);
+    }
+
+    #[test]
+    fn exp_times_is_the_matrix_exponential_over_a_piece() {
+        let earth = EarthModel::Wgs84.at_latitude(0.7);
+        let a = error_dynamics_matrix(&earth);
+        let v =
+            StateVector::from_fn(|i, _| (i as f64 + 1.0) * if i % 2 == 0 { 1e-6 } else { -3e-5 });
+        for tau in [0.01, 3.0, 120.0] {
+            let want = (a * tau).exp() * v;
+            let got = exp_times(&a, tau, &v);
+            for i in 0..STATE_DIM {
+                assert!(
+                    (got[i] - want[i]).abs() <= 1e-13 * want[i].abs() + 1e-25,
+                    "tau {tau}, state {i}: {} vs {}",
+                    got[i],
+                    want[i]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn forced_response_in_parts_is_the_interval_maps_on_a_smooth_forcing() {
+        let earth = EarthModel::Sphere.at_latitude(0.3);
+        let a = error_dynamics_matrix(&earth);
+        let b = |s: f64| StateVector::from_fn(|i, _| (0.05 * s + i as f64).sin() * 1e-7);
+        let map = IntervalMap::new(&a, 20.0);
+        let whole = map.forced_response(&map.node_offsets_s.map(b));
+        let parts = forced_response_in_parts(&a, 20.0, &[3.0, 11.5], b);
+        for i in 0..STATE_DIM {
+            assert!(
+                (parts[i] - whole[i]).abs() <= 1e-12 * whole.amax(),
+                "state {i}"
+            );
+        }
     }
 
     #[test]

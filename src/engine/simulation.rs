@@ -21,8 +21,8 @@ use super::attitude::{rot_z, GimbalState, ImuMounting};
 use super::drift::{bias_period_integral, closed_form_period_integral, delta_prime, ErrorSources};
 use super::earth::{EarthAtLatitude, EarthModel};
 use super::navigation::{
-    error_dynamics_matrix, forcing_vector, IntervalMap, NavErrorState, StateMatrix, StateVector,
-    NODES_PER_INTERVAL,
+    error_dynamics_matrix, forced_response_in_parts, forcing_vector, IntervalMap, NavErrorState,
+    StateMatrix, StateVector, NODES_PER_INTERVAL,
 };
 use super::scheme::{Scheme, Step};
 use super::sensor_errors::{AccelErrors, GyroErrors};
@@ -681,6 +681,13 @@ impl Quadrature {
         let cuts = self.kinks(at, map.h_s);
         if cuts.is_empty() {
             return self.smooth_forced(map, at);
+        }
+        if self.vehicle.is_moving() {
+            // Kinks are frequent on a moving deck: no interval maps for the parts.
+            return forced_response_in_parts(&self.a, map.h_s, &cuts, |s| {
+                let (eps, nabla) = self.sources.eps_and_nabla_n(&self.motion(at.later(s)));
+                forcing_vector(&eps, &nabla)
+            });
         }
         let mut g = StateVector::zeros();
         let mut start_s = 0.0;
