@@ -238,15 +238,22 @@ impl VehicleMotion {
             return ImuMotion::on_level_ground(gimbals, m);
         }
         let vehicle = self.state_from(t_s, side);
+        let on_deck = self.gimbals_on_deck(gimbals, &vehicle);
+        ImuMotion {
+            c_b_n: vehicle.c_v_n * on_deck.c_b_n(m),
+            w_nb_n: vehicle.w_nv_n + vehicle.c_v_n * on_deck.w_nb_n(),
+        }
+    }
+
+    /// The gimbals as they stand on the deck: the scheme's, less the vehicle's change of yaw
+    /// about the outer axis under heading isolation.
+    pub fn gimbals_on_deck(&self, gimbals: &GimbalState, vehicle: &VehicleState) -> GimbalState {
         let mut on_deck = *gimbals;
         if self.isolate_heading {
             on_deck.angles.outer_rad -= vehicle.yaw_change_rad;
             on_deck.outer_rate_rad_s -= vehicle.yaw_rate_rad_s;
         }
-        ImuMotion {
-            c_b_n: vehicle.c_v_n * on_deck.c_b_n(m),
-            w_nb_n: vehicle.w_nv_n + vehicle.c_v_n * on_deck.w_nb_n(),
-        }
+        on_deck
     }
 
     /// Times strictly inside `(t0_s, t1_s)` where the vehicle's rate jumps (a course change

@@ -177,8 +177,8 @@ pub fn index_of(id: &str) -> Option<usize> {
 }
 
 /// The lessons: first the auto-compensation the paper builds on (its introduction), then the
-/// paper's sections in order.
-pub const LESSONS: [Lesson; 13] = [
+/// paper's sections in order, then the moving vehicle.
+pub const LESSONS: [Lesson; 16] = [
     lesson(
         "A. Auto-compensation (1/2): a static IMU",
         scenario_file!("intro_1_auto_compensation_static.toml"),
@@ -424,6 +424,60 @@ pub const LESSONS: [Lesson; 13] = [
             fig("end_n_arcsec", "−90 459"),
             fig("end_n_deg", "−25"),
             fig("dual16_n_arcsec", "−128"),
+        ],
+    ),
+lesson(
+        "V. The ship turns (1/2): no isolation",
+        scenario_file!("vehicle_1_ship_turns.toml"),
+        "∫ε_U dt = δK_z·(2π·turns of the IMU about U + ω_ieU·t)",
+        "Lesson C's IMU (δK_z = 10 ppm) reversing at 6°/s on a ship that changes course by +90° \
+         (at 3°/s) every 3 h: eight turns, two full circles in 24 h. Reversing cancels the \
+         scheme's own turns, but the ship's turn the IMU about U as well and nothing turns them \
+         back: each 90° turn adds δK_z·π/2 = {per_turn_arcsec}\" about U (a spike of {period_with_turn_arcsec}\" in the period \
+         plot, at 2 h, 5 h, ...), each full circle 2π·δK_z = {per_circle_arcsec}\". After 24 h ∫ε_U dt is \
+         {acc_24h_u_arcsec}\" and the position error {pos_24h_m} m. The next lesson isolates the heading.",
+        &[
+            fig("per_turn_arcsec", "3.24"),
+            fig("period_with_turn_arcsec", "3.25"),
+            fig("per_circle_arcsec", "12.96"),
+            fig("acc_24h_u_arcsec", "32.42"),
+            fig("pos_24h_m", "426"),
+        ],
+    ),
+    lesson(
+        "V. The ship turns (2/2): heading isolated",
+        scenario_file!("vehicle_1_ship_turns_isolated.toml"),
+        "α → α − (ψ(t) − ψ0): the outer gimbal takes out the ship's yaw",
+        "The same ship and turns with heading isolation: the outer gimbal turns by minus the \
+         ship's change of yaw, so in n the IMU turns by the reversing scheme alone, as on a ship \
+         at rest. What is left after 24 h is the scale factor's Earth-rate part, \
+         δK_z·ω_ieU·t = {earth_rate_part_arcsec}\": ∫ε_U dt = {acc_24h_u_arcsec}\", {removed_arcsec}\" less than without \
+         isolation (the two circles), and the position error {pos_24h_m} m instead of {pos_unisolated_m} m. \
+         This is why marine systems isolate the heading.",
+        &[
+            fig("earth_rate_part_arcsec", "6.50"),
+            fig("acc_24h_u_arcsec", "6.50"),
+            fig("removed_arcsec", "25.92"),
+            fig("pos_24h_m", "87.6"),
+            fig("pos_unisolated_m", "426"),
+        ],
+    ),
+    lesson(
+        "V. Roll and pitch: the outer axis swings",
+        scenario_file!("vehicle_2_roll_and_pitch.toml"),
+        "C_b^n = C_v^n·Rz(α)·Rx(β)·M,   C_v^n = Rz(ψ)·Rx(θ)·Ry(γ)",
+        "Sec. 3.2's aligned axis (all η = 10\", reversing at 6°/s) on a ship rolling 10° (8 s) and \
+         pitching 4° (6 s): the deck swings the outer axis, and the gyros sense the sway's rates \
+         through ΔC. Yet what survives a 120 s period is still eq. (20)'s East term, a little \
+         smaller: {per_period_e_arcsec}\" against {at_rest_per_period_e_arcsec}\" at rest (the swinging axis sees \
+         less of ω_ieN), while N and U stay zero. After 24 h ∫ε_E dt is {acc_24h_e_arcsec}\" against \
+         {at_rest_acc_24h_e_arcsec}\" at rest: roll and pitch do not spoil the cancellation of sec. 3.2; \
+         the ship's turns do (lessons V 1/2).",
+        &[
+            fig("per_period_e_arcsec", "−0.0751"),
+            fig("at_rest_per_period_e_arcsec", "−0.0758"),
+            fig("acc_24h_e_arcsec", "−54.07"),
+            fig("at_rest_acc_24h_e_arcsec", "−54.56"),
         ],
     ),
 ];

@@ -146,6 +146,8 @@ mod palette {
     pub const EARTH_RATE: [f32; 4] = [0.25, 0.90, 0.92, 1.0];
     pub const GYRO_BIAS: [f32; 4] = [1.0, 0.35, 0.75, 1.0];
     pub const ACCEL_BIAS: [f32; 4] = [0.95, 0.85, 0.30, 1.0];
+    pub const DECK: [f32; 4] = [0.30, 0.34, 0.30, 1.0];
+    pub const DECK_LABEL: [f32; 4] = [0.70, 0.80, 0.65, 1.0];
 }
 
 /// Length of a bias glyph: grows with the decade of the bias over `unit` (a bias of `unit` is
@@ -268,6 +270,8 @@ pub const INNER_RING_RADIUS: f32 = 1.5;
 
 /// The height of the ground grid, under the gimbals; the ENU frame stands on it.
 const FLOOR: f32 = -2.3;
+/// Height of the vehicle's deck, the plate the outer shaft stands on.
+const DECK_Z: f32 = FLOOR + 0.05;
 
 /// Builds the scene for `input` at time `t_s`, gyro mounting errors drawn `exaggeration` times
 /// their size, seen by `camera` in a viewport of `aspect` = width / height.
@@ -283,10 +287,21 @@ pub fn build_scene(
         lines: Vec::new(),
         labels: Vec::new(),
     };
-    let state = input.scheme.state_at(t_s);
-    let c_b_n = state.c_b_n(&input.imu.initial_attitude_m());
+    let vehicle = input.vehicle.state_at(t_s);
+    let state = input
+        .vehicle
+        .gimbals_on_deck(&input.scheme.state_at(t_s), &vehicle);
+    let c_b_n = input.imu_motion_at(t_s).c_b_n;
     ground_grid(&mut b);
-    gimbals(&mut b, &state);
+    // The paper's vehicle (at rest, level, heading North) is not drawn: the gimbals stand on
+    // the ground grid as they always did.
+    let c_v_n = if input.vehicle.is_paper_case() {
+        Matrix3::identity()
+    } else {
+        deck(&mut b, &vehicle.c_v_n);
+        vehicle.c_v_n
+    };
+    gimbals(&mut b, &c_v_n, &state);
     // The IMU block in the body frame.
     b.mesh(
         MeshKind::Cube,
@@ -328,23 +343,39 @@ fn ground_grid(b: &mut Builder) {
     }
 }
 
+/// The vehicle's deck under the gimbals at its attitude `c_v_n`: a plate with its bow (the
+/// vehicle's forward axis, y) marked, so roll, pitch and turns can be seen.
+fn deck(b: &mut Builder, c_v_n: &Matrix3<f64>) {
+    let c = m3_to_m4(c_v_n);
+    b.mesh(
+        MeshKind::Cube,
+        c * translation(Vector3::new(0.0, 0.0, DECK_Z)) * scale(1.1, 1.7, 0.04),
+        palette::DECK,
+    );
+    b.mesh(
+        MeshKind::Cone,
+        c * translation(Vector3::new(0.0, 2.6, DECK_Z)) * z_to(Vector3::y()) * scale(0.5, 0.5, 0.8),
+        palette::DECK,
+    );
+    let bow = (c_v_n * Vector3::new(0.0, 2.5, f64::from(DECK_Z))).cast::<f32>();
+    b.label(bow, "bow (vehicle y)", palette::DECK_LABEL);
+}
+
 /// The outer axis (the vertical shaft) and ring, the inner axis and ring, at the gimbal
-/// angles of `state`.
-fn gimbals(b: &mut Builder, state: &GimbalState) {
-    let l_outer = rot_z(state.angles.outer_rad);
+/// angles of `state`, on a deck at attitude `c_v_n` (the identity on level ground).
+fn gimbals(b: &mut Builder, c_v_n: &Matrix3<f64>, state: &GimbalState) {
+    let l_outer = c_v_n * rot_z(state.angles.outer_rad);
     let inner_frame = l_outer * rot_x(state.angles.inner_rad);
-    // Outer axis: the vertical shaft, fixed along U.
+    let deck = m3_to_m4(c_v_n);
+    // Outer axis: the vertical shaft, fixed along the deck's up (U when level).
     b.mesh(
         MeshKind::Cylinder,
-        translation(Vector3::new(0.0, 0.0, FLOOR))
+        deck * translation(Vector3::new(0.0, 0.0, FLOOR))
             * scale(0.035, 0.035, -FLOOR + OUTER_RING_RADIUS + 0.25),
         palette::SHAFT,
     );
-    b.label(
-        Vector3::new(0.0, 0.0, OUTER_RING_RADIUS + 0.45),
-        "outer axis (U)",
-        palette::SHAFT,
-    );
+    let outer_label = c_v_n * Vector3::new(0.0, 0.0, f64::from(OUTER_RING_RADIUS) + 0.45);
+    b.label(outer_label.cast::<f32>(), "outer axis (U)", palette::SHAFT);
     // Outer ring in the outer gimbal's x-z plane: it carries the inner axis bearings at +-x.
     b.mesh(
         MeshKind::Torus,
@@ -354,7 +385,7 @@ fn gimbals(b: &mut Builder, state: &GimbalState) {
         palette::OUTER_RING,
     );
     // Inner axis L(alpha) x, between the outer ring's bearings.
-    let inner_axis = state.inner_axis_n().cast::<f32>();
+    let inner_axis = (c_v_n * state.inner_axis_n()).cast::<f32>();
     b.mesh(
         MeshKind::Cylinder,
         translation(-inner_axis * OUTER_RING_RADIUS)

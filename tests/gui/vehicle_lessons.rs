@@ -1,0 +1,138 @@
+//! The moving-vehicle lessons: each number of their texts is computed here from its equation
+//! or taken from the engine, and must round to the figure the text shows (as
+//! `tests/gui/lessons.rs` does for the paper's lessons).
+
+use rins_explorer::engine::earth::EARTH_RATE_RAD_S;
+use rins_explorer::engine::mounting::ARCSEC_PER_RAD;
+use rins_explorer::engine::simulation::{simulate, SimulationOutput};
+use rins_explorer::gui::lessons::{Figure, Lesson, LESSONS};
+use std::f64::consts::{FRAC_PI_2, TAU};
+
+const TURNS: &str = "vehicle_1_ship_turns.toml";
+const ISOLATED: &str = "vehicle_1_ship_turns_isolated.toml";
+const SWAY: &str = "vehicle_2_roll_and_pitch.toml";
+const AT_REST: &str = "sec3_2_aligned_axis.toml";
+
+fn lesson(file: &str) -> &'static Lesson {
+    LESSONS
+        .iter()
+        .find(|l| l.file == file)
+        .expect("lesson exists")
+}
+
+fn figure(file: &str, name: &str) -> &'static Figure {
+    lesson(file)
+        .figure(name)
+        .unwrap_or_else(|| panic!("{file} has no figure {name}"))
+}
+
+/// `v` rounds to figure `name` of lesson `file`, as shown.
+fn shows(v: f64, file: &str, name: &str) {
+    let f = figure(file, name);
+    assert!(
+        (v - f.value()).abs() <= f.half_step() * (1.0 + 1e-9),
+        "{file} {name}: computed {v}, the text shows {}",
+        f.shown
+    );
+}
+
+fn run(file: &str) -> SimulationOutput {
+    let input = lesson(file).scenario().unwrap().to_input().unwrap();
+    simulate(&input, 200)
+}
+
+fn acc_u_arcsec(out: &SimulationOutput) -> f64 {
+    out.final_sample.state.eps_integral_n.z * ARCSEC_PER_RAD
+}
+
+#[test]
+fn the_ship_turns_lessons_state_the_closed_forms_and_the_engines_numbers() {
+    let scenario = lesson(TURNS).scenario().unwrap();
+    let dk = scenario.gyro_scale_factor_ppm.z * 1e-6;
+    // Each 90 deg course change turns the z gyro by pi/2 more: dK pi/2, a circle 2 pi dK.
+    shows(dk * FRAC_PI_2 * ARCSEC_PER_RAD, TURNS, "per_turn_arcsec");
+    shows(dk * TAU * ARCSEC_PER_RAD, TURNS, "per_circle_arcsec");
+    let turning = run(TURNS);
+    let isolated = run(ISOLATED);
+    let (with_turns, without) = (acc_u_arcsec(&turning), acc_u_arcsec(&isolated));
+    shows(with_turns, TURNS, "acc_24h_u_arcsec");
+    shows(without, ISOLATED, "acc_24h_u_arcsec");
+    // Isolation leaves the Earth-rate part dK w_ieU t, and removes the two circles exactly.
+    let w_ie_u = EARTH_RATE_RAD_S * scenario.latitude_deg.to_radians().sin();
+    let earth_part = dk * w_ie_u * 24.0 * 3600.0 * ARCSEC_PER_RAD;
+    shows(earth_part, ISOLATED, "earth_rate_part_arcsec");
+    assert!((without - earth_part).abs() < 1e-6 * earth_part);
+    let circles = 2.0 * dk * TAU * ARCSEC_PER_RAD;
+    assert!((with_turns - without - circles).abs() < 1e-6 * circles);
+    shows(with_turns - without, ISOLATED, "removed_arcsec");
+    // The period that holds the first turn (at 2 h: period 60 of 120 s) shows it as a spike.
+    let spike = turning.periods.get(60).unwrap().z * ARCSEC_PER_RAD;
+    shows(spike, TURNS, "period_with_turn_arcsec");
+    let quiet = turning.periods.get(59).unwrap().z * ARCSEC_PER_RAD;
+    assert!(quiet.abs() < 0.01 * spike, "period 59: {quiet}");
+    shows(turning.final_sample.position_error_m, TURNS, "pos_24h_m");
+    shows(
+        turning.final_sample.position_error_m,
+        ISOLATED,
+        "pos_unisolated_m",
+    );
+    shows(
+        isolated.final_sample.position_error_m,
+        ISOLATED,
+        "pos_24h_m",
+    );
+}
+
+#[test]
+fn the_roll_and_pitch_lesson_states_the_engines_numbers_beside_the_ship_at_rest() {
+    let swaying = run(SWAY);
+    let at_rest = run(AT_REST);
+    let arcsec = |v: f64| v * ARCSEC_PER_RAD;
+    let period = swaying.periods.get(0).unwrap();
+    shows(arcsec(period.x), SWAY, "per_period_e_arcsec");
+    shows(
+        arcsec(at_rest.periods.get(0).unwrap().x),
+        SWAY,
+        "at_rest_per_period_e_arcsec",
+    );
+    let acc = swaying.final_sample.state.eps_integral_n;
+    shows(arcsec(acc.x), SWAY, "acc_24h_e_arcsec");
+    shows(
+        arcsec(at_rest.final_sample.state.eps_integral_n.x),
+        SWAY,
+        "at_rest_acc_24h_e_arcsec",
+    );
+    // N and U stay zero, as the text says (to far below what a period plot shows).
+    for p in swaying.periods.iter().take(50) {
+        assert!(
+            arcsec(p.y).abs() < 1e-6 && arcsec(p.z).abs() < 1e-6,
+            "{p:?}"
+        );
+    }
+}
+
+/// Renders the vehicle lessons at 1280x720 (a projector) into `$RINS_SHOTS_DIR` (default
+/// `target/shots`), mid-turn and mid-sway, for a person to look at:
+/// `cargo test --test gui vehicle_lessons:: -- --ignored`.
+#[test]
+#[ignore = "writes screenshots for review; run with --ignored"]
+fn screenshots_of_the_vehicle_lessons() {
+    use crate::harness::rendered;
+    use rins_explorer::gui::Startup;
+    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
+        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
+        std::path::PathBuf::from,
+    );
+    std::fs::create_dir_all(&dir).unwrap();
+    // 2 h 15 s: halfway through the first course change.
+    for (file, t_s) in [(TURNS, 7215.0), (ISOLATED, 7215.0), (SWAY, 1002.0)] {
+        let startup = Startup {
+            scenario: Some(lesson(file).scenario().unwrap()),
+            lesson: Some(lesson(file).id().into()),
+            ..Default::default()
+        };
+        let mut h = rendered(startup, eframe::egui::vec2(1280.0, 720.0), t_s);
+        let image = h.render().unwrap();
+        image.save(dir.join(format!("{}.png", lesson(file).id()))).unwrap();
+    }
+}
