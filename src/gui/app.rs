@@ -295,9 +295,10 @@ impl RinsApp {
     /// Runs the engine on the current scenario (the result now, or from a worker later).
     pub(super) fn recompute(&mut self, ctx: &egui::Context) {
         persistence::remember_in_url(&self.scenario, self.view.lesson.as_deref());
-        let run = self
-            .frame_times
-            .time_engine(|| self.runner.start(ctx, &self.scenario, self.view.cycle_ends));
+        let run = self.frame_times.time_engine(|| {
+            self.runner
+                .start(ctx, &self.scenario, self.view.run_options())
+        });
         if let Some(run) = run {
             self.apply_run(run);
         }

@@ -2,9 +2,10 @@
 
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::engine::simulation::{
-    cycle_periods, PeriodAccumulations, Propagation, PropagationOptions, SimulationInput,
-    SimulationOutput,
+    cycle_periods, NavSample, PeriodAccumulations, Propagation, PropagationOptions,
+    SimulationInput, SimulationOutput,
 };
+use crate::engine::strapdown::ExactRun;
 pub use crate::engine::units::{M_PER_NMI, S_PER_H};
 use crate::scenario::{FieldError, Scenario};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -17,6 +18,20 @@ pub const MAX_PERIOD_BARS: usize = 1500;
 pub const EPS_POINTS: usize = 720;
 /// How many periods the `eps^n` plot spans.
 pub const EPS_WINDOW_PERIODS: f64 = 3.0;
+/// The update rate of the app's exact strapdown, Hz: converged there to 1e-5 of the result
+/// (`tests/engine/strapdown.rs`), and ten times faster than the command line's 100 Hz.
+pub const APP_EXACT_RATE_HZ: f64 = 10.0;
+
+/// How a run is computed, as the user chose.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RunOptions {
+    /// Sample the navigation error only where a whole cycle ends
+    /// ([`PropagationOptions::samples_at_cycle_ends`]), when the cycle is short.
+    pub cycle_ends: bool,
+    /// Also run the exact strapdown ([`crate::engine::strapdown`]) for its navigation error,
+    /// drawn beside the linear model's.
+    pub exact: bool,
+}
 
 /// One run: the engine's input and output for the current scenario.
 pub struct Run {
@@ -32,6 +47,8 @@ pub struct Run {
     pub cycle_periods: Option<usize>,
     /// [`whole_cycles_accumulation`] of the run: periods spanned, `int eps^n dt` (rad).
     pub whole_cycles: (usize, nalgebra::Vector3<f64>),
+    /// The exact strapdown's navigation error, when asked for ([`RunOptions::exact`]).
+    pub exact: Option<Vec<NavSample>>,
 }
 
 impl Run {
@@ -39,7 +56,16 @@ impl Run {
     /// whole cycle ends (see [`PropagationOptions::samples_at_cycle_ends`]), and only when
     /// the cycle is short (see [`Run::short_cycle_s`]).
     pub fn compute(scenario: &Scenario, cycle_ends: bool) -> Result<Self, FieldError> {
-        Ok(PendingRun::start(scenario, cycle_ends)?.finish())
+        let options = RunOptions {
+            cycle_ends,
+            exact: false,
+        };
+        Self::compute_with(scenario, options)
+    }
+
+    /// [`Run::compute`] with every option.
+    pub fn compute_with(scenario: &Scenario, options: RunOptions) -> Result<Self, FieldError> {
+        Ok(PendingRun::start_with(scenario, options)?.finish())
     }
 
     /// [`Run::compute`], unless `stop` is set while it runs (the user changed the scenario
@@ -47,11 +73,11 @@ impl Run {
     /// (the bits of an `f64` from 0 to 1), for a progress bar.
     pub fn compute_unless_stopped(
         scenario: &Scenario,
-        cycle_ends: bool,
+        options: RunOptions,
         stop: &AtomicBool,
         fraction_done: &AtomicU64,
     ) -> Result<Option<Self>, FieldError> {
-        let mut pending = PendingRun::start(scenario, cycle_ends)?;
+        let mut pending = PendingRun::start_with(scenario, options)?;
         while !pending.advance(PendingRun::SLICE_WORK) {
             if stop.load(Ordering::Relaxed) {
                 return Ok(None);
@@ -71,6 +97,9 @@ pub struct PendingRun {
     cycle_periods: Option<usize>,
     propagation: Propagation,
     periods: PeriodAccumulations,
+    /// The exact strapdown, once the linear run is walked, if asked for.
+    exact: Option<ExactRun>,
+    exact_asked: bool,
 }
 
 impl PendingRun {
@@ -80,35 +109,68 @@ impl PendingRun {
 
     /// The run of `scenario` at its start; `Err` names the field the engine cannot take.
     pub fn start(scenario: &Scenario, cycle_ends: bool) -> Result<Self, FieldError> {
+        let options = RunOptions {
+            cycle_ends,
+            exact: false,
+        };
+        Self::start_with(scenario, options)
+    }
+
+    /// [`PendingRun::start`] with every option.
+    pub fn start_with(scenario: &Scenario, options: RunOptions) -> Result<Self, FieldError> {
+        let cycle_ends = options.cycle_ends;
         let input = scenario.to_input()?;
         let short_cycle_s = short_cycle_s(&input);
         let cycle_periods = cycle_periods(&input.scheme);
-        let options = PropagationOptions {
+        let propagation_options = PropagationOptions {
             samples_at_cycle_ends: cycle_ends && short_cycle_s.is_some(),
             ..Default::default()
         };
-        let propagation = Propagation::new(&input, NAV_SAMPLES, options);
+        let propagation = Propagation::new(&input, NAV_SAMPLES, propagation_options);
         Ok(Self {
             input,
             short_cycle_s,
             cycle_periods,
             propagation,
             periods: PeriodAccumulations::default(),
+            exact: None,
+            exact_asked: options.exact,
         })
     }
 
-    /// Walks on by about `work` units ([`Propagation::advance`]); whether the run is complete.
+    /// Walks on by about `work` units ([`Propagation::advance`], then the exact run's steps,
+    /// [`ExactRun::advance`]); whether the run is complete.
     pub fn advance(&mut self, work: usize) -> bool {
-        self.propagation.advance(&mut self.periods, work)
+        if !self.propagation.advance(&mut self.periods, work) {
+            return false;
+        }
+        if !self.exact_asked {
+            return true;
+        }
+        let input = &self.input;
+        self.exact
+            .get_or_insert_with(|| ExactRun::new(input, APP_EXACT_RATE_HZ, NAV_SAMPLES))
+            .advance(work)
     }
 
-    /// How far the run is, 0 to 1.
+    /// How far the run is, 0 to 1 (with the exact run, the linear one is its first tenth).
     pub fn fraction_done(&self) -> f64 {
-        self.propagation.fraction_done()
+        let linear = self.propagation.fraction_done();
+        if !self.exact_asked {
+            return linear;
+        }
+        let exact = self.exact.as_ref().map_or(0.0, ExactRun::fraction_done);
+        0.1 * linear + 0.9 * exact
     }
 
     /// Walks what is left and gives the run.
     pub fn finish(mut self) -> Run {
+        let exact = self.exact_asked.then(|| {
+            self.exact
+                .take()
+                .unwrap_or_else(|| ExactRun::new(&self.input, APP_EXACT_RATE_HZ, NAV_SAMPLES))
+                .finish()
+        });
         let streamed = self.propagation.finish(&mut self.periods);
         let output = SimulationOutput::from_parts(streamed, self.periods);
         let whole_cycles = whole_cycles_accumulation(&output, self.cycle_periods.unwrap_or(1));
@@ -118,6 +180,7 @@ impl PendingRun {
             output,
             short_cycle_s: self.short_cycle_s,
             cycle_periods: self.cycle_periods,
+            exact,
         }
     }
 }
@@ -150,6 +213,10 @@ pub struct Plotted {
     pub accumulated_arcsec: Vec<[f64; 4]>,
     /// Horizontal position error (m) as `[t_h, m]`.
     pub position_error_m: Vec<[f64; 2]>,
+    /// The exact strapdown's `phi` (arcsec) as `[t_h, E, N, U]`; empty without it.
+    pub exact_phi_arcsec: Vec<[f64; 4]>,
+    /// The exact strapdown's position error (m) as `[t_h, m]`; empty without it.
+    pub exact_position_error_m: Vec<[f64; 2]>,
 }
 
 impl Plotted {
@@ -190,6 +257,18 @@ impl Plotted {
             position_error_m: out
                 .samples
                 .iter()
+                .map(|s| [s.t_s / S_PER_H, s.position_error_m])
+                .collect(),
+            exact_phi_arcsec: run
+                .exact
+                .iter()
+                .flatten()
+                .map(|s| xyz(s.t_s, s.state.phi_n * ARCSEC_PER_RAD))
+                .collect(),
+            exact_position_error_m: run
+                .exact
+                .iter()
+                .flatten()
                 .map(|s| [s.t_s / S_PER_H, s.position_error_m])
                 .collect(),
         }

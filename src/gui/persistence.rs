@@ -34,6 +34,8 @@ pub(super) struct ViewState {
     /// The hours plots sampled only where a whole cycle ends (the engine's
     /// `samples_at_cycle_ends`).
     pub(super) cycle_ends: bool,
+    /// The exact strapdown's navigation error drawn beside the linear model's.
+    pub(super) exact: bool,
 }
 
 impl Default for ViewState {
@@ -45,11 +47,20 @@ impl Default for ViewState {
             t_s: 0.0,
             lesson: None,
             cycle_ends: false,
+            exact: false,
         }
     }
 }
 
 impl ViewState {
+    /// How the runs are computed, as this view asks.
+    pub(super) fn run_options(&self) -> super::model::RunOptions {
+        super::model::RunOptions {
+            cycle_ends: self.cycle_ends,
+            exact: self.exact,
+        }
+    }
+
     /// The stored view with every value the app could not use replaced by its default, and
     /// what was replaced (stored state is checked as strictly as files and links: a NaN camera
     /// draws a black view, a speed of -1 plays backwards).

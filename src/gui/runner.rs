@@ -6,7 +6,7 @@
 
 #[cfg(target_arch = "wasm32")]
 use super::model::PendingRun;
-use super::model::Run;
+use super::model::{Run, RunOptions};
 use crate::scenario::Scenario;
 use eframe::egui;
 #[cfg(not(target_arch = "wasm32"))]
@@ -21,8 +21,8 @@ pub const SLOW_RUN_MS: f64 = 30.0;
 pub(super) type RunResult = Result<Run, String>;
 
 #[cfg(not(target_arch = "wasm32"))]
-fn compute(scenario: &Scenario, cycle_ends: bool) -> RunResult {
-    Run::compute(scenario, cycle_ends).map_err(|e| e.to_string())
+fn compute(scenario: &Scenario, options: RunOptions) -> RunResult {
+    Run::compute_with(scenario, options).map_err(|e| e.to_string())
 }
 
 /// Runs the engine for the app, in the frame of the change or on a worker thread.
@@ -73,7 +73,7 @@ impl Runner {
         &mut self,
         ctx: &egui::Context,
         scenario: &Scenario,
-        cycle_ends: bool,
+        options: RunOptions,
     ) -> Option<RunResult> {
         // Whatever a worker is computing is stale now: stop it.
         self.stop_pending.store(true, Ordering::Relaxed);
@@ -90,7 +90,7 @@ impl Runner {
             std::thread::spawn(move || {
                 let _alive = alive;
                 let started = std::time::Instant::now();
-                let run = Run::compute_unless_stopped(&scenario, cycle_ends, &stop, &fraction_done);
+                let run = Run::compute_unless_stopped(&scenario, options, &stop, &fraction_done);
                 // A stopped run is dropped unsent: a newer one is on its way.
                 let run = match run {
                     Ok(Some(run)) => Ok(run),
@@ -106,7 +106,7 @@ impl Runner {
         }
         self.pending = None;
         let started = std::time::Instant::now();
-        let run = compute(scenario, cycle_ends);
+        let run = compute(scenario, options);
         self.last_run_ms = started.elapsed().as_secs_f64() * 1000.0;
         Some(run)
     }
@@ -189,9 +189,9 @@ impl Runner {
         &mut self,
         ctx: &egui::Context,
         scenario: &Scenario,
-        cycle_ends: bool,
+        options: RunOptions,
     ) -> Option<RunResult> {
-        match PendingRun::start(scenario, cycle_ends) {
+        match PendingRun::start_with(scenario, options) {
             Ok(run) => {
                 self.pending = Some(run);
                 let done = self.walk();

@@ -7,6 +7,7 @@
 
 mod app;
 mod design;
+mod exact;
 mod extremes;
 mod harness;
 mod lessons;

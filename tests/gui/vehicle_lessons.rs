@@ -133,6 +133,37 @@ fn screenshots_of_the_vehicle_lessons() {
         };
         let mut h = rendered(startup, eframe::egui::vec2(1280.0, 720.0), t_s);
         let image = h.render().unwrap();
-        image.save(dir.join(format!("{}.png", lesson(file).id()))).unwrap();
+        image
+            .save(dir.join(format!("{}.png", lesson(file).id())))
+            .unwrap();
     }
+}
+
+/// The exact strapdown beside the linear model where they part: lesson A's static IMU with a
+/// 1 deg/h bias (a hundred times the lesson's), at 1280x720, into `$RINS_SHOTS_DIR`.
+#[test]
+#[ignore = "writes a screenshot for review; run with --ignored"]
+fn screenshot_of_the_exact_strapdown_parting_from_the_linear_model() {
+    use crate::harness::rendered;
+    use egui_kittest::kittest::Queryable;
+    use rins_explorer::gui::Startup;
+    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
+        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
+        std::path::PathBuf::from,
+    );
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut scenario = lesson("intro_1_auto_compensation_static.toml")
+        .scenario()
+        .unwrap();
+    let b = &mut scenario.gyro_bias_deg_h;
+    (b.x, b.y, b.z) = (1.0, 1.0, 1.0);
+    let startup = Startup {
+        scenario: Some(scenario),
+        ..Default::default()
+    };
+    let mut h = rendered(startup, eframe::egui::vec2(1280.0, 720.0), 43_200.0);
+    h.get_by_label("exact").click();
+    h.run();
+    let image = h.render().unwrap();
+    image.save(dir.join("exact-parting.png")).unwrap();
 }

@@ -94,6 +94,15 @@ impl RinsApp {
                  Schuler period (about 10 min): sampled less often, the Schuler oscillation \
                  itself would alias.",
             );
+        let exact = ui
+            .checkbox(&mut self.view.exact, "exact")
+            .on_hover_text(format!(
+                "Also run the exact strapdown: the full nonlinear mechanisation of the same \
+                 moving IMU and errors on the scenario's Earth ({} Hz), its φ and position \
+                 error drawn dashed beside the linear model's. Where they part, the paper's \
+                 linear error model stops being true (large errors). A slow run, with progress.",
+                crate::gui::model::APP_EXACT_RATE_HZ
+            ));
         if let Some(run) = &self.run {
             let st = run.input.scheme.state_at(self.view.t_s);
             ui.monospace(format!(
@@ -106,7 +115,7 @@ impl RinsApp {
                  mod 360°.",
             );
         }
-        r.changed()
+        r.changed() || exact.changed()
     }
 
     /// The time slider, as wide as the space left.

@@ -14,6 +14,8 @@ use egui_plot::{
 
 const CURSOR: Color32 = Color32::from_rgb(250, 220, 90);
 const POSITION: Color32 = Color32::from_rgb(230, 170, 80);
+/// The exact strapdown's position error, dashed over the linear model's.
+const EXACT: Color32 = Color32::from_rgb(235, 235, 240);
 const ENU: [&str; 3] = ["E", "N", "U"];
 
 /// The time axis of the run-wide plots, in hours; where the plot drew an envelope its label
@@ -446,6 +448,14 @@ fn phi_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
              like −∫ε^n dt at first).",
         ),
     );
+    if !plotted.exact_phi_arcsec.is_empty() {
+        entries.push(
+            LegendEntry::many(&ENU_COLORS, Dash::Dashed, "φ exact").hover(
+                "φ of the exact strapdown (the full nonlinear mechanisation), dashed over the \
+                 linear model's.",
+            ),
+        );
+    }
     let band_id = egui::Id::unique("plot_phi_band");
     legend_row(ui, &entries);
     let resp = frame
@@ -471,11 +481,44 @@ fn phi_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
                     frame.cycle_h,
                 );
             }
+            exact_phi_series(p, frame);
             let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
             (clicked, band)
         });
     set_band_drawn(ui, band_id, resp.inner.1);
     resp.inner.0
+}
+
+/// The exact strapdown's `phi`, dashed in the components' colours (nothing without it).
+fn exact_phi_series(p: &mut PlotUi<'_>, frame: &PlotFrame<'_>) {
+    for c in 0..3 {
+        let points = component(&frame.plotted.exact_phi_arcsec, c);
+        if points.is_empty() {
+            return;
+        }
+        dense_series(
+            p,
+            &format!("φ_{} exact strapdown", ENU[c]),
+            &points,
+            SeriesStyle::dashed(ENU_COLORS[c], 1.5),
+            frame.cycle_h,
+        );
+    }
+}
+
+/// The exact strapdown's position error, dashed in white over the linear model's (nothing
+/// without it).
+fn exact_position_series(p: &mut PlotUi<'_>, frame: &PlotFrame<'_>, m_per_unit: f64) {
+    let points: Vec<[f64; 2]> = frame
+        .plotted
+        .exact_position_error_m
+        .iter()
+        .map(|v| [v[0], v[1] / m_per_unit])
+        .collect();
+    if !points.is_empty() {
+        let style = SeriesStyle::dashed(EXACT, 1.5);
+        dense_series(p, "exact strapdown", &points, style, frame.cycle_h);
+    }
 }
 
 /// The hover text of the position plot: the time and the error in both units.
@@ -506,10 +549,16 @@ fn position_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
     let (unit, m_per_unit) = position_unit(peak_m);
     let band_id = egui::Id::unique("plot_position_band");
     let label = format!("position error ({unit})");
-    legend_row(
-        ui,
-        &[LegendEntry::new(POSITION, Dash::Solid, label.clone())],
-    );
+    let mut entries = vec![LegendEntry::new(POSITION, Dash::Solid, label.clone())];
+    if !plotted.exact_position_error_m.is_empty() {
+        entries.push(
+            LegendEntry::new(EXACT, Dash::Dashed, "exact strapdown").hover(
+                "The exact strapdown's position error: the full nonlinear mechanisation of the \
+             same IMU and errors, beside the linear model's.",
+            ),
+        );
+    }
+    legend_row(ui, &entries);
     let y = y_axis(&label).placement(HPlacement::Left);
     let resp = frame
         .run_plot(ui, "plot_position", band_id, y)
@@ -523,6 +572,7 @@ fn position_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
                 .collect();
             let style = SeriesStyle::solid(POSITION, 1.5);
             let band = dense_series(p, &label, &points, style, frame.cycle_h);
+            exact_position_series(p, frame, m_per_unit);
             let clicked = time_cursor(p, Some(frame.t_h()), |x_h| x_h * S_PER_H);
             (clicked, band)
         });
