@@ -25,6 +25,54 @@ fn scenarios() -> Vec<PathBuf> {
     v
 }
 
+/// `a` and `b` are the same JSON, numbers equal to `rel` of their size.
+fn same_json(a: &Value, b: &Value, rel: f64, at: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!((x - y).abs() <= rel * x.abs().max(y.abs()), "{at}: {x} vs {y}");
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}");
+            for (i, (u, v)) in x.iter().zip(y).enumerate() {
+                same_json(u, v, rel, &format!("{at}[{i}]"));
+            }
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            let keys = |o: &serde_json::Map<String, Value>| o.keys().cloned().collect::<Vec<_>>();
+            assert_eq!(keys(x), keys(y), "{at}");
+            for (k, u) in x {
+                same_json(u, &y[k], rel, &format!("{at}.{k}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
+#[test]
+fn the_readmes_simulate_example_is_what_the_command_prints() {
+    // The README's console block: the file after `$ cat tilted.toml`, the JSON after the
+    // command, up to the block's end.
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+        .unwrap();
+    let block = readme.split("$ cat tilted.toml\n").nth(1).expect("the example");
+    let (toml, rest) = block
+        .split_once("$ rins-explorer simulate tilted.toml --json\n")
+        .unwrap();
+    let json = rest.split("\n```").next().unwrap();
+    let dir = std::env::temp_dir().join(format!("rins-readme-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("tilted.toml");
+    std::fs::write(&file, toml).unwrap();
+    let out = run(&["simulate", file.to_str().unwrap(), "--json"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let printed: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let shown: Value = serde_json::from_str(json).expect("the README's JSON parses");
+    // The README shows the numbers as printed; a last-digit change from a compiler is allowed.
+    same_json(&printed, &shown, 1e-12, "json");
+}
+
 #[test]
 fn simulate_prints_the_contract_json_for_every_shipped_scenario() {
     let files = scenarios();
