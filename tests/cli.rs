@@ -30,7 +30,10 @@ fn same_json(a: &Value, b: &Value, rel: f64, at: &str) {
     match (a, b) {
         (Value::Number(x), Value::Number(y)) => {
             let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
-            assert!((x - y).abs() <= rel * x.abs().max(y.abs()), "{at}: {x} vs {y}");
+            assert!(
+                (x - y).abs() <= rel * x.abs().max(y.abs()),
+                "{at}: {x} vs {y}"
+            );
         }
         (Value::Array(x), Value::Array(y)) => {
             assert_eq!(x.len(), y.len(), "{at}");
@@ -53,9 +56,12 @@ fn same_json(a: &Value, b: &Value, rel: f64, at: &str) {
 fn the_readmes_simulate_example_is_what_the_command_prints() {
     // The README's console block: the file after `$ cat tilted.toml`, the JSON after the
     // command, up to the block's end.
-    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
-        .unwrap();
-    let block = readme.split("$ cat tilted.toml\n").nth(1).expect("the example");
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let block = readme
+        .split("$ cat tilted.toml\n")
+        .nth(1)
+        .expect("the example");
     let (toml, rest) = block
         .split_once("$ rins-explorer simulate tilted.toml --json\n")
         .unwrap();
@@ -66,7 +72,11 @@ fn the_readmes_simulate_example_is_what_the_command_prints() {
     std::fs::write(&file, toml).unwrap();
     let out = run(&["simulate", file.to_str().unwrap(), "--json"]);
     let _ = std::fs::remove_dir_all(&dir);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let printed: Value = serde_json::from_slice(&out.stdout).unwrap();
     let shown: Value = serde_json::from_str(json).expect("the README's JSON parses");
     // The README shows the numbers as printed; a last-digit change from a compiler is allowed.

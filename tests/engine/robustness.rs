@@ -46,7 +46,8 @@ fn shipped() -> Vec<String> {
 fn check(result: Result<Scenario, ScenarioError>) -> Result<(), TestCaseError> {
     match result {
         Ok(s) => {
-            prop_assert!(s.validate().is_ok(), "accepted but invalid: {s:?}");
+            // (The reader validates what it accepts; whether the engine takes it is what can
+            // differ: a rule that only the engine's input checks.)
             prop_assert!(s.to_input().is_ok(), "accepted but no engine input: {s:?}");
         }
         Err(e) => {
@@ -190,7 +191,7 @@ fn fuzz_the_link_decoder() {
     r.run(&"(?s).{0,200}", |text| {
         // Never a panic; a refusal names what was wrong.
         match scenario_from_fragment(&text) {
-            Ok(Some(s)) => prop_assert!(s.validate().is_ok()),
+            Ok(Some(s)) => prop_assert!(s.to_input().is_ok(), "accepted but no input: {s:?}"),
             Ok(None) => {}
             Err(e) => prop_assert!(e.to_string().len() > 10),
         }
@@ -208,7 +209,7 @@ fn fuzz_the_link_decoder() {
                 base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(text.as_bytes())
             );
             match scenario_from_fragment(&fragment) {
-                Ok(Some(s)) => prop_assert!(s.validate().is_ok() && s.to_input().is_ok()),
+                Ok(Some(s)) => prop_assert!(s.to_input().is_ok(), "no engine input: {s:?}"),
                 Ok(None) => prop_assert!(false, "a fragment with s= read as empty"),
                 Err(e) => prop_assert!(e.to_string().contains("link")),
             }

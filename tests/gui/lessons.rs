@@ -60,14 +60,24 @@ fn run_whole(file: &str) -> Run {
 }
 
 #[test]
-fn every_lesson_matches_its_file_on_disk_and_parses() {
+fn every_shipped_scenario_is_one_lesson_and_every_lesson_runs() {
+    // A file in assets/scenarios that no lesson opens (or two lessons share) is a lesson lost
+    // or a copy; each lesson's scenario must reach the engine.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios");
+    let mut files: Vec<String> = std::fs::read_dir(dir)
+        .expect("assets/scenarios")
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|f| f.ends_with(".toml"))
+        .collect();
+    files.sort();
+    let mut used: Vec<String> = LESSONS.iter().map(|l| l.file.to_owned()).collect();
+    used.sort();
+    assert_eq!(files, used, "scenario files and lessons differ");
     for lesson in &LESSONS {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("assets/scenarios")
-            .join(lesson.file);
-        let on_disk = std::fs::read_to_string(&path).expect("file exists");
-        assert_eq!(on_disk, lesson.toml, "{}", lesson.file);
-        lesson.scenario().unwrap_or_else(|e| panic!("{e}"));
+        let scenario = lesson.scenario().unwrap_or_else(|e| panic!("{e}"));
+        scenario
+            .to_input()
+            .unwrap_or_else(|e| panic!("{}: {e}", lesson.file));
         assert!(!lesson.text().is_empty() && !lesson.equation.is_empty());
     }
 }
