@@ -315,29 +315,43 @@ fn periodic_jump_equals_the_general_piecewise_path_and_a_refined_one() {
 
 #[test]
 fn a_scheme_that_does_not_return_to_start_takes_the_general_path_correctly() {
-    // +100 deg per period: back at the start only after 18 periods (1800 deg = 5 turns).
+    // +100.1234567 deg per period: no whole number of turns within the cycles searched, so
+    // the run is walked piece by piece (the general path), and it must still be the RK4's.
     let scheme = Scheme::new(vec![Step::Rotate {
+        axis: GimbalAxis::Outer,
+        angle_rad: 100.1234567f64.to_radians(),
+        speed_rad_s: 5f64.to_radians(),
+    }])
+    .unwrap();
+    assert!(!scheme.returns_to_start());
+    assert_eq!(
+        rins_explorer::engine::simulation::cycle_periods(&scheme),
+        None
+    );
+    let input = benchmark_like_input(scheme, 6.0);
+    assert!(rins_explorer::engine::simulation::general_path_pieces(&input).is_some());
+    let general = simulate(&input, 300).final_sample.position_error_m;
+    let rk4 = rk4_position_error_m(&input, 0.25);
+    assert_relative_eq!(general, rk4, max_relative = 1e-5);
+    // A scheme that returns after 18 periods (+100 deg) jumps cycles, and equals its own
+    // general path.
+    let returning = Scheme::new(vec![Step::Rotate {
         axis: GimbalAxis::Outer,
         angle_rad: 100f64.to_radians(),
         speed_rad_s: 5f64.to_radians(),
     }])
     .unwrap();
-    assert!(!scheme.returns_to_start());
-    let input = benchmark_like_input(scheme, 6.0);
+    let input = benchmark_like_input(returning, 6.0);
+    assert!(rins_explorer::engine::simulation::general_path_pieces(&input).is_none());
     let fast = simulate(&input, 300).final_sample.position_error_m;
-    let general = simulate_with(
-        &input,
-        300,
-        PropagationOptions {
-            use_periodicity: false,
-            ..Default::default()
-        },
-    )
-    .final_sample
-    .position_error_m;
-    let rk4 = rk4_position_error_m(&input, 0.25);
-    assert_relative_eq!(fast, general, max_relative = 1e-9);
-    assert_relative_eq!(fast, rk4, max_relative = 1e-5);
+    let walked = PropagationOptions {
+        use_periodicity: false,
+        ..Default::default()
+    };
+    let piecewise = simulate_with(&input, 300, walked)
+        .final_sample
+        .position_error_m;
+    assert_relative_eq!(fast, piecewise, max_relative = 1e-9);
 }
 
 #[test]
