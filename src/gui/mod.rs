@@ -20,6 +20,7 @@ pub mod controls;
 pub mod design;
 mod export;
 pub mod files;
+pub mod label_layout;
 pub mod lessons;
 pub mod model;
 #[cfg(not(target_arch = "wasm32"))]

@@ -4,6 +4,7 @@
 use super::super::model::S_PER_H;
 use super::super::scene::{self, OrbitCamera};
 use super::super::{render, RinsApp};
+use crate::gui::label_layout::{place_labels, LabelRequest};
 use eframe::egui::{self, Color32, RichText};
 use std::sync::Arc;
 
@@ -127,23 +128,34 @@ fn scene_labels(
     view_proj: &nalgebra::Matrix4<f32>,
     labels: &[scene::Label3d],
 ) {
+    let size = [rect.width(), rect.height()];
+    let font = egui::FontId::proportional(13.0);
+    let mut requests = Vec::with_capacity(labels.len());
+    let mut shown = Vec::with_capacity(labels.len());
     for label in labels {
-        let size = [rect.width(), rect.height()];
         let Some([x, y]) = scene::project_to_viewport(view_proj, label.position, size) else {
             continue;
         };
-        let pos = rect.left_top() + egui::vec2(x, y);
         let [r, g, b, _] = label.color.map(|c| (c * 255.0).round() as u8);
-        let (anchor, offset) = match label.placement {
-            scene::LabelPlacement::Below => (egui::Align2::LEFT_TOP, egui::vec2(4.0, 2.0)),
-            scene::LabelPlacement::Above => (egui::Align2::LEFT_BOTTOM, egui::vec2(4.0, -2.0)),
-        };
-        painter.text(
-            pos + offset,
-            anchor,
-            &label.text,
-            egui::FontId::proportional(13.0),
-            Color32::from_rgb(r, g, b),
-        );
+        let color = Color32::from_rgb(r, g, b);
+        let galley = painter.layout_no_wrap(label.text.clone(), font.clone(), color);
+        requests.push(LabelRequest {
+            anchor: rect.left_top() + egui::vec2(x, y),
+            size: galley.size(),
+            below: label.placement == scene::LabelPlacement::Below,
+        });
+        shown.push((galley, color));
+    }
+    // No label over another or cut by the view's edge; a moved one points back to its point.
+    let placed = place_labels(&requests, rect);
+    for ((galley, color), (request, place)) in shown.into_iter().zip(requests.iter().zip(placed)) {
+        if place.moved {
+            let end = place.rect.clamp(request.anchor);
+            painter.line_segment(
+                [request.anchor, end],
+                egui::Stroke::new(1.0, color.gamma_multiply(0.6)),
+            );
+        }
+        painter.galley(place.rect.min, galley, color);
     }
 }
