@@ -1,0 +1,137 @@
+//! One numeric value of the scenario as a row of the panel: its symbol in a column of its own,
+//! the value with its unit, and its refusal message under it.
+
+use super::commit::{committed_value, error_label, parse_number, try_edit, Commit, FieldRule};
+use super::FieldErrors;
+use crate::scenario::{ErrorTerm, Scenario};
+use eframe::egui;
+use std::borrow::Cow;
+
+/// Width of a value field, points.
+pub(super) const VALUE_WIDTH: f32 = 96.0;
+/// Width of a value field of the step editor, points (five widgets share a row).
+pub(super) const STEP_VALUE_WIDTH: f32 = 64.0;
+/// Width of the symbol column of the value rows, points.
+const SYMBOL_WIDTH: f32 = 110.0;
+
+/// The symbol of a value row, left-aligned in a column of [`SYMBOL_WIDTH`].
+pub(super) fn symbol_label(ui: &mut egui::Ui, text: &str) -> egui::Response {
+    let size = egui::vec2(SYMBOL_WIDTH, ui.spacing().interact_size.y);
+    ui.allocate_ui_with_layout(
+        size,
+        egui::Layout::left_to_right(egui::Align::Center),
+        |ui| {
+            ui.set_min_size(size);
+            ui.add(egui::Label::new(text).truncate())
+        },
+    )
+    .inner
+}
+
+/// Where a [`NumberField`]'s number lives in the scenario.
+#[derive(Clone, Copy)]
+pub(super) enum Slot {
+    /// A scalar of its own, read by `get` and written by `set`.
+    Scalar {
+        get: fn(&Scenario) -> f64,
+        set: fn(&mut Scenario, f64),
+    },
+    /// An error term's value ([`Scenario::value`]).
+    Term(ErrorTerm),
+}
+
+impl Slot {
+    fn get(self, scenario: &Scenario) -> f64 {
+        match self {
+            Slot::Scalar { get, .. } => get(scenario),
+            Slot::Term(term) => scenario.value(term),
+        }
+    }
+
+    fn set(self, scenario: &mut Scenario, v: f64) {
+        match self {
+            Slot::Scalar { set, .. } => set(scenario, v),
+            Slot::Term(term) => *scenario.value_mut(term) = v,
+        }
+    }
+}
+
+/// One numeric value of the scenario as the panel shows it: its symbol (with tooltip), the
+/// value and its unit, and its refusal message under it.
+pub(super) struct NumberField<'a> {
+    /// The key in [`Scenario::validate`]'s terms, e.g. `latitude_deg`.
+    pub(super) key: &'a str,
+    /// The symbol shown, e.g. `L` (also the accessible name).
+    pub(super) symbol: &'a str,
+    /// Formatted from the limits' constants where it states a range.
+    pub(super) tooltip: Cow<'a, str>,
+    pub(super) unit: &'a str,
+    /// Drag speed, value units per point.
+    pub(super) speed: f64,
+    pub(super) rule: FieldRule,
+    /// Where the value is read and written.
+    pub(super) slot: Slot,
+}
+
+impl NumberField<'_> {
+    /// Draws the row; returns whether the scenario changed.
+    pub(super) fn show(
+        &self,
+        ui: &mut egui::Ui,
+        scenario: &mut Scenario,
+        errors: &mut FieldErrors,
+    ) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            let label = symbol_label(ui, self.symbol).on_hover_text(self.tooltip.as_ref());
+            let old = self.slot.get(scenario);
+            if let Some(commit) = committed_value(
+                ui,
+                VALUE_WIDTH,
+                old,
+                self.unit,
+                self.speed,
+                Some(label.id),
+                &self.tooltip,
+            ) {
+                changed = self.apply(scenario, errors, &commit);
+            }
+        });
+        if let Some(message) = errors.get(self.key) {
+            error_label(ui, message);
+        }
+        changed
+    }
+
+    fn apply(&self, scenario: &mut Scenario, errors: &mut FieldErrors, commit: &Commit) -> bool {
+        let shown = commit.shown();
+        if commit.typed.is_some() && parse_number(&shown).is_none() {
+            errors.insert(
+                self.key.to_owned(),
+                format!("`{shown}` is not a number: {} keeps its value", self.symbol),
+            );
+            return false;
+        }
+        if let Some(why) = self.rule.breach(commit.value, self.symbol, self.unit) {
+            errors.insert(self.key.to_owned(), format!("`{shown}` is {why}"));
+            return false;
+        }
+        try_edit(scenario, errors, self.key, &shown, |s| {
+            self.slot.set(s, commit.value)
+        })
+    }
+}
+
+/// Draws `fields` one under the other; returns whether the scenario changed.
+pub(super) fn number_fields(
+    ui: &mut egui::Ui,
+    scenario: &mut Scenario,
+    errors: &mut FieldErrors,
+    fields: &[NumberField<'_>],
+) -> bool {
+    let mut changed = false;
+    for field in fields {
+        changed |= field.show(ui, scenario, errors);
+    }
+    changed
+}

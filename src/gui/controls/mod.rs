@@ -1,0 +1,122 @@
+//! The side panel: every scenario value, named by its symbol in the paper, with tooltips.
+//!
+//! A typed value is applied when the edit is committed (Enter or focus lost), never per
+//! keystroke: a half-typed `370` on the way to `3700` must not become the scenario. A commit (or
+//! a drag) is tried on a copy of the scenario and kept only if the field's limits and
+//! [`Scenario::validate`] accept it; otherwise the field keeps the value from before the edit
+//! and shows, under it, a message naming the text that was typed.
+//!
+//! - `commit.rs`: how a committed value is tried and refused ([`FieldRule`]);
+//! - `field.rs`: a value row (symbol, value, refusal); `tables.rs`: the scalar fields;
+//! - `error_groups.rs`: the sensor error groups; `scheme.rs`: the rotation scheme group, and
+//!   `steps.rs` its custom step editor.
+
+mod commit;
+mod error_groups;
+mod field;
+mod scheme;
+mod steps;
+mod tables;
+
+pub use commit::FieldRule;
+
+use crate::engine::earth::EarthModel;
+use crate::scenario::{Scenario, Spelling, StepSpec};
+use eframe::egui;
+use field::{number_fields, symbol_label};
+use std::collections::BTreeMap;
+
+/// Refused edits: the key's dotted path (as in [`Scenario::validate`]) and the message.
+pub type FieldErrors = BTreeMap<String, String>;
+
+/// State of the controls that is not part of the scenario.
+#[derive(Default)]
+pub struct ControlsState {
+    /// Refused edits, shown under their fields.
+    pub errors: FieldErrors,
+    /// The custom steps kept while another preset is chosen (a preset must have no steps).
+    pub stashed_steps: Vec<StepSpec>,
+}
+
+/// Draws the controls; returns whether the scenario changed.
+pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsState) -> bool {
+    let mut changed = name_row(ui, scenario);
+    changed |= error_groups::gyro_mounting_group(ui, scenario, &mut state.errors);
+    changed |= error_groups::accel_mounting_group(ui, scenario, &mut state.errors);
+    changed |= error_groups::sensor_error_groups(ui, scenario, &mut state.errors);
+    egui::CollapsingHeader::new("IMU attitude  M = Rz(θ0)·Rot(a, θ) (eq. 9, 19)")
+        .default_open(true)
+        .show(ui, |ui| {
+            changed |= number_fields(ui, scenario, &mut state.errors, &tables::imu_fields());
+        });
+    egui::CollapsingHeader::new("Rotation scheme")
+        .default_open(true)
+        .show(ui, |ui| {
+            changed |= scheme::scheme_ui(ui, scenario, state);
+        });
+    changed |= site_and_run_group(ui, scenario, &mut state.errors);
+    changed
+}
+
+/// The scenario's name, free text; returns whether it changed.
+fn name_row(ui: &mut egui::Ui, scenario: &mut Scenario) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        let label = ui
+            .label("name")
+            .on_hover_text("Free text, saved in the scenario file.");
+        let mut name = scenario.name.clone();
+        let width = ui.available_width().clamp(80.0, 220.0);
+        if ui
+            .add(egui::TextEdit::singleline(&mut name).desired_width(width))
+            .labelled_by(label.id)
+            .changed()
+        {
+            scenario.name = name;
+            changed = true;
+        }
+    });
+    changed
+}
+
+/// The site, the run's length and the Earth model; returns whether the scenario changed.
+fn site_and_run_group(
+    ui: &mut egui::Ui,
+    scenario: &mut Scenario,
+    errors: &mut FieldErrors,
+) -> bool {
+    let mut changed = false;
+    egui::CollapsingHeader::new("Site and run")
+        .default_open(true)
+        .show(ui, |ui| {
+            changed |= number_fields(ui, scenario, errors, &tables::site_and_run_fields());
+            changed |= earth_model_row(ui, scenario);
+        });
+    changed
+}
+
+/// The Earth model menu; returns whether another model was chosen.
+fn earth_model_row(ui: &mut egui::Ui, scenario: &mut Scenario) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        let label = symbol_label(ui, "Earth model").on_hover_text(
+            "wgs84: meridian and prime-vertical radii and normal gravity at L; \
+                 sphere: R = 6378137 m, g = 9.80665 m/s².",
+        );
+        let mut earth = scenario.earth;
+        egui::ComboBox::from_id_salt("earth_model")
+            .selected_text(earth.name())
+            .show_ui(ui, |ui| {
+                for &m in EarthModel::ALL {
+                    ui.selectable_value(&mut earth, m, m.name());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        if earth != scenario.earth {
+            scenario.earth = earth;
+            changed = true;
+        }
+    });
+    changed
+}
