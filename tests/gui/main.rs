@@ -13,3 +13,4 @@ mod lessons;
 mod scene;
 mod shaders;
 mod snapshot;
+mod vehicle_controls;

@@ -24,6 +24,8 @@ pub enum FieldRule {
     PositiveAtMost(Limit),
     /// Nonzero and within `±max` of the limit.
     NonzeroWithin(Limit),
+    /// At least the limit's `min` (and at most its `max`, which may be unbounded).
+    AtLeast(Limit),
 }
 
 impl FieldRule {
@@ -48,6 +50,7 @@ impl FieldRule {
                 v != 0.0 && v.abs() <= max,
                 format!("nonzero and within ±{}", u(max)),
             ),
+            FieldRule::AtLeast(limit) => (limit.contains(v), format!("at least {}", u(limit.min))),
         };
         (!fits).then(|| format!("out of range: {symbol} must be {rule}"))
     }
@@ -90,6 +93,18 @@ pub(super) fn parse_number(text: &str) -> Option<f64> {
     cleaned.parse().ok()
 }
 
+/// How a value field is named to assistive technology (and so to the tests).
+#[derive(Clone, Copy, Debug)]
+pub(super) enum FieldName<'a> {
+    /// No name of its own: a row editor's field, told by its row and its value.
+    Unnamed,
+    /// Named by the label with this id (a value row's symbol).
+    LabelledBy(egui::Id),
+    /// Named by this text, which is shown nowhere (a row editor's field, where the row's number
+    /// and the column's heading name it on screen).
+    Own(&'a str),
+}
+
 /// A number edited by drag or by typing, applied only on commit. Returns the committed value
 /// when there is one this frame (which may equal the old value).
 pub(super) fn committed_value(
@@ -98,7 +113,7 @@ pub(super) fn committed_value(
     value: f64,
     unit: &str,
     speed: f64,
-    label: Option<egui::Id>,
+    name: FieldName<'_>,
     tooltip: &str,
 ) -> Option<Commit> {
     // The parser runs once, on commit; it keeps the typed text for the message. Text that is
@@ -123,8 +138,14 @@ pub(super) fn committed_value(
         drag.suffix(format!(" {unit}"))
     };
     let mut response = ui.add(drag);
-    if let Some(label) = label {
-        response = response.labelled_by(label);
+    match name {
+        FieldName::Unnamed => {}
+        FieldName::LabelledBy(label) => response = response.labelled_by(label),
+        FieldName::Own(text) => {
+            // After the widget's own node is filled (a drag value clears its label).
+            ui.ctx()
+                .accesskit_node_builder(response.id, |node| node.set_label(text));
+        }
     }
     response.on_hover_text(tooltip);
     let typed = typed.into_inner();

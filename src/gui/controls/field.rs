@@ -1,7 +1,9 @@
 //! One numeric value of the scenario as a row of the panel: its symbol in a column of its own,
 //! the value with its unit, and its refusal message under it.
 
-use super::commit::{committed_value, error_label, parse_number, try_edit, Commit, FieldRule};
+use super::commit::{
+    committed_value, error_label, parse_number, try_edit, Commit, FieldName, FieldRule,
+};
 use super::FieldErrors;
 use crate::scenario::{ErrorTerm, Scenario};
 use eframe::egui;
@@ -9,8 +11,13 @@ use std::borrow::Cow;
 
 /// Width of a value field, points.
 pub(super) const VALUE_WIDTH: f32 = 96.0;
-/// Width of a value field of the step editor, points (five widgets share a row).
+/// Width of a value field of a row editor (custom steps, course changes), points.
 pub(super) const STEP_VALUE_WIDTH: f32 = 64.0;
+/// Width of a row editor's row number, points.
+pub(super) const ROW_NUMBER_WIDTH: f32 = 24.0;
+/// Space between the widgets of a row editor's row, points (less than egui's 8: a step's six
+/// widgets must fit the side panel at its default width, issue 16).
+const ROW_SPACING: f32 = 4.0;
 /// Width of the symbol column of the value rows, points.
 const SYMBOL_WIDTH: f32 = 110.0;
 
@@ -26,6 +33,24 @@ pub(super) fn symbol_label(ui: &mut egui::Ui, text: &str) -> egui::Response {
         },
     )
     .inner
+}
+
+/// One row of a row editor, never wrapped (a wrapped row puts its last buttons on a line of
+/// their own, under the next row's numbers): its widgets closer than elsewhere.
+pub(super) fn editor_row<R>(ui: &mut egui::Ui, add: impl FnOnce(&mut egui::Ui) -> R) -> R {
+    ui.horizontal(|ui| {
+        ui.spacing_mut().item_spacing.x = ROW_SPACING;
+        add(ui)
+    })
+    .inner
+}
+
+/// The 1-based number of row `i` of a row editor, in a column of [`ROW_NUMBER_WIDTH`].
+pub(super) fn row_number(ui: &mut egui::Ui, i: usize) {
+    ui.add_sized(
+        [ROW_NUMBER_WIDTH, ui.spacing().interact_size.y],
+        egui::Label::new(format!("{}.", i + 1)),
+    );
 }
 
 /// Where a [`NumberField`]'s number lives in the scenario.
@@ -91,7 +116,7 @@ impl NumberField<'_> {
                 old,
                 self.unit,
                 self.speed,
-                Some(label.id),
+                FieldName::LabelledBy(label.id),
                 &self.tooltip,
             ) {
                 changed = self.apply(scenario, errors, &commit);

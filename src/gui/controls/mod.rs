@@ -9,7 +9,8 @@
 //! - `commit.rs`: how a committed value is tried and refused ([`FieldRule`]);
 //! - `field.rs`: a value row (symbol, value, refusal); `tables.rs`: the scalar fields;
 //! - `error_groups.rs`: the sensor error groups; `scheme.rs`: the rotation scheme group, and
-//!   `steps.rs` its custom step editor.
+//!   `steps.rs` its custom step editor;
+//! - `vehicle.rs`: the vehicle group, and `turns.rs` its course-change editor.
 
 mod commit;
 mod error_groups;
@@ -17,6 +18,8 @@ mod field;
 mod scheme;
 mod steps;
 mod tables;
+mod turns;
+mod vehicle;
 
 pub use commit::FieldRule;
 
@@ -55,6 +58,9 @@ pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut Contr
             changed |= scheme::scheme_ui(ui, scenario, state);
         });
     changed |= site_and_run_group(ui, scenario, &mut state.errors);
+    // Last, not before "Site and run": a group above it would move the rows of the reference
+    // snapshot (tests/snapshots/gui_window.png).
+    changed |= vehicle::vehicle_group(ui, scenario, &mut state.errors);
     changed
 }
 

@@ -2,7 +2,7 @@
 //! dwell), buttons that move or remove a row, and buttons that add a step. A refusal shows
 //! under its row, named by the row's number.
 
-use super::commit::{committed_value, error_label, refused_as_not_finite, try_edit};
+use super::commit::{committed_value, error_label, refused_as_not_finite, try_edit, FieldName};
 use super::field::STEP_VALUE_WIDTH;
 use super::FieldErrors;
 use crate::engine::scheme::GimbalAxis;
@@ -100,7 +100,7 @@ fn rotate_fields(
         angle_deg,
         "°",
         1.0,
-        None,
+        FieldName::Unnamed,
         "Signed angle, deg, nonzero: the sign is the direction.",
     );
     let rate = committed_value(
@@ -109,7 +109,7 @@ fn rotate_fields(
         rate_deg_s,
         "°/s",
         0.1,
-        None,
+        FieldName::Unnamed,
         &format!("Speed, deg/s, more than 0 and at most {}.", RATE_DEG_S.max),
     );
     for (field, commit) in [("angle_deg", angle), ("rate_deg_s", rate)] {
@@ -185,7 +185,7 @@ fn dwell_fields(
         dwell_s,
         "s",
         1.0,
-        None,
+        FieldName::Unnamed,
         &format!("Stop, s, more than 0 and at most {}.", DWELL_S.max),
     ) else {
         return false;
