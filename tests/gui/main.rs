@@ -6,6 +6,7 @@
 #![allow(clippy::unwrap_used)]
 
 mod app;
+mod controls;
 mod design;
 mod extremes;
 mod harness;

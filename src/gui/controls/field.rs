@@ -23,7 +23,13 @@ const SYMBOL_WIDTH: f32 = 110.0;
 
 /// The symbol of a value row, left-aligned in a column of [`SYMBOL_WIDTH`].
 pub(super) fn symbol_label(ui: &mut egui::Ui, text: &str) -> egui::Response {
-    let size = egui::vec2(SYMBOL_WIDTH, ui.spacing().interact_size.y);
+    fixed_label(ui, SYMBOL_WIDTH, text)
+}
+
+/// `text` left-aligned in a cell `width` wide, cut short with "…" if longer: a fixed width, so
+/// that no text widens the panel.
+pub(super) fn fixed_label(ui: &mut egui::Ui, width: f32, text: &str) -> egui::Response {
+    let size = egui::vec2(width, ui.spacing().interact_size.y);
     ui.allocate_ui_with_layout(
         size,
         egui::Layout::left_to_right(egui::Align::Center),

@@ -11,6 +11,9 @@
 //! - `error_groups.rs`: the sensor error groups; `scheme.rs`: the rotation scheme group, and
 //!   `steps.rs` its custom step editor;
 //! - `vehicle.rs`: the vehicle group, and `turns.rs` its course-change editor.
+//!
+//! A refusal stays under its field only while the scenario still refuses what it names: after
+//! any accepted edit, the refusals the current scenario no longer breaks are dropped.
 
 mod commit;
 mod error_groups;
@@ -43,6 +46,30 @@ pub struct ControlsState {
 
 /// Draws the controls; returns whether the scenario changed.
 pub fn controls_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsState) -> bool {
+    // The refusals from before this frame: one made this frame is about the present.
+    let earlier: Vec<String> = state.errors.keys().cloned().collect();
+    let changed = groups_ui(ui, scenario, state);
+    if changed {
+        drop_stale_refusals(scenario, &mut state.errors, &earlier);
+    }
+    changed
+}
+
+/// Drops each of the `earlier` refusals that the scenario, after an accepted edit, no longer
+/// breaks: a message about a value refused because of another field (turns that overlapped,
+/// a sway too fast for the steps) must not stay once that field has moved. The validator names
+/// the first rule broken; a valid scenario breaks none.
+fn drop_stale_refusals(scenario: &Scenario, errors: &mut FieldErrors, earlier: &[String]) {
+    let broken = scenario.validate().err().map(|e| e.key);
+    for key in earlier {
+        if broken.as_deref() != Some(key.as_str()) {
+            errors.remove(key);
+        }
+    }
+}
+
+/// Draws the groups of the controls, in panel order; returns whether the scenario changed.
+fn groups_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsState) -> bool {
     let mut changed = name_row(ui, scenario);
     changed |= error_groups::gyro_mounting_group(ui, scenario, &mut state.errors);
     changed |= error_groups::accel_mounting_group(ui, scenario, &mut state.errors);

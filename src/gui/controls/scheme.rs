@@ -1,7 +1,7 @@
 //! The rotation scheme group: the preset, its rate, direction and dwell, the custom step editor,
 //! and what the scheme makes (its period and net turn, or why a static IMU has none).
 
-use super::field::symbol_label;
+use super::field::{fixed_label, symbol_label, VALUE_WIDTH};
 use super::steps::steps_ui;
 use super::tables::{dwell_field, rate_field};
 use super::ControlsState;
@@ -84,11 +84,17 @@ fn direction_row(ui: &mut egui::Ui, scenario: &mut Scenario) -> bool {
     ui.horizontal(|ui| {
         symbol_label(ui, "direction");
         let positive = scenario.scheme.rate_deg_s > 0.0;
-        ui.label(if positive {
-            "+ (counter-clockwise)"
+        let sign = if positive {
+            "+ anticlockwise"
         } else {
-            "− (clockwise)"
-        });
+            "− clockwise"
+        };
+        // As wide as the value fields above it, whatever it says: the row used to widen the
+        // panel at its default width by 12 px (issue 16).
+        fixed_label(ui, VALUE_WIDTH, sign).on_hover_text(
+            "The sign of ω: + turns anticlockwise (counter-clockwise) about U seen from above, \
+             − clockwise.",
+        );
         if ui
             .button("reverse")
             .on_hover_text("Flip the sign of ω: the direction of every turn.")

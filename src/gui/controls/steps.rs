@@ -3,7 +3,7 @@
 //! under its row, named by the row's number.
 
 use super::commit::{committed_value, error_label, refused_as_not_finite, try_edit, FieldName};
-use super::field::STEP_VALUE_WIDTH;
+use super::field::{editor_row, row_number, STEP_VALUE_WIDTH};
 use super::FieldErrors;
 use crate::engine::scheme::GimbalAxis;
 use crate::scenario::limits::{DWELL_S, MAX_CUSTOM_STEPS, RATE_DEG_S};
@@ -51,11 +51,8 @@ pub(super) fn steps_ui(
     let steps = scenario.scheme.steps.clone();
     let count = steps.len();
     for (i, step) in steps.iter().enumerate() {
-        ui.horizontal_wrapped(|ui| {
-            ui.add_sized(
-                [24.0, ui.spacing().interact_size.y],
-                egui::Label::new(format!("{}.", i + 1)),
-            );
+        editor_row(ui, |ui| {
+            row_number(ui, i);
             changed |= match *step {
                 StepSpec::Rotate {
                     axis,
