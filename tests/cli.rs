@@ -25,6 +25,64 @@ fn scenarios() -> Vec<PathBuf> {
     v
 }
 
+/// `a` and `b` are the same JSON, numbers equal to `rel` of their size.
+fn same_json(a: &Value, b: &Value, rel: f64, at: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!(
+                (x - y).abs() <= rel * x.abs().max(y.abs()),
+                "{at}: {x} vs {y}"
+            );
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}");
+            for (i, (u, v)) in x.iter().zip(y).enumerate() {
+                same_json(u, v, rel, &format!("{at}[{i}]"));
+            }
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            let keys = |o: &serde_json::Map<String, Value>| o.keys().cloned().collect::<Vec<_>>();
+            assert_eq!(keys(x), keys(y), "{at}");
+            for (k, u) in x {
+                same_json(u, &y[k], rel, &format!("{at}.{k}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
+#[test]
+fn the_readmes_simulate_example_is_what_the_command_prints() {
+    // The README's console block: the file after `$ cat tilted.toml`, the JSON after the
+    // command, up to the block's end.
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+    let block = readme
+        .split("$ cat tilted.toml\n")
+        .nth(1)
+        .expect("the example");
+    let (toml, rest) = block
+        .split_once("$ rins-explorer simulate tilted.toml --json\n")
+        .unwrap();
+    let json = rest.split("\n```").next().unwrap();
+    let dir = std::env::temp_dir().join(format!("rins-readme-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("tilted.toml");
+    std::fs::write(&file, toml).unwrap();
+    let out = run(&["simulate", file.to_str().unwrap(), "--json"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let shown: Value = serde_json::from_str(json).expect("the README's JSON parses");
+    // The README shows the numbers as printed; a last-digit change from a compiler is allowed.
+    same_json(&printed, &shown, 1e-12, "json");
+}
+
 #[test]
 fn simulate_prints_the_contract_json_for_every_shipped_scenario() {
     let files = scenarios();
@@ -413,6 +471,58 @@ fn compare_and_budget_print_their_json_and_refuse_bad_input() {
     std::fs::write(&broken, "[gyro_bias_deg_h_sigma]\nx = -1\n").unwrap();
     let bad = run(&["budget", broken.to_str().unwrap(), "--json"]);
     assert_refused(&bad, &["gyro_bias_deg_h_sigma.x", ":2:"]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// `budget --monte-carlo N` adds the draws as `docs/scenario-format.md` describes them: the
+/// `monte_carlo` key, drawn with the app's seed unless `--seed` names another.
+#[test]
+fn budget_monte_carlo_draws_with_the_documented_seed() {
+    let dir = std::env::temp_dir().join(format!("rins-mc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("mc.toml");
+    std::fs::write(
+        &file,
+        "[gyro_bias_deg_h_sigma]\nz = 0.01\n[accel_bias_ug_sigma]\nx = 20\n[run]\nduration_h = 2\n",
+    )
+    .unwrap();
+    let f = file.to_str().unwrap();
+    let json = |args: &[&str]| -> Value {
+        let out = run(args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let seed = rins_explorer::design::monte_carlo::DEFAULT_SEED.to_string();
+    let default = json(&["budget", f, "--json", "--monte-carlo", "12"]);
+    let mc = &default["monte_carlo"];
+    assert_eq!(mc["draws"], 12);
+    assert!(mc["sigma"]["position_error_m_rms"].as_f64().unwrap() > 0.0);
+    assert_eq!(mc["mean"]["phi_rad"].as_array().unwrap().len(), 3);
+    let named = json(&[
+        "budget",
+        f,
+        "--json",
+        "--monte-carlo",
+        "12",
+        "--seed",
+        &seed,
+    ]);
+    assert_eq!(named, default);
+    let other = json(&["budget", f, "--json", "--monte-carlo", "12", "--seed", "7"]);
+    assert_ne!(other["monte_carlo"], default["monte_carlo"]);
+    assert!(json(&["budget", f, "--json"]).get("monte_carlo").is_none());
+
+    let docs = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenario-format.md"),
+    )
+    .unwrap();
+    for word in ["--monte-carlo N", "--seed S", "\"monte_carlo\"", &seed] {
+        assert!(docs.contains(word), "the docs name {word}");
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
 

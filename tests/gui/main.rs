@@ -8,6 +8,7 @@
 mod app;
 mod controls;
 mod design;
+mod exact;
 mod extremes;
 mod harness;
 mod lessons;
@@ -15,3 +16,4 @@ mod scene;
 mod shaders;
 mod snapshot;
 mod vehicle_controls;
+mod vehicle_lessons;
