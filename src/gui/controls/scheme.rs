@@ -1,7 +1,7 @@
 //! The rotation scheme group: the preset, its rate, direction and dwell, the custom step editor,
 //! and what the scheme makes (its period and net turn, or why a static IMU has none).
 
-use super::field::{fixed_label, symbol_label, VALUE_WIDTH};
+use super::field::{fixed_label, symbol_label};
 use super::steps::steps_ui;
 use super::tables::{dwell_field, rate_field};
 use super::ControlsState;
@@ -83,20 +83,12 @@ fn direction_row(ui: &mut egui::Ui, scenario: &mut Scenario) -> bool {
     let mut changed = false;
     ui.horizontal(|ui| {
         symbol_label(ui, "direction");
-        let positive = scenario.scheme.rate_deg_s > 0.0;
-        let sign = if positive {
-            "+ anticlockwise"
-        } else {
-            "− clockwise"
-        };
-        // As wide as the value fields above it, whatever it says: the row used to widen the
-        // panel at its default width by 12 px (issue 16).
-        fixed_label(ui, VALUE_WIDTH, sign).on_hover_text(
-            "The sign of ω: + turns anticlockwise (counter-clockwise) about U seen from above, \
+        direction_words(ui, scenario.scheme.rate_deg_s > 0.0).on_hover_text(
+            "The sign of ω: + turns counter-clockwise (anticlockwise) about U seen from above, \
              − clockwise.",
         );
         if ui
-            .button("reverse")
+            .button(REVERSE)
             .on_hover_text("Flip the sign of ω: the direction of every turn.")
             .clicked()
         {
@@ -105,6 +97,37 @@ fn direction_row(ui: &mut egui::Ui, scenario: &mut Scenario) -> bool {
         }
     });
     changed
+}
+
+/// The text of the button that flips the rate's sign.
+const REVERSE: &str = "reverse";
+
+/// The rate's sign in words, in the room the row leaves beside the [`REVERSE`] button: the long
+/// words where they fit, else shorter ones cut to the room. The row must never widen the panel
+/// (at its default width beside one side panel the long words made it 12 px wider, issue 16).
+fn direction_words(ui: &mut egui::Ui, positive: bool) -> egui::Response {
+    let (long, short) = if positive {
+        ("+ (counter-clockwise)", "+ (anticlockwise)")
+    } else {
+        ("− (clockwise)", "− (clockwise)")
+    };
+    let spacing = ui.spacing().item_spacing.x;
+    let button =
+        text_width(ui, REVERSE, egui::TextStyle::Button) + 2.0 * ui.spacing().button_padding.x;
+    let room = ui.available_width() - spacing - button;
+    if text_width(ui, long, egui::TextStyle::Body) <= room {
+        ui.label(long)
+    } else {
+        fixed_label(ui, room.max(0.0), short)
+    }
+}
+
+/// The width `text` takes on one line in `style`, points.
+fn text_width(ui: &egui::Ui, text: &str, style: egui::TextStyle) -> f32 {
+    egui::WidgetText::from(text)
+        .into_galley(ui, Some(egui::TextWrapMode::Extend), f32::INFINITY, style)
+        .size()
+        .x
 }
 
 /// What the scheme makes: its period and net turn per period, or, for a scheme that does not
