@@ -6,6 +6,7 @@
 #![allow(clippy::unwrap_used)]
 
 mod app;
+mod controls;
 mod design;
 mod exact;
 mod extremes;
@@ -14,4 +15,5 @@ mod lessons;
 mod scene;
 mod shaders;
 mod snapshot;
+mod vehicle_controls;
 mod vehicle_lessons;
