@@ -371,6 +371,13 @@ fn run_budget(
                 last.position_error_m_rms,
                 result.nominal.final_sample.position_error_m
             )?;
+            let max = result.max_sample();
+            writeln!(
+                w,
+                "largest rms position error: {:.1} m at {:.1} h",
+                max.position_error_m_rms,
+                max.t_s / 3600.0
+            )?;
             if result.terms.is_empty() {
                 writeln!(
                     w,

@@ -513,3 +513,31 @@ fn a_vehicle_file_runs_and_each_bad_vehicle_key_exits_2_naming_it_and_its_line()
         assert_refused(&out, &all);
     }
 }
+
+/// `budget --json` carries the largest rms position error over the run and its time (issue 19).
+#[test]
+fn budget_json_has_the_largest_rms_over_the_run_and_its_time() {
+    let dir = tempdir();
+    let file = dir.join("max.toml");
+    std::fs::write(
+        &file,
+        "[accel_bias_ug_sigma]\nx = 50\n[scheme]\npreset = \"static\"\n[run]\nduration_h = 5.626\n",
+    )
+    .unwrap();
+    let out = run(&["budget", file.to_str().unwrap(), "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let max = v["max_position_error_m_rms"].as_f64().unwrap();
+    let at = v["max_at_s"].as_f64().unwrap();
+    let last = v["final_sigma"]["position_error_m_rms"].as_f64().unwrap();
+    // Four Schuler periods: the swing is back near zero at the end, its peak inside the run.
+    assert!(max > 2.0 * last, "{max} against {last}");
+    assert!(at > 0.0 && at < v["t_s"].as_f64().unwrap(), "{at}");
+    let text = run(&["budget", file.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&text.stdout).contains("largest rms position error"));
+    std::fs::remove_file(&file).ok();
+}

@@ -5,11 +5,11 @@
 //! `S` = I, and its mean is the run of the nominal values. No sampling is involved; the Monte
 //! Carlo of [`super::monte_carlo`] checks it.
 
-use super::run;
 use super::run_list::{out_of_range, run_all, RunList};
+use super::DESIGN_SAMPLES;
 use crate::engine::earth::EarthAtLatitude;
 use crate::engine::navigation::{NavErrorState, StateVector};
-use crate::engine::simulation::SimulationOutput;
+use crate::engine::simulation::{simulate, SimulationOutput};
 use crate::scenario::{ErrorTerm, FieldError, Scenario};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::TAU;
@@ -66,6 +66,23 @@ impl Budget {
         })
     }
 
+    /// The sample of the largest `position_error_m_rms` over the run (the first of equals):
+    /// `max_position_error_m_rms` and `max_at_s` of the contract, over samples at most
+    /// [`MAX_SAMPLE_GAP_S`] apart.
+    pub fn max_sample(&self) -> BudgetSample {
+        self.series
+            .iter()
+            .copied()
+            .reduce(|best, s| {
+                if s.position_error_m_rms > best.position_error_m_rms {
+                    s
+                } else {
+                    best
+                }
+            })
+            .unwrap_or_else(|| self.final_sample())
+    }
+
     /// The probability density of the final position error `r = |[north, east]|` (m^-1): the
     /// 2D Gaussian of the budget integrated around the circle of radius `r`. `None` when the
     /// covariance is singular (no sigma, or all along one direction).
@@ -94,6 +111,32 @@ impl Budget {
         }
         Some(norm * sum * r_m * TAU / n as f64)
     }
+}
+
+/// Most time between two samples of a budget's runs, s: the contract's maximum over the run is
+/// taken over samples at least this dense (one every 10 minutes).
+pub const MAX_SAMPLE_GAP_S: f64 = 600.0;
+
+/// The longest quadrature piece of the engine, s (`docs/model.md`): a sample is taken at the first
+/// piece end at or past its grid time, so it can fall this much after it.
+const LONGEST_PIECE_S: f64 = 120.0;
+
+/// How many samples a budget's runs take over `duration_s`: [`DESIGN_SAMPLES`], or more on a
+/// run so long that they would fall more than [`MAX_SAMPLE_GAP_S`] apart (a 720 h run takes
+/// 5401). The grid is finer than the gap by the longest piece, which a sample can lag its grid
+/// time by.
+pub fn budget_samples(duration_s: f64) -> usize {
+    let grid_s = MAX_SAMPLE_GAP_S - LONGEST_PIECE_S;
+    let needed = (duration_s.max(0.0) / grid_s).ceil();
+    // A run is at most 720 h (5400 intervals): the cast cannot overflow.
+    DESIGN_SAMPLES.max(needed as usize + 1)
+}
+
+/// One run of a budget: the scenario at [`budget_samples`]. The nominal run and every term's run
+/// of one budget sample the same times (one scheme, one duration).
+pub fn budget_run(scenario: &Scenario) -> Result<SimulationOutput, FieldError> {
+    let input = scenario.to_input()?;
+    Ok(simulate(&input, budget_samples(input.duration_s)))
 }
 
 /// `[north, east]` position error of a state, m.
@@ -160,13 +203,13 @@ impl RunList for BudgetList {
 
     fn run(&self, index: usize) -> Result<SimulationOutput, FieldError> {
         if index == 0 {
-            return run(&self.scenario);
+            return budget_run(&self.scenario);
         }
         let spec = self
             .specs
             .get(index - 1)
             .ok_or_else(|| out_of_range(index))?;
-        run(&spec.scenario)
+        budget_run(&spec.scenario)
     }
 
     fn finish(&self, outputs: &[SimulationOutput]) -> Result<Budget, FieldError> {

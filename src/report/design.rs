@@ -67,6 +67,7 @@ pub fn budget_json(name: &str, budget: &Budget, matrix: &SensitivityMatrix) -> V
         .collect();
     let mut sigma = state_json(&last.sigma);
     sigma["position_error_m_rms"] = json!(last.position_error_m_rms);
+    let max = budget.max_sample();
     let rows: Vec<Value> = matrix
         .terms
         .iter()
@@ -90,6 +91,8 @@ pub fn budget_json(name: &str, budget: &Budget, matrix: &SensitivityMatrix) -> V
         "terms": terms,
         "final_mean": state_json(&last.mean),
         "final_sigma": sigma,
+        "max_position_error_m_rms": max.position_error_m_rms,
+        "max_at_s": max.t_s,
         "sensitivity": {
             "schemes": matrix.schemes.iter().map(|s| s.name()).collect::<Vec<_>>(),
             "rows": rows,

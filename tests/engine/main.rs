@@ -11,6 +11,7 @@ mod common;
 
 mod design;
 mod navigation_model;
+mod optimise;
 mod paper_facts;
 mod report;
 mod robustness;
