@@ -83,6 +83,20 @@ pub const SWAY_PERIOD_S: Limit = Limit::up_to(f64::INFINITY, "s").at_least(MIN_S
 /// after the run ends never happens, and is no error).
 pub const TURN_START_H: Limit = Limit::up_to(f64::INFINITY, "h");
 
+/// A gyro angle random walk, deg/sqrt(h) (a navigation-grade gyro's is about 0.002; a MEMS
+/// gyro's about 0.5).
+pub const GYRO_ARW_DEG_RT_H: Limit = Limit::up_to(100.0, "deg/sqrt(h)");
+/// A gyro bias instability (the Gauss-Markov bias's steady-state 1-sigma), deg/h: the constant
+/// bias's range.
+pub const GYRO_BIAS_INSTABILITY_DEG_H: Limit = Limit::up_to(100.0, "deg/h");
+/// An accelerometer velocity random walk, ug/sqrt(Hz).
+pub const ACCEL_VRW_UG_RT_HZ: Limit = Limit::up_to(10_000.0, "ug/sqrt(Hz)");
+/// An accelerometer bias instability, ug: the constant bias's range.
+pub const ACCEL_BIAS_INSTABILITY_UG: Limit = Limit::up_to(10_000.0, "ug");
+/// A Gauss-Markov correlation time, s: at least a millisecond (a shorter one is white noise of
+/// PSD `2 s^2 tau`, better given as such), at most about 30 years (longer is a constant).
+pub const CORRELATION_S: Limit = Limit::up_to(1e9, "s").at_least(1e-3);
+
 /// Largest mounting angle accepted, arcsec.
 pub const MAX_MOUNTING_ARCSEC: f64 = MOUNTING_ARCSEC.max;
 /// Largest latitude magnitude accepted, deg.

@@ -5,7 +5,7 @@
 //! range is refused with the key's dotted path and its line in the file.
 //!
 //! One idea a file: [`limits`](self::limits) (the one table of accepted values), the file's
-//! types (`spec`, `axes`, `scheme`, `vehicle`) and words (`spelling`), the error terms (`terms`), the
+//! types (`spec`, `axes`, `scheme`, `vehicle`, `noise`) and words (`spelling`), the error terms (`terms`), the
 //! refusals (`error`), reading and writing (`file`), the rules (`validate`) and the engine's
 //! input (`to_engine`).
 
@@ -13,6 +13,7 @@ mod axes;
 mod error;
 mod file;
 pub mod limits;
+mod noise;
 mod scheme;
 mod spec;
 mod spelling;
@@ -29,6 +30,7 @@ pub use limits::{
     MAX_LATITUDE_DEG, MAX_MOUNTING_ARCSEC, MAX_RATE_DEG_S, MAX_SCALE_FACTOR_PPM,
     MAX_SCENARIO_BYTES, MIN_PERIOD_S, MIN_RATE_DEG_S, MIN_STEP, MIN_SWAY_PERIOD_S,
 };
+pub use noise::{CorrelationSpec, NoiseTable, DEFAULT_CORRELATION_S};
 pub use scheme::{SchemePreset, SchemeSpec, StepSpec};
 pub use spec::{ImuSpec, RunSpec, Scenario};
 pub use spelling::Spelling;

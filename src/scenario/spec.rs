@@ -2,6 +2,7 @@
 //! contract's defaults. Angles in the file's units (deg, arcsec).
 
 use super::axes::{AxesSpec, MountingArcsec};
+use super::noise::CorrelationSpec;
 use super::scheme::SchemeSpec;
 use super::spelling::EarthModelSpelling;
 use super::vehicle::VehicleSpec;
@@ -59,6 +60,24 @@ pub struct Scenario {
     /// 1-sigma of the accelerometer scale-factor error, ppm.
     #[serde(skip_serializing_if = "AxesSpec::is_zero")]
     pub accel_scale_factor_ppm_sigma: AxesSpec,
+    /// Gyro angle random walk `N_g` per body axis, deg/sqrt(h).
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_arw_deg_rt_h: AxesSpec,
+    /// Gyro bias instability: the Gauss-Markov bias's steady-state 1-sigma per axis, deg/h.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub gyro_bias_instability_deg_h: AxesSpec,
+    /// Its correlation time per axis, s.
+    #[serde(skip_serializing_if = "CorrelationSpec::is_default")]
+    pub gyro_bias_correlation_s: CorrelationSpec,
+    /// Accelerometer velocity random walk `N_a` per axis, ug/sqrt(Hz).
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub accel_vrw_ug_rt_hz: AxesSpec,
+    /// Accelerometer bias instability per axis, ug.
+    #[serde(skip_serializing_if = "AxesSpec::is_zero")]
+    pub accel_bias_instability_ug: AxesSpec,
+    /// Its correlation time per axis, s.
+    #[serde(skip_serializing_if = "CorrelationSpec::is_default")]
+    pub accel_bias_correlation_s: CorrelationSpec,
     /// The IMU's attitude on the inner gimbal.
     pub imu: ImuSpec,
     /// The rotation scheme.
@@ -91,6 +110,12 @@ impl Default for Scenario {
             gyro_scale_asymmetry_ppm_sigma: AxesSpec::default(),
             accel_bias_ug_sigma: AxesSpec::default(),
             accel_scale_factor_ppm_sigma: AxesSpec::default(),
+            gyro_arw_deg_rt_h: AxesSpec::default(),
+            gyro_bias_instability_deg_h: AxesSpec::default(),
+            gyro_bias_correlation_s: CorrelationSpec::default(),
+            accel_vrw_ug_rt_hz: AxesSpec::default(),
+            accel_bias_instability_ug: AxesSpec::default(),
+            accel_bias_correlation_s: CorrelationSpec::default(),
             imu: ImuSpec::default(),
             scheme: SchemeSpec::default(),
             run: RunSpec::default(),

@@ -1,11 +1,13 @@
 //! The rules of `docs/scenario-format.md`: every value checked against [`super::limits`], the
 //! first broken rule returned with its key's dotted path.
 
+use super::axes::Axis;
 use super::error::FieldError;
 use super::limits::{
     Limit, DURATION_H, DWELL_S, LATITUDE_DEG, MAX_CUSTOM_STEPS, MIN_PERIOD_S, MIN_STEP, RATE_DEG_S,
     SWAY_AMPLITUDE_DEG, SWAY_PERIOD_S, TILT_DEG, TURN_START_H, VEHICLE_HEADING_DEG,
 };
+use super::noise::NoiseTable;
 use super::scheme::{SchemePreset, SchemeSpec, StepSpec};
 use super::spec::{ImuSpec, RunSpec, Scenario};
 use super::terms::ErrorTerm;
@@ -24,6 +26,7 @@ impl Scenario {
         validate_scheme(&self.scheme)?;
         validate_run(&self.run)?;
         validate_vehicle(&self.vehicle)?;
+        self.validate_noise()?;
         match self.build_scheme() {
             Ok(scheme) => check_pieces_on_vehicle(&scheme, &VehicleMotion::from(&self.vehicle)),
             // A scheme that cannot be built is `to_input`'s to refuse, naming why.
@@ -47,6 +50,37 @@ impl Scenario {
                 );
             }
             check_range(&key, sigma, 0.0, term.table.limit().max)?;
+        }
+        Ok(())
+    }
+}
+
+impl Scenario {
+    /// The random-error tables: each value finite and within its table's limit (a correlation
+    /// time more than 0: at least the limit's millisecond).
+    fn validate_noise(&self) -> Result<(), FieldError> {
+        for table in NoiseTable::ALL {
+            for axis in Axis::ALL {
+                let key = format!("{}.{}", table.key(), axis.key());
+                let v = self.noise_value(table, axis);
+                check_finite(&key, v)?;
+                if v < 0.0 {
+                    return fail(
+                        key,
+                        format!("{v} is negative: a noise level is zero or more"),
+                    );
+                }
+                if table.is_correlation() && v < table.limit().min {
+                    return fail(
+                        key,
+                        format!(
+                            "{v} is too short: a correlation time is at least {} s (a shorter one is white noise)",
+                            table.limit().min
+                        ),
+                    );
+                }
+                check_limit(&key, v, table.limit())?;
+            }
         }
         Ok(())
     }

@@ -159,6 +159,12 @@ fn every_scenario_key_is_in_the_format_doc() {
         },
         StepSpec::Dwell { dwell_s: 10.0 },
     ];
+    // Every random-error table off its default (a default table is left out).
+    for table in rins_explorer::scenario::NoiseTable::ALL {
+        for axis in rins_explorer::scenario::Axis::ALL {
+            *s.noise_value_mut(table, axis) = 2.0;
+        }
+    }
     // A vehicle off its defaults, with a course change (an all-default vehicle is left out).
     s.vehicle = Scenario::from_toml_str(VEHICLE_EXAMPLE, "vehicle")
         .unwrap()
@@ -582,5 +588,78 @@ fn each_bad_vehicle_value_is_refused_naming_its_key_and_line() {
             message.starts_with(&format!("bad:{line}: ")) && message.contains(key),
             "{message} should name {key} at line {line}"
         );
+    }
+}
+
+#[test]
+fn random_error_tables_are_read_refused_by_key_and_line_and_round_trip() {
+    use rins_explorer::scenario::{Axis, NoiseTable, ScenarioError, DEFAULT_CORRELATION_S};
+    let text =
+        "name = \"noise\"\n[gyro_arw_deg_rt_h]\nz = 0.002\n[gyro_bias_correlation_s]\nx = 60.0\n";
+    let s = Scenario::from_toml_str(text, "noise").unwrap();
+    assert_eq!(s.noise_value(NoiseTable::GyroArw, Axis::Z), 0.002);
+    // An axis left out of a correlation table keeps the default, not 0.
+    assert_eq!(
+        s.noise_value(NoiseTable::GyroBiasCorrelation, Axis::X),
+        60.0
+    );
+    assert_eq!(
+        s.noise_value(NoiseTable::GyroBiasCorrelation, Axis::Y),
+        DEFAULT_CORRELATION_S
+    );
+    assert_eq!(
+        s.noise_value(NoiseTable::AccelBiasCorrelation, Axis::Z),
+        DEFAULT_CORRELATION_S
+    );
+    assert_eq!(s.noise_terms(), vec![(NoiseTable::GyroArw, Axis::Z)]);
+    let back = Scenario::from_toml_str(&s.to_toml_string(), "saved").unwrap();
+    assert_eq!(back, s);
+    // An all-default scenario writes none of the six tables.
+    let plain = Scenario::default().to_toml_string();
+    for table in NoiseTable::ALL {
+        assert!(!plain.contains(table.key()), "{plain}");
+    }
+    let bad = [
+        (
+            "[gyro_arw_deg_rt_h]\nx = -0.1\n",
+            "gyro_arw_deg_rt_h.x",
+            2,
+            "negative",
+        ),
+        (
+            "[accel_vrw_ug_rt_hz]\n\ny = nan\n",
+            "accel_vrw_ug_rt_hz.y",
+            3,
+            "finite",
+        ),
+        (
+            "[gyro_bias_correlation_s]\nz = 0.0\n",
+            "gyro_bias_correlation_s.z",
+            2,
+            "too short",
+        ),
+        (
+            "[accel_bias_instability_ug]\nx = 20000.0\n",
+            "accel_bias_instability_ug.x",
+            2,
+            "out of range",
+        ),
+        (
+            "[accel_bias_correlation_s]\ny = inf\n",
+            "accel_bias_correlation_s.y",
+            2,
+            "finite",
+        ),
+    ];
+    for (text, key, line, word) in bad {
+        match Scenario::from_toml_str(text, "bad") {
+            Err(ScenarioError::Invalid {
+                line: at, field, ..
+            }) => {
+                assert_eq!((field.key.as_str(), at), (key, line), "{text}");
+                assert!(field.message.contains(word), "{field}");
+            }
+            other => panic!("{other:?} for {text}"),
+        }
     }
 }
