@@ -26,10 +26,15 @@
 //! The engine knows nothing of a GUI, a file format or a clock.
 
 pub mod attitude;
+pub mod covariance;
 pub mod drift;
 pub mod earth;
+pub mod markov_quadrature;
 pub mod mounting;
 pub mod navigation;
+pub mod noise_discretisation;
+pub mod noise_draws;
+pub mod random_errors;
 pub mod scheme;
 pub mod sensor_errors;
 pub mod simulation;

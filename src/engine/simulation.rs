@@ -17,7 +17,7 @@
 //! 3. **Sampling.** The pieces are walked only where the [`Sampler`] wants a sample and for the
 //!    final part cycle; samples fall on the grid `k * duration / (n - 1)` (to rounding).
 
-use super::attitude::{rot_z, GimbalState, ImuMounting};
+use super::attitude::{rot_z, ImuMounting};
 use super::drift::{bias_period_integral, closed_form_period_integral, delta_prime, ErrorSources};
 use super::earth::{EarthAtLatitude, EarthModel};
 use super::navigation::{
@@ -109,6 +109,26 @@ impl SimulationInput {
     pub fn imu_motion_at(&self, t_s: f64) -> ImuMotion {
         let m = self.imu.initial_attitude_m();
         self.vehicle.imu_motion(&self.scheme.state_at(t_s), t_s, &m)
+    }
+
+    /// The IMU's attitude and rate `offset_in_step_s` into step `step_index` of period
+    /// `period_k` (a [`PieceSpan`]'s way of naming a time: exact at step boundaries, as the
+    /// run's own quadrature takes it).
+    pub fn imu_motion_in_step(
+        &self,
+        period_k: f64,
+        step_index: usize,
+        offset_in_step_s: f64,
+    ) -> ImuMotion {
+        let m = self.imu.initial_attitude_m();
+        motion_in_step(
+            &self.scheme,
+            &self.vehicle,
+            &m,
+            period_k,
+            step_index,
+            offset_in_step_s,
+        )
     }
 
     /// `eps^n(t)` (rad/s) at `n` evenly spaced times over `[t0_s, t1_s]`, for plotting.
@@ -343,6 +363,87 @@ pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
     Some(pieces_per_period(&input.scheme, &input.vehicle) * periods)
 }
 
+/// How close two times of a run of `duration_s` under a scheme of period `period_s` may be and
+/// still be the same time, s ([`TIME_TOLERANCE`] of the period, or of the run if shorter).
+pub fn time_tolerance_s(period_s: f64, duration_s: f64) -> f64 {
+    TIME_TOLERANCE * period_s.min(duration_s.max(f64::MIN_POSITIVE))
+}
+
+/// One quadrature piece of a cycle as the run cuts it: part of one step of one period. The
+/// engine's other walks over a run (`engine::covariance`) take the same pieces from
+/// [`PieceLayout`], so the rules have one home.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PieceSpan {
+    /// Period within the cycle.
+    pub period_in_cycle: usize,
+    /// Index of the scheme step the piece lies in.
+    pub step_index: usize,
+    /// Offset of the piece's start from its step's start, s.
+    pub offset_in_step_s: f64,
+    /// Start relative to the cycle's start, s.
+    pub start_in_cycle_s: f64,
+    /// Length, s.
+    pub length_s: f64,
+}
+
+/// How a run is cut into quadrature pieces: the pieces of one cycle (sentences 1 and 2 of the
+/// module doc). A piece never straddles a step boundary and is at most 30 deg of gimbal
+/// travel, 120 s and the vehicle's [`VehicleMotion::max_piece_s`]; a course change's start or
+/// end inside a piece is a kink the walker splits the piece at
+/// ([`VehicleMotion::rate_jumps_inside`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PieceLayout {
+    /// Periods in the cycle: the periods after which the IMU is back at its start when the
+    /// forcing repeats, else 1.
+    pub periods: usize,
+    /// The cycle's length, s.
+    pub length_s: f64,
+    /// Whether the forcing repeats with the cycle (the scheme returns to its start, the
+    /// vehicle does not move and the cycle is small enough to keep), so a run may jump whole
+    /// cycles.
+    pub repeats: bool,
+    /// The pieces in order.
+    pub pieces: Vec<PieceSpan>,
+}
+
+impl PieceLayout {
+    /// The layout of a run of `scheme` on `vehicle` under `options` (its periodicity and its
+    /// refinement).
+    pub fn new(scheme: &Scheme, vehicle: &VehicleMotion, options: &PropagationOptions) -> Self {
+        let returns_after = if options.use_periodicity {
+            jumps_after(scheme, vehicle)
+        } else {
+            None
+        };
+        let periods = returns_after.unwrap_or(1);
+        let refinement = options.refinement.max(1) as f64;
+        let mut pieces = Vec::new();
+        for period_in_cycle in 0..periods {
+            for (step_index, step) in scheme.steps().iter().enumerate() {
+                let count = step_pieces_on(step, vehicle) * refinement;
+                let length_s = step.duration_s() / count;
+                let step_start_s =
+                    period_in_cycle as f64 * scheme.period_s() + scheme.step_starts_s()[step_index];
+                for i in 0..count as usize {
+                    pieces.push(PieceSpan {
+                        period_in_cycle,
+                        step_index,
+                        offset_in_step_s: i as f64 * length_s,
+                        start_in_cycle_s: step_start_s + i as f64 * length_s,
+                        length_s,
+                    });
+                }
+            }
+        }
+        Self {
+            periods,
+            length_s: scheme.period_s() * periods as f64,
+            repeats: returns_after.is_some(),
+            pieces,
+        }
+    }
+}
+
 /// Runs the pipeline with about `max_samples` navigation samples (at least 2).
 pub fn simulate(input: &SimulationInput, max_samples: usize) -> SimulationOutput {
     simulate_with(input, max_samples, PropagationOptions::default())
@@ -431,7 +532,7 @@ impl Propagation {
         };
         let period_s = input.scheme.period_s();
         let duration_s = input.duration_s.max(0.0);
-        let tolerance_s = TIME_TOLERANCE * period_s.min(duration_s.max(f64::MIN_POSITIVE));
+        let tolerance_s = time_tolerance_s(period_s, duration_s);
         let cycle = Cycle::new(&quadrature, &options);
         let strobe = options.samples_at_cycle_ends && cycle.repeat.is_some();
         let mut sampler = Sampler::new(duration_s, max_samples, tolerance_s);
@@ -652,23 +753,24 @@ struct Quadrature {
 impl Quadrature {
     /// The run time of `at`, s (the vehicle's motion is a function of it).
     fn run_time_s(&self, at: StepTime) -> f64 {
-        at.period_k * self.scheme.period_s()
-            + self.scheme.step_starts_s()[at.step_index]
-            + at.offset_in_step_s
-    }
-
-    fn gimbals(&self, at: StepTime) -> GimbalState {
-        self.scheme
-            .state_in_step(at.period_k, at.step_index, at.offset_in_step_s)
+        run_time_in_step_s(
+            &self.scheme,
+            at.period_k,
+            at.step_index,
+            at.offset_in_step_s,
+        )
     }
 
     /// The IMU's attitude and rate at `at`.
     fn motion(&self, at: StepTime) -> ImuMotion {
-        if self.vehicle.is_paper_case() {
-            return ImuMotion::on_level_ground(&self.gimbals(at), &self.sources.m);
-        }
-        self.vehicle
-            .imu_motion(&self.gimbals(at), self.run_time_s(at), &self.sources.m)
+        motion_in_step(
+            &self.scheme,
+            &self.vehicle,
+            &self.sources.m,
+            at.period_k,
+            at.step_index,
+            at.offset_in_step_s,
+        )
     }
 
     /// The forced response `int_0^h e^{A (h - s)} b(s) ds` of `piece` in period `period_k`,
@@ -795,6 +897,34 @@ impl Quadrature {
     }
 }
 
+/// The IMU's attitude and rate `offset_in_step_s` into step `step_index` of period `period_k`:
+/// the scheme's gimbals there on the vehicle at that run time, with initial attitude `m`.
+fn motion_in_step(
+    scheme: &Scheme,
+    vehicle: &VehicleMotion,
+    m: &nalgebra::Matrix3<f64>,
+    period_k: f64,
+    step_index: usize,
+    offset_in_step_s: f64,
+) -> ImuMotion {
+    let gimbals = scheme.state_in_step(period_k, step_index, offset_in_step_s);
+    if vehicle.is_paper_case() {
+        return ImuMotion::on_level_ground(&gimbals, m);
+    }
+    let t_s = run_time_in_step_s(scheme, period_k, step_index, offset_in_step_s);
+    vehicle.imu_motion(&gimbals, t_s, m)
+}
+
+/// The run time `offset_in_step_s` into step `step_index` of period `period_k`, s.
+fn run_time_in_step_s(
+    scheme: &Scheme,
+    period_k: f64,
+    step_index: usize,
+    offset_in_step_s: f64,
+) -> f64 {
+    period_k * scheme.period_s() + scheme.step_starts_s()[step_index] + offset_in_step_s
+}
+
 /// Samples of the body rate per piece on a moving vehicle, in the search for the asymmetry's
 /// kinks.
 const RATE_SCAN_POINTS: usize = 8;
@@ -884,49 +1014,29 @@ struct Cycle {
 
 impl Cycle {
     fn new(quadrature: &Quadrature, options: &PropagationOptions) -> Self {
-        let scheme = &quadrature.scheme;
-        let returns_after = if options.use_periodicity {
-            jumps_after(scheme, &quadrature.vehicle)
-        } else {
-            None
-        };
-        let periods = returns_after.unwrap_or(1);
+        let layout = PieceLayout::new(&quadrature.scheme, &quadrature.vehicle, options);
         let mut cycle = Self {
-            periods,
-            length_s: scheme.period_s() * periods as f64,
-            pieces: Vec::new(),
+            periods: layout.periods,
+            length_s: layout.length_s,
+            pieces: Vec::with_capacity(layout.pieces.len()),
             maps: Vec::new(),
             repeat: None,
         };
-        cycle.build_pieces(quadrature, options.refinement.max(1) as f64);
-        if returns_after.is_some() {
+        for span in &layout.pieces {
+            let map_index = cycle.map_index_for(&quadrature.a, span.length_s);
+            cycle.pieces.push(Piece {
+                period_in_cycle: span.period_in_cycle,
+                step_index: span.step_index,
+                offset_in_step_s: span.offset_in_step_s,
+                start_in_cycle_s: span.start_in_cycle_s,
+                length_s: span.length_s,
+                map_index,
+            });
+        }
+        if layout.repeats {
             cycle.repeat = Some(cycle.repeating(quadrature));
         }
         cycle
-    }
-
-    fn build_pieces(&mut self, quadrature: &Quadrature, refinement: f64) {
-        let scheme = &quadrature.scheme;
-        for period_in_cycle in 0..self.periods {
-            for (step_index, step) in scheme.steps().iter().enumerate() {
-                let duration_s = step.duration_s();
-                let count = step_pieces_on(step, &quadrature.vehicle) * refinement;
-                let length_s = duration_s / count;
-                let map_index = self.map_index_for(&quadrature.a, length_s);
-                let step_start_s =
-                    period_in_cycle as f64 * scheme.period_s() + scheme.step_starts_s()[step_index];
-                for i in 0..count as usize {
-                    self.pieces.push(Piece {
-                        period_in_cycle,
-                        step_index,
-                        offset_in_step_s: i as f64 * length_s,
-                        start_in_cycle_s: step_start_s + i as f64 * length_s,
-                        length_s,
-                        map_index,
-                    });
-                }
-            }
-        }
     }
 
     fn map_index_for(&mut self, a: &StateMatrix, length_s: f64) -> usize {

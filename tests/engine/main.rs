@@ -12,6 +12,7 @@ mod common;
 mod design;
 mod navigation_model;
 mod paper_facts;
+mod random_errors;
 mod report;
 mod robustness;
 mod scenario_files;

@@ -1,0 +1,435 @@
+//! The random sources of a run in discrete time (`docs/model.md`, "Random sensor errors"): over
+//! each quadrature piece of the run (the pieces of [`PieceLayout`], split where a course change
+//! starts or ends) every source's state `z = [x (10 navigation error states); b]` moves as
+//!
+//! ```text
+//! z(h) = T z(0) + F n,    n ~ N(0, I_9),    so    P(h) = T P(0) T^T + F F^T,
+//! ```
+//!
+//! exactly to the rounding of the piece's quadrature. The source couples into the error model
+//! through `u(s) = e^{A (h - s)} B(s)`, `B(s) = G C_b^n(s) e_i` (`G` the columns of
+//! `navigation::forcing_vector` for a unit drift or force error, `e_i` the source's body axis),
+//! taken at the eight nodes `s_k` of the piece's [`IntervalMap`]:
+//!
+//! - white noise of PSD `q` (angle or velocity random walk): `T = diag(e^{A h}, 0)` and
+//!   `F = sqrt(q) [sqrt(w_k) u_k]`, so `F F^T = q sum_k w_k u_k u_k^T`, the Gauss-Legendre
+//!   value of `q int_0^h u u^T ds` (exact to rounding, as the forcing's is);
+//! - a Gauss-Markov bias (steady-state `s`, correlation `tau`): `T = [[e^{A h}, Gamma],
+//!   [0, e^{-h/tau}]]`, `Gamma = U g`, and `F = s diag(U, 1) R` with `R R^T = H`, the product
+//!   integration weights of [`MarkovPieceWeights`] (`U = [u_1 .. u_8]`).
+//!
+//! For a white source the last state is unused and stays zero.
+
+use super::markov_quadrature::{GaussLegendre, MarkovPieceWeights, MARKOV_NOISE_DIM, NODES};
+use super::navigation::{
+    error_dynamics_matrix, forcing_vector, IntervalMap, StateMatrix, STATE_DIM,
+};
+use super::random_errors::{NoiseSource, RandomErrors, RandomErrorsError, SourceStrength};
+use super::simulation::{
+    time_tolerance_s, PieceLayout, PieceSpan, PropagationOptions, SimulationInput,
+};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+/// The longest run the random errors are propagated over, s (about 2800 h, four times the
+/// scenario files' limit): the walk's cost grows with the run.
+pub const MAX_DURATION_S: f64 = 1e7;
+
+/// States of one source: the 10 navigation error states and its Gauss-Markov bias.
+pub const AUG_DIM: usize = STATE_DIM + 1;
+/// Index of the bias state.
+pub const BIAS: usize = STATE_DIM;
+/// A covariance or transition of one source's state.
+pub type AugMatrix = SMatrix<f64, AUG_DIM, AUG_DIM>;
+/// One source's state.
+pub type AugVector = SVector<f64, AUG_DIM>;
+/// The map from a piece's unit noise to one source's state.
+pub type NoiseFactor = SMatrix<f64, AUG_DIM, MARKOV_NOISE_DIM>;
+/// The coupling of one sensor triad into the error state at a node, one column per body axis.
+type NodeCoupling = SMatrix<f64, STATE_DIM, 3>;
+
+/// One source's discrete-time equivalent over one part of the run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PieceNoise {
+    /// `T`: the state's transition.
+    pub transition: AugMatrix,
+    /// `F`: what a unit normal noise vector adds (`F F^T` is the added covariance).
+    pub factor: NoiseFactor,
+}
+
+impl PieceNoise {
+    /// No transition, no noise.
+    fn zero() -> Self {
+        Self {
+            transition: AugMatrix::zeros(),
+            factor: NoiseFactor::zeros(),
+        }
+    }
+
+    /// `T P T^T + F F^T`.
+    pub fn propagate(&self, p: &AugMatrix) -> AugMatrix {
+        let t = &self.transition;
+        t * p * t.transpose() + self.factor * self.factor.transpose()
+    }
+}
+
+/// What a walk over the run is told, in order.
+pub trait NoiseVisitor {
+    /// The discrete equivalents of the next part of the run, one per source, in the order of
+    /// [`NoiseDiscretisation::sources`].
+    fn part(&mut self, noise: &[PieceNoise]);
+
+    /// Piece `piece` of cycle `cycle` ended at run time `t_s` (not called for a last piece the
+    /// run ends inside).
+    fn piece_end(&mut self, cycle: usize, piece: usize, t_s: f64) {
+        let _ = (cycle, piece, t_s);
+    }
+}
+
+/// The maps of one part length: `e^{A h}`, `e^{A (h - s_k)} G` at the nodes, the node weights,
+/// and the Gauss-Markov weights of each correlation time in use.
+#[derive(Clone, Debug)]
+struct LengthMaps {
+    h_s: f64,
+    transition: StateMatrix,
+    node_offsets_s: [f64; NODES],
+    gyro: [NodeCoupling; NODES],
+    accel: [NodeCoupling; NODES],
+    root_weights: [f64; NODES],
+    /// One per source (`None` for a white one).
+    markov: Vec<Option<MarkovPieceWeights>>,
+}
+
+/// The random sources of a run, ready to be discretised piece by piece.
+pub struct NoiseDiscretisation {
+    input: SimulationInput,
+    rule: GaussLegendre,
+    a: StateMatrix,
+    g_gyro: NodeCoupling,
+    g_accel: NodeCoupling,
+    sources: Vec<(NoiseSource, SourceStrength)>,
+    layout: PieceLayout,
+    /// Index into `maps` of each piece of the layout.
+    piece_maps: Vec<usize>,
+    maps: Vec<LengthMaps>,
+    duration_s: f64,
+    tolerance_s: f64,
+}
+
+impl NoiseDiscretisation {
+    /// The sources `sources` of `errors` (each checked, zero ones kept: they add nothing) on the
+    /// run of `input`, cut into pieces as `options` says (the default: as the run's own).
+    pub fn new(
+        input: &SimulationInput,
+        errors: &RandomErrors,
+        sources: &[NoiseSource],
+        options: &PropagationOptions,
+    ) -> Result<Self, RandomErrorsError> {
+        let duration_s = input.duration_s;
+        if !(0.0..=MAX_DURATION_S).contains(&duration_s) {
+            return Err(RandomErrorsError::BadDuration { duration_s });
+        }
+        let sources = sources
+            .iter()
+            .map(|&s| errors.strength(s).map(|strength| (s, strength)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let a = error_dynamics_matrix(&input.earth());
+        let unit = |j: usize| Vector3::ith(j, 1.0);
+        let g_gyro = NodeCoupling::from_fn(|r, j| forcing_vector(&unit(j), &Vector3::zeros())[r]);
+        let g_accel = NodeCoupling::from_fn(|r, j| forcing_vector(&Vector3::zeros(), &unit(j))[r]);
+        let layout = PieceLayout::new(&input.scheme, &input.vehicle, options);
+        let mut this = Self {
+            input: input.clone(),
+            rule: GaussLegendre::of_interval_map(),
+            a,
+            g_gyro,
+            g_accel,
+            sources,
+            piece_maps: Vec::with_capacity(layout.pieces.len()),
+            layout,
+            maps: Vec::new(),
+            duration_s,
+            tolerance_s: time_tolerance_s(input.scheme.period_s(), duration_s),
+        };
+        for j in 0..this.layout.pieces.len() {
+            let h_s = this.layout.pieces[j].length_s;
+            let index = match this.maps.iter().position(|m| m.h_s == h_s) {
+                Some(i) => i,
+                None => {
+                    this.maps.push(this.length_maps(h_s));
+                    this.maps.len() - 1
+                }
+            };
+            this.piece_maps.push(index);
+        }
+        Ok(this)
+    }
+
+    /// The sources, in the order every walk reports them.
+    pub fn sources(&self) -> &[(NoiseSource, SourceStrength)] {
+        &self.sources
+    }
+
+    /// The pieces of the run's cycle.
+    pub fn layout(&self) -> &PieceLayout {
+        &self.layout
+    }
+
+    /// The run's length, s.
+    pub fn duration_s(&self) -> f64 {
+        self.duration_s
+    }
+
+    /// Times this close are the same time, s.
+    pub fn tolerance_s(&self) -> f64 {
+        self.tolerance_s
+    }
+
+    /// The run's navigation model at its site.
+    pub fn input(&self) -> &SimulationInput {
+        &self.input
+    }
+
+    /// The number of cycles that end within the run (the forcing repeats with each when
+    /// [`PieceLayout::repeats`]).
+    pub fn whole_cycles(&self) -> usize {
+        let length_s = self.layout.length_s;
+        if length_s.is_nan() || length_s <= 0.0 {
+            return 0;
+        }
+        ((self.duration_s + self.tolerance_s) / length_s).floor() as usize
+    }
+
+    fn length_maps(&self, h_s: f64) -> LengthMaps {
+        let map = IntervalMap::new(&self.a, h_s);
+        let half = 0.5 * h_s;
+        let weights = self.rule.weights.map(|w| w * half);
+        // The node maps hold the weight; the coupling at a node is without it.
+        let unweighted = |k: usize| {
+            if weights[k] > 0.0 {
+                map.node_maps[k] / weights[k]
+            } else {
+                StateMatrix::zeros()
+            }
+        };
+        let gyro = std::array::from_fn(|k| unweighted(k) * self.g_gyro);
+        let accel = std::array::from_fn(|k| unweighted(k) * self.g_accel);
+        let markov = self
+            .sources
+            .iter()
+            .map(|(_, strength)| match *strength {
+                SourceStrength::Markov { tau_s, .. } if !strength.is_zero() => {
+                    Some(MarkovPieceWeights::new(h_s, tau_s, &self.rule))
+                }
+                _ => None,
+            })
+            .collect();
+        LengthMaps {
+            h_s,
+            transition: map.transition,
+            node_offsets_s: map.node_offsets_s,
+            gyro,
+            accel,
+            root_weights: weights.map(|w| w.max(0.0).sqrt()),
+            markov,
+        }
+    }
+
+    /// Walks the pieces of cycle `cycle` (period `cycle * periods + ...` of the run), telling
+    /// `visitor` each part's discrete equivalents and each piece's end. Returns whether the run
+    /// ended within the cycle.
+    pub fn walk_cycle(&self, cycle: usize, visitor: &mut dyn NoiseVisitor) -> bool {
+        let cycle_start_s = cycle as f64 * self.layout.length_s;
+        let mut noise = vec![PieceNoise::zero(); self.sources.len()];
+        for (j, piece) in self.layout.pieces.iter().enumerate() {
+            let t0_s = cycle_start_s + piece.start_in_cycle_s;
+            let remaining_s = self.duration_s - t0_s;
+            if remaining_s <= self.tolerance_s {
+                return true;
+            }
+            let period_k = (cycle * self.layout.periods + piece.period_in_cycle) as f64;
+            if remaining_s < piece.length_s - self.tolerance_s {
+                // The run ends inside this piece: one-off maps for the part that is left.
+                self.walk_parts(
+                    piece,
+                    period_k,
+                    t0_s,
+                    remaining_s,
+                    None,
+                    &mut noise,
+                    visitor,
+                );
+                return true;
+            }
+            let maps = &self.maps[self.piece_maps[j]];
+            self.walk_parts(
+                piece,
+                period_k,
+                t0_s,
+                piece.length_s,
+                Some(maps),
+                &mut noise,
+                visitor,
+            );
+            visitor.piece_end(cycle, j, t0_s + piece.length_s);
+        }
+        cycle_start_s + self.layout.length_s >= self.duration_s - self.tolerance_s
+    }
+
+    /// The parts of `length_s` of `piece` from run time `t0_s`: the whole with `maps` where the
+    /// forcing is smooth over it, else split where a course change starts or ends.
+    #[allow(clippy::too_many_arguments)]
+    fn walk_parts(
+        &self,
+        piece: &PieceSpan,
+        period_k: f64,
+        t0_s: f64,
+        length_s: f64,
+        maps: Option<&LengthMaps>,
+        noise: &mut [PieceNoise],
+        visitor: &mut dyn NoiseVisitor,
+    ) {
+        let cuts = self.kinks(t0_s, length_s);
+        if cuts.is_empty() {
+            let one_off;
+            let maps = match maps {
+                Some(m) => m,
+                None => {
+                    one_off = self.length_maps(length_s);
+                    &one_off
+                }
+            };
+            self.discretise(
+                period_k,
+                piece.step_index,
+                piece.offset_in_step_s,
+                maps,
+                noise,
+            );
+            visitor.part(noise);
+            return;
+        }
+        let mut start_s = 0.0;
+        for end_s in cuts.into_iter().chain(std::iter::once(length_s)) {
+            let part = self.length_maps(end_s - start_s);
+            let offset_s = piece.offset_in_step_s + start_s;
+            self.discretise(period_k, piece.step_index, offset_s, &part, noise);
+            visitor.part(noise);
+            start_s = end_s;
+        }
+    }
+
+    /// Where the vehicle's rate jumps (a course change starts or ends) within `length_s` of
+    /// `t0_s`, as offsets, none closer than a billionth of the length to another or an end
+    /// (as the run's own quadrature cuts them).
+    fn kinks(&self, t0_s: f64, length_s: f64) -> Vec<f64> {
+        if self.input.vehicle.turns.is_empty() {
+            return Vec::new();
+        }
+        let min_part_s = 1e-9 * length_s;
+        let mut kept: Vec<f64> = Vec::new();
+        for t in self.input.vehicle.rate_jumps_inside(t0_s, t0_s + length_s) {
+            let cut = t - t0_s;
+            let after_last = kept.last().map_or(min_part_s, |&l| l + min_part_s);
+            if cut > after_last && cut < length_s - min_part_s {
+                kept.push(cut);
+            }
+        }
+        kept
+    }
+
+    /// Every source's discrete equivalent over the part of `maps.h_s` starting
+    /// `offset_in_step_s` into step `step_index` of period `period_k`.
+    fn discretise(
+        &self,
+        period_k: f64,
+        step_index: usize,
+        offset_in_step_s: f64,
+        maps: &LengthMaps,
+        out: &mut [PieceNoise],
+    ) {
+        let c_b_n: [Matrix3<f64>; NODES] = std::array::from_fn(|k| {
+            let offset_s = offset_in_step_s + maps.node_offsets_s[k];
+            self.input
+                .imu_motion_in_step(period_k, step_index, offset_s)
+                .c_b_n
+        });
+        let gyro: [NodeCoupling; NODES] = std::array::from_fn(|k| maps.gyro[k] * c_b_n[k]);
+        let accel: [NodeCoupling; NODES] = std::array::from_fn(|k| maps.accel[k] * c_b_n[k]);
+        for (i, ((source, strength), noise)) in self.sources.iter().zip(out.iter_mut()).enumerate()
+        {
+            let nodes = if source.kind.is_gyro() { &gyro } else { &accel };
+            let axis = source.axis.index();
+            let u = SMatrix::<f64, STATE_DIM, NODES>::from_fn(|r, k| nodes[k][(r, axis)]);
+            *noise = match (*strength, &maps.markov[i]) {
+                (SourceStrength::Markov { sigma, .. }, Some(weights)) => {
+                    markov_piece(&maps.transition, &u, sigma, weights)
+                }
+                (SourceStrength::White { psd }, _) => {
+                    white_piece(&maps.transition, &u, psd, &maps.root_weights)
+                }
+                // A zero Gauss-Markov source: no bias, no noise.
+                (SourceStrength::Markov { .. }, None) => {
+                    white_piece(&maps.transition, &u, 0.0, &maps.root_weights)
+                }
+            };
+        }
+    }
+}
+
+/// White noise of PSD `psd` over a part: `T = diag(e^{A h}, 0)`, `F = sqrt(psd) [sqrt(w_k) u_k]`.
+fn white_piece(
+    transition: &StateMatrix,
+    u: &SMatrix<f64, STATE_DIM, NODES>,
+    psd: f64,
+    root_weights: &[f64; NODES],
+) -> PieceNoise {
+    let mut t = AugMatrix::zeros();
+    t.fixed_view_mut::<STATE_DIM, STATE_DIM>(0, 0)
+        .copy_from(transition);
+    let root_psd = psd.max(0.0).sqrt();
+    let mut f = NoiseFactor::zeros();
+    for (k, root_weight) in root_weights.iter().enumerate() {
+        f.fixed_view_mut::<STATE_DIM, 1>(0, k)
+            .copy_from(&(u.column(k) * (root_psd * root_weight)));
+    }
+    PieceNoise {
+        transition: t,
+        factor: f,
+    }
+}
+
+/// A Gauss-Markov bias of steady-state `sigma` over a part:
+/// `T = [[e^{A h}, U g], [0, e^{-h/tau}]]`, `F = sigma diag(U, 1) R`.
+fn markov_piece(
+    transition: &StateMatrix,
+    u: &SMatrix<f64, STATE_DIM, NODES>,
+    sigma: f64,
+    weights: &MarkovPieceWeights,
+) -> PieceNoise {
+    let mut t = AugMatrix::zeros();
+    t.fixed_view_mut::<STATE_DIM, STATE_DIM>(0, 0)
+        .copy_from(transition);
+    t.fixed_view_mut::<STATE_DIM, 1>(0, BIAS)
+        .copy_from(&(u * weights.coupling));
+    t[(BIAS, BIAS)] = weights.decay;
+    let r = &weights.noise_factor;
+    let mut f = NoiseFactor::zeros();
+    f.fixed_view_mut::<STATE_DIM, MARKOV_NOISE_DIM>(0, 0)
+        .copy_from(&(u * r.fixed_view::<NODES, MARKOV_NOISE_DIM>(0, 0) * sigma));
+    f.fixed_view_mut::<1, MARKOV_NOISE_DIM>(BIAS, 0)
+        .copy_from(&(r.fixed_view::<1, MARKOV_NOISE_DIM>(NODES, 0) * sigma));
+    PieceNoise {
+        transition: t,
+        factor: f,
+    }
+}
+
+/// The initial covariance of one source's state: zero navigation error, a Gauss-Markov bias in
+/// its steady state (`s^2`).
+pub fn initial_covariance(strength: &SourceStrength) -> AugMatrix {
+    let mut p = AugMatrix::zeros();
+    if let SourceStrength::Markov { sigma, .. } = *strength {
+        p[(BIAS, BIAS)] = sigma * sigma;
+    }
+    p
+}
