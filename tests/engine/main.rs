@@ -13,6 +13,7 @@ mod design;
 mod navigation_model;
 mod optimise;
 mod paper_facts;
+mod random_errors;
 mod report;
 mod robustness;
 mod scenario_files;
