@@ -378,10 +378,10 @@ fn run_budget(
                 max.position_error_m_rms,
                 max.t_s / 3600.0
             )?;
-            if result.terms.is_empty() {
+            if result.terms.is_empty() && result.noise.is_empty() {
                 writeln!(
                     w,
-                    "no term has a sigma: add <table>_sigma tables to the file"
+                    "no term has a sigma: add <table>_sigma tables (or random-error tables) to the file"
                 )?;
             }
             if let Some(mc) = &draws {
@@ -400,6 +400,16 @@ fn run_budget(
                     t.sigma,
                     t.term.table.unit(),
                     100.0 * t.position_variance_share
+                )?;
+            }
+            for n in &result.noise {
+                writeln!(
+                    w,
+                    "  {:<34} noise {:>10} {:<11} {:>6.1} % of the position variance (no calibration removes it)",
+                    n.name(),
+                    n.value,
+                    n.table.unit(),
+                    100.0 * n.position_variance_share
                 )?;
             }
             Ok(())

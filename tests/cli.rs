@@ -84,6 +84,51 @@ fn the_readmes_simulate_example_is_what_the_command_prints() {
 }
 
 #[test]
+fn budget_json_lists_random_errors_as_noise_terms_beside_the_constant_ones() {
+    let dir = std::env::temp_dir().join(format!("rins-noise-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("noise.toml");
+    std::fs::write(
+        &file,
+        "[gyro_bias_deg_h_sigma]\nz = 0.01\n[gyro_arw_deg_rt_h]\nx = 0.002\n\
+         [gyro_bias_instability_deg_h]\ny = 0.005\n[run]\nduration_h = 6.0\n",
+    )
+    .unwrap();
+    let out = run(&["budget", file.to_str().unwrap(), "--json"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let terms = v["terms"].as_array().unwrap();
+    let kind = |name: &str| {
+        let t = terms
+            .iter()
+            .find(|t| t["term"] == name)
+            .unwrap_or_else(|| panic!("{name}"));
+        (t["kind"].as_str().unwrap().to_owned(), t.clone())
+    };
+    let (k, bias) = kind("gyro_bias_deg_h.z");
+    assert_eq!(k, "constant");
+    assert!(bias["final_per_sigma"]["phi_rad"].is_array());
+    for name in ["gyro_arw_deg_rt_h.x", "gyro_bias_instability_deg_h.y"] {
+        let (k, t) = kind(name);
+        assert_eq!(k, "noise", "{name}");
+        assert!(t["final_sigma_alone"]["phi_rad"].as_array().unwrap().len() == 3);
+        assert!(t["sigma"].as_f64().unwrap() > 0.0);
+    }
+    let shares: f64 = terms
+        .iter()
+        .map(|t| t["position_variance_share"].as_f64().unwrap())
+        .sum();
+    assert!((shares - 1.0).abs() < 1e-9, "{shares}");
+    let max = v["max_position_error_m_rms"].as_f64().unwrap();
+    assert!(max >= v["final_sigma"]["position_error_m_rms"].as_f64().unwrap());
+}
+
+#[test]
 fn simulate_prints_the_contract_json_for_every_shipped_scenario() {
     let files = scenarios();
     assert!(files.len() >= 8, "{files:?}");

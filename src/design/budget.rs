@@ -4,13 +4,19 @@
 //! (one run per term), the state's covariance under independent terms is exactly `J S J^T`,
 //! `S` = I, and its mean is the run of the nominal values. No sampling is involved; the Monte
 //! Carlo of [`super::monte_carlo`] checks it.
+//!
+//! The random errors (angle and velocity random walk, bias instability) are the budget's noise
+//! terms: each one's covariance over the run ([`crate::engine::covariance`]) adds to the constant
+//! terms' `J J^T`, and no calibration removes it.
 
 use super::run_list::{out_of_range, run_all, RunList};
 use super::DESIGN_SAMPLES;
+use crate::engine::covariance::{propagate_covariance, SourceCovariance};
 use crate::engine::earth::EarthAtLatitude;
 use crate::engine::navigation::{NavErrorState, StateVector};
+use crate::engine::random_errors::NoiseSource;
 use crate::engine::simulation::{simulate, SimulationOutput};
-use crate::scenario::{ErrorTerm, FieldError, Scenario};
+use crate::scenario::{Axis, ErrorTerm, FieldError, NoiseTable, Scenario};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::TAU;
 
@@ -25,6 +31,8 @@ pub struct TermResponse {
     pub output: SimulationOutput,
     /// Its share of the final horizontal position variance (the shares sum to 1).
     pub position_variance_share: f64,
+    /// Its contribution to the final horizontal position variance, m^2.
+    pub position_variance_m2: f64,
 }
 
 /// The mean and 1-sigma of the navigation error at one sample time.
@@ -40,6 +48,31 @@ pub struct BudgetSample {
     pub position_error_m_rms: f64,
 }
 
+/// One random error's contribution: what no calibration removes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoiseResponse {
+    /// The table (angle or velocity random walk, or a bias instability).
+    pub table: NoiseTable,
+    /// The body axis.
+    pub axis: Axis,
+    /// The table's value, in its unit.
+    pub value: f64,
+    /// The 1-sigma of each final state component from this source alone.
+    pub final_sigma_alone: NavErrorState,
+    /// The final covariance of `[north, east]` position error from this source, m^2.
+    pub final_position_covariance_m2: Matrix2<f64>,
+    /// Its share of the final horizontal position variance (with the constant terms' shares,
+    /// the shares sum to 1).
+    pub position_variance_share: f64,
+}
+
+impl NoiseResponse {
+    /// The term's name, `<table>.<key>`.
+    pub fn name(&self) -> String {
+        format!("{}.{}", self.table.key(), self.axis.key())
+    }
+}
+
 /// The whole budget.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Budget {
@@ -47,6 +80,8 @@ pub struct Budget {
     pub nominal: SimulationOutput,
     /// The terms with a nonzero sigma, largest position-variance share first.
     pub terms: Vec<TermResponse>,
+    /// The random errors with a nonzero value, largest position-variance share first.
+    pub noise: Vec<NoiseResponse>,
     /// Mean and sigma at each sample time of the nominal run (the end included).
     pub series: Vec<BudgetSample>,
     /// Mean `[north, east]` position error at the end, m.
@@ -174,12 +209,24 @@ pub fn term_specs(scenario: &Scenario) -> Vec<TermSpec> {
         .collect()
 }
 
-/// The budget's runs: the nominal run first, then one per term with a sigma.
+/// The budget's runs: the nominal run first, then one per term with a sigma, then one
+/// covariance per random error with a nonzero value.
 pub struct BudgetList {
     /// The scenario (every term at its value).
     pub scenario: Scenario,
     /// The terms' one-sigma scenarios.
     pub specs: Vec<TermSpec>,
+    /// The random errors with a nonzero value, with the engine's source of each.
+    pub noise: Vec<(NoiseTable, Axis, NoiseSource)>,
+}
+
+/// One entry of a [`BudgetList`]: a run of the error model, or a random error's covariance.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BudgetOutput {
+    /// The nominal run or a term's run at one sigma.
+    Run(SimulationOutput),
+    /// A random error's covariance over the run.
+    Noise(Box<SourceCovariance>),
 }
 
 impl BudgetList {
@@ -188,41 +235,141 @@ impl BudgetList {
         Self {
             scenario: scenario.clone(),
             specs: term_specs(scenario),
+            noise: scenario.noise_sources(),
         }
+    }
+
+    /// The covariance of random error `k` at the samples of the budget's runs.
+    fn noise_run(&self, k: usize) -> Result<BudgetOutput, FieldError> {
+        let (table, axis, source) = self.noise.get(k).ok_or_else(|| out_of_range(k))?;
+        let input = self.scenario.to_input()?;
+        let times = budget_sample_times(input.duration_s);
+        let errors = self.scenario.random_errors();
+        let covariance =
+            propagate_covariance(&input, &errors, &[*source], &times).map_err(|e| FieldError {
+                key: format!("{}.{}", table.key(), axis.key()),
+                message: e.to_string(),
+            })?;
+        let source = covariance
+            .sources
+            .into_iter()
+            .next()
+            .ok_or_else(|| out_of_range(k))?;
+        Ok(BudgetOutput::Noise(Box::new(source)))
     }
 }
 
 impl RunList for BudgetList {
-    type Output = SimulationOutput;
+    type Output = BudgetOutput;
     type Result = Budget;
     const LABEL: &'static str = "budget";
 
     fn len(&self) -> usize {
-        1 + self.specs.len()
+        1 + self.specs.len() + self.noise.len()
     }
 
-    fn run(&self, index: usize) -> Result<SimulationOutput, FieldError> {
+    fn run(&self, index: usize) -> Result<BudgetOutput, FieldError> {
         if index == 0 {
-            return budget_run(&self.scenario);
+            return budget_run(&self.scenario).map(BudgetOutput::Run);
         }
-        let spec = self
-            .specs
-            .get(index - 1)
-            .ok_or_else(|| out_of_range(index))?;
-        budget_run(&spec.scenario)
+        if let Some(spec) = self.specs.get(index - 1) {
+            return budget_run(&spec.scenario).map(BudgetOutput::Run);
+        }
+        self.noise_run(index - 1 - self.specs.len())
     }
 
-    fn finish(&self, outputs: &[SimulationOutput]) -> Result<Budget, FieldError> {
-        let Some((nominal, terms)) = outputs.split_first() else {
-            return Err(out_of_range(0));
-        };
+    fn finish(&self, outputs: &[BudgetOutput]) -> Result<Budget, FieldError> {
+        let mut runs = Vec::new();
+        let mut noise = Vec::new();
+        for output in outputs {
+            match output {
+                BudgetOutput::Run(run) => runs.push(run.clone()),
+                BudgetOutput::Noise(cov) => noise.push((**cov).clone()),
+            }
+        }
+        if runs.is_empty() || runs.len() != 1 + self.specs.len() || noise.len() != self.noise.len()
+        {
+            return Err(out_of_range(outputs.len()));
+        }
+        let nominal = runs.remove(0);
         let earth = self.scenario.to_input()?.earth();
-        Ok(assemble(
-            nominal.clone(),
-            self.specs.clone(),
-            terms.to_vec(),
-            &earth,
-        ))
+        let noise_specs = self
+            .noise
+            .iter()
+            .map(|&(table, axis, _)| (table, axis, self.scenario.noise_value(table, axis)))
+            .zip(noise)
+            .collect();
+        let mut budget = assemble(nominal, self.specs.clone(), runs, &earth);
+        add_noise(&mut budget, noise_specs);
+        Ok(budget)
+    }
+}
+
+/// The grid the budget's runs are sampled on ([`budget_samples`] times, `k * duration /
+/// (n - 1)`): a random error's covariance is taken at the same piece ends.
+pub fn budget_sample_times(duration_s: f64) -> Vec<f64> {
+    let n = budget_samples(duration_s);
+    (0..n)
+        .map(|k| k as f64 * duration_s.max(0.0) / (n - 1) as f64)
+        .collect()
+}
+
+/// Adds the random errors to a budget of the constant terms: each one's share, and its
+/// covariance in the series' rms and the final position covariance (the sources are
+/// independent of each other and of the constant terms, so the covariances add).
+fn add_noise(budget: &mut Budget, noise: Vec<((NoiseTable, Axis, f64), SourceCovariance)>) {
+    for (i, sample) in budget.series.iter_mut().enumerate() {
+        let mean_sq = sample.position_error_m_rms.powi(2);
+        let extra: f64 = noise
+            .iter()
+            .filter_map(|(_, c)| c.samples.get(i))
+            .map(|s| s.position_covariance_m2.trace())
+            .sum();
+        sample.position_error_m_rms = (mean_sq + extra).sqrt();
+    }
+    let noise_cov: Matrix2<f64> = noise
+        .iter()
+        .map(|(_, c)| c.final_position_covariance_m2)
+        .sum();
+    budget.final_position_covariance_m2 += noise_cov;
+    let total = budget.final_position_covariance_m2.trace();
+    let share = |v: f64| if total > 0.0 { v / total } else { 0.0 };
+    for term in &mut budget.terms {
+        term.position_variance_share = share(term.position_variance_m2);
+    }
+    budget.noise = noise
+        .into_iter()
+        .map(|((table, axis, value), cov)| NoiseResponse {
+            table,
+            axis,
+            value,
+            final_sigma_alone: NavErrorState::from_vector(
+                &cov.final_covariance.diagonal().map(|v| v.max(0.0).sqrt()),
+            ),
+            position_variance_share: share(cov.final_position_covariance_m2.trace()),
+            final_position_covariance_m2: cov.final_position_covariance_m2,
+        })
+        .collect();
+    budget.noise.sort_by(|a, b| {
+        b.position_variance_share
+            .total_cmp(&a.position_variance_share)
+    });
+    if let Some(last) = budget.series.last_mut() {
+        // The final sigma of each state component: the constant terms' and the noise's.
+        let var_const = last
+            .sigma
+            .to_vector()
+            .component_mul(&last.sigma.to_vector());
+        let var_noise: StateVector = budget
+            .noise
+            .iter()
+            .map(|n| {
+                n.final_sigma_alone
+                    .to_vector()
+                    .component_mul(&n.final_sigma_alone.to_vector())
+            })
+            .sum();
+        last.sigma = NavErrorState::from_vector(&(var_const + var_noise).map(f64::sqrt));
     }
 }
 
@@ -282,6 +429,7 @@ pub fn assemble(
             } else {
                 0.0
             },
+            position_variance_m2: p.norm_squared(),
         })
         .collect();
     terms.sort_by(|a, b| {
@@ -292,6 +440,7 @@ pub fn assemble(
     Budget {
         nominal,
         terms,
+        noise: Vec::new(),
         series,
         final_position_mean_m,
         final_position_covariance_m2: cov,

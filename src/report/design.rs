@@ -51,20 +51,36 @@ pub fn compare_json(name: &str, runs: &[SchemeRun]) -> Value {
 /// the sensitivity matrix.
 pub fn budget_json(name: &str, budget: &Budget, matrix: &SensitivityMatrix) -> Value {
     let last = budget.final_sample();
-    let terms: Vec<Value> = budget
+    let mut terms: Vec<(f64, Value)> = budget
         .terms
         .iter()
         .map(|t| {
-            json!({
+            let v = json!({
                 "term": t.term.name(),
+                "kind": "constant",
                 "sigma": t.sigma,
                 "unit": t.term.table.unit(),
                 "final_per_sigma": state_json(&t.output.final_sample.state),
                 "position_error_m_per_sigma": t.output.final_sample.position_error_m,
                 "position_variance_share": t.position_variance_share,
-            })
+            });
+            (t.position_variance_share, v)
         })
         .collect();
+    terms.extend(budget.noise.iter().map(|n| {
+        let v = json!({
+            "term": n.name(),
+            "kind": "noise",
+            "sigma": n.value,
+            "unit": n.table.unit(),
+            "final_sigma_alone": state_json(&n.final_sigma_alone),
+            "position_variance_share": n.position_variance_share,
+        });
+        (n.position_variance_share, v)
+    }));
+    // Largest share first, the constant and the noise terms together.
+    terms.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let terms: Vec<Value> = terms.into_iter().map(|(_, v)| v).collect();
     let mut sigma = state_json(&last.sigma);
     sigma["position_error_m_rms"] = json!(last.position_error_m_rms);
     let max = budget.max_sample();

@@ -8,6 +8,10 @@ use super::limits::{
     GYRO_BIAS_INSTABILITY_DEG_H,
 };
 use super::spec::Scenario;
+use crate::engine::random_errors::{BodyAxis, NoiseKind, NoiseSource, RandomErrors};
+use crate::engine::units::{
+    deg_h_to_rad_s, deg_rt_h_to_rad_rt_s, ug_rt_hz_to_mps2_rt_hz, ug_to_mps2,
+};
 use serde::{Deserialize, Serialize};
 
 /// The correlation time a Gauss-Markov table takes when the file leaves it out, s (one hour).
@@ -180,6 +184,73 @@ impl Scenario {
             .into_iter()
             .flat_map(|t| Axis::ALL.into_iter().map(move |a| (t, a)))
             .filter(|&(t, a)| self.noise_value(t, a) != 0.0)
+            .collect()
+    }
+}
+
+impl NoiseTable {
+    /// The engine's kind of noise this table is the source of (`None` for a correlation time).
+    pub const fn kind(self) -> Option<NoiseKind> {
+        match self {
+            NoiseTable::GyroArw => Some(NoiseKind::GyroAngleRandomWalk),
+            NoiseTable::GyroBiasInstability => Some(NoiseKind::GyroBiasInstability),
+            NoiseTable::AccelVrw => Some(NoiseKind::AccelVelocityRandomWalk),
+            NoiseTable::AccelBiasInstability => Some(NoiseKind::AccelBiasInstability),
+            NoiseTable::GyroBiasCorrelation | NoiseTable::AccelBiasCorrelation => None,
+        }
+    }
+
+    /// The file's unit of this table in SI (rad/sqrt(s), m/s^2/sqrt(Hz), rad/s, m/s^2, s).
+    pub fn to_si(self, v: f64) -> f64 {
+        match self {
+            NoiseTable::GyroArw => deg_rt_h_to_rad_rt_s(v),
+            NoiseTable::GyroBiasInstability => deg_h_to_rad_s(v),
+            NoiseTable::AccelVrw => ug_rt_hz_to_mps2_rt_hz(v),
+            NoiseTable::AccelBiasInstability => ug_to_mps2(v),
+            NoiseTable::GyroBiasCorrelation | NoiseTable::AccelBiasCorrelation => v,
+        }
+    }
+
+    /// The table's unit as the file writes it.
+    pub const fn unit(self) -> &'static str {
+        self.limit().unit
+    }
+}
+
+/// The engine's axis of a file's axis.
+pub fn body_axis(axis: Axis) -> BodyAxis {
+    axis.pick([BodyAxis::X, BodyAxis::Y, BodyAxis::Z])
+}
+
+impl Scenario {
+    /// The random sensor errors in the engine's units.
+    pub fn random_errors(&self) -> RandomErrors {
+        let si = |t: NoiseTable| self.noise_axes(t).to_vector().map(|v| t.to_si(v));
+        RandomErrors {
+            gyro_arw_rad_rt_s: si(NoiseTable::GyroArw),
+            gyro_bias_instability_rad_s: si(NoiseTable::GyroBiasInstability),
+            gyro_bias_correlation_s: si(NoiseTable::GyroBiasCorrelation),
+            accel_vrw_mps2_rt_hz: si(NoiseTable::AccelVrw),
+            accel_bias_instability_mps2: si(NoiseTable::AccelBiasInstability),
+            accel_bias_correlation_s: si(NoiseTable::AccelBiasCorrelation),
+        }
+    }
+
+    /// The engine's source of each nonzero noise term, in [`Scenario::noise_terms`]' order.
+    pub fn noise_sources(&self) -> Vec<(NoiseTable, Axis, NoiseSource)> {
+        self.noise_terms()
+            .into_iter()
+            .filter_map(|(table, axis)| {
+                let kind = table.kind()?;
+                Some((
+                    table,
+                    axis,
+                    NoiseSource {
+                        kind,
+                        axis: body_axis(axis),
+                    },
+                ))
+            })
             .collect()
     }
 }

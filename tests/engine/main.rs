@@ -11,6 +11,7 @@ mod common;
 
 mod design;
 mod navigation_model;
+mod noise_budget;
 mod optimise;
 mod paper_facts;
 mod random_errors;
