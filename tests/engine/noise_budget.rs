@@ -84,3 +84,35 @@ fn isotropic_angle_random_walk_gives_the_same_budget_under_every_scheme() {
         );
     }
 }
+
+#[test]
+fn the_monte_carlo_draws_the_noise_and_agrees_with_the_covariance() {
+    use rins_explorer::design::monte_carlo::monte_carlo;
+    let text = format!(
+        "{}[gyro_bias_deg_h_sigma]\nx = 0.002\n[gyro_arw_deg_rt_h]\nx = 0.003\ny = 0.003\n\
+         [gyro_bias_instability_deg_h]\nz = 0.004\n[gyro_bias_correlation_s]\nz = 1800.0\n\
+         [accel_vrw_ug_rt_hz]\ny = 30.0\n",
+        BASE.replace("duration_h = 24.0", "duration_h = 4.0")
+    );
+    let s = scenario(&text);
+    let analytic = budget(&s).unwrap().final_sample().position_error_m_rms;
+    let n = 400;
+    let mc = monte_carlo(&s, n, 7).unwrap();
+    // E[r^2] estimated from n draws of a 2D Gaussian: relative standard error at most
+    // sqrt(2 / n) (7 % here) on r^2, half that on its root; 4 of those is the bound.
+    let bound = 4.0 * (2.0 / n as f64).sqrt() / 2.0;
+    let ratio = mc.rms_position_error_m() / analytic;
+    assert!(
+        (ratio - 1.0).abs() < bound,
+        "Monte Carlo {ratio} of the covariance's rms"
+    );
+    // Without its noise the Monte Carlo would see only the small constant term: far below.
+    let mut constant_only = s.clone();
+    for (table, axis) in s.noise_terms() {
+        *constant_only.noise_value_mut(table, axis) = 0.0;
+    }
+    let small = monte_carlo(&constant_only, 50, 7)
+        .unwrap()
+        .rms_position_error_m();
+    assert!(small < 0.5 * analytic, "{small} vs {analytic}");
+}

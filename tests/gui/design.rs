@@ -101,11 +101,7 @@ fn the_jobs_advance_in_bounded_steps_to_the_batch_results() {
         Some(&compare(&s, &choices).expect("batch compare"))
     );
 
-    let mut job = Job::new(MonteCarloList {
-        scenario: s.clone(),
-        seed: DEFAULT_SEED,
-        draws: 40,
-    });
+    let mut job = Job::new(MonteCarloList::new(&s, DEFAULT_SEED, 40));
     step_through(&mut job, 9);
     assert_eq!(
         job.result(),

@@ -503,11 +503,7 @@ impl DesignViews {
             &mut self.monte_carlo,
             key,
             |l| l.draws == draws,
-            || MonteCarloList {
-                scenario: scenario.clone(),
-                seed: DEFAULT_SEED,
-                draws,
-            },
+            || MonteCarloList::new(scenario, DEFAULT_SEED, draws),
         ) {
             self.restarts += 1;
         }
