@@ -12,6 +12,7 @@ mod exact;
 mod extremes;
 mod harness;
 mod lessons;
+mod noise;
 mod scene;
 mod shaders;
 mod snapshot;

@@ -5,7 +5,7 @@ use super::commit::{
     committed_value, error_label, parse_number, try_edit, Commit, FieldName, FieldRule,
 };
 use super::FieldErrors;
-use crate::scenario::{ErrorTerm, Scenario};
+use crate::scenario::{Axis, ErrorTerm, NoiseTable, Scenario};
 use eframe::egui;
 use std::borrow::Cow;
 
@@ -69,6 +69,8 @@ pub(super) enum Slot {
     },
     /// An error term's value ([`Scenario::value`]).
     Term(ErrorTerm),
+    /// A random error's value on one axis ([`Scenario::noise_value`]).
+    Noise(NoiseTable, Axis),
 }
 
 impl Slot {
@@ -76,6 +78,7 @@ impl Slot {
         match self {
             Slot::Scalar { get, .. } => get(scenario),
             Slot::Term(term) => scenario.value(term),
+            Slot::Noise(table, axis) => scenario.noise_value(table, axis),
         }
     }
 
@@ -83,6 +86,7 @@ impl Slot {
         match self {
             Slot::Scalar { set, .. } => set(scenario, v),
             Slot::Term(term) => *scenario.value_mut(term) = v,
+            Slot::Noise(table, axis) => *scenario.noise_value_mut(table, axis) = v,
         }
     }
 }

@@ -18,6 +18,7 @@
 mod commit;
 mod error_groups;
 mod field;
+mod noise;
 mod scheme;
 mod steps;
 mod tables;
@@ -88,6 +89,7 @@ fn groups_ui(ui: &mut egui::Ui, scenario: &mut Scenario, state: &mut ControlsSta
     // Last, not before "Site and run": a group above it would move the rows of the reference
     // snapshot (tests/snapshots/gui_window.png).
     changed |= vehicle::vehicle_group(ui, scenario, &mut state.errors);
+    changed |= noise::noise_groups(ui, scenario, &mut state.errors);
     changed
 }
 

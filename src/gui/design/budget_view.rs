@@ -423,7 +423,7 @@ fn results_ui(
         });
         return;
     };
-    if budget.terms.is_empty() {
+    if budget.terms.is_empty() && budget.noise.is_empty() {
         ui.colored_label(
             Color32::from_rgb(230, 190, 120),
             "No term has a sigma yet: set some on the left (or \"all at unit size\"). The plots \
@@ -542,7 +542,7 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
             "Each term's share of the variance of the final position error (the shares sum to \
              100 %): the top term is the one whose sigma a better calibration pays back most.",
         );
-    if budget.terms.is_empty() {
+    if budget.terms.is_empty() && budget.noise.is_empty() {
         ui.weak("no term has a sigma");
         return;
     }
@@ -550,20 +550,19 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
     let value_w = 60.0;
     let bar_w = (ui.available_width() - label_w - value_w - 10.0).max(60.0);
     let row_h = 17.0;
-    let max = budget
-        .terms
-        .first()
-        .map_or(1.0, |t| t.position_variance_share)
-        .max(1e-12);
-    for (label, hover, share) in share_rows(budget) {
+    let rows = share_rows(budget);
+    let max = rows.iter().map(|r| r.2).fold(1e-12, f64::max);
+    for (label, hover, share) in rows {
         let (rect, response) =
             ui.allocate_exact_size(Vec2::new(label_w + bar_w + value_w, row_h), Sense::hover());
         let painter = ui.painter_at(rect);
         let text = ui.visuals().text_color();
+        // Painted, so named for screen readers (and tests) as the row's label.
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::Label, true, &label));
         painter.text(
             Pos2::new(rect.left(), rect.center().y),
             egui::Align2::LEFT_CENTER,
-            label,
+            &label,
             egui::FontId::proportional(12.0),
             text,
         );
@@ -584,35 +583,42 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
     }
 }
 
-/// The share chart's rows, `(label, hover, share)`: the first [`SHARE_ROWS`] terms, then the
-/// rest together.
+/// The share chart's rows, `(label, hover, share)`: the first [`SHARE_ROWS`] terms (constant
+/// and noise together, largest share first; a noise term says it is noise), then the rest
+/// together.
 fn share_rows(budget: &Budget) -> Vec<(String, String, f64)> {
-    let mut rows: Vec<(String, String, f64)> = budget
-        .terms
-        .iter()
-        .take(SHARE_ROWS)
-        .map(|t| {
-            (
-                super::matrix_view::term_label(t.term),
-                format!(
-                    "{} = σ {} {}",
-                    t.term.sigma_name(),
-                    t.sigma,
-                    t.term.table.unit()
-                ),
-                t.position_variance_share,
-            )
-        })
-        .collect();
-    if budget.terms.len() > SHARE_ROWS {
-        let rest: f64 = budget
-            .terms
-            .iter()
-            .skip(SHARE_ROWS)
-            .map(|t| t.position_variance_share)
-            .sum();
+    let noise = budget.noise.iter().map(|n| {
+        (
+            format!("{} (noise)", n.name()),
+            format!(
+                "{} = {} {}: random noise, which no calibration removes and no rotation \
+                 cancels; only a better sensor lowers it",
+                n.name(),
+                n.value,
+                n.table.unit()
+            ),
+            n.position_variance_share,
+        )
+    });
+    let constant = budget.terms.iter().map(|t| {
+        (
+            super::matrix_view::term_label(t.term),
+            format!(
+                "{} = σ {} {}",
+                t.term.sigma_name(),
+                t.sigma,
+                t.term.table.unit()
+            ),
+            t.position_variance_share,
+        )
+    });
+    let mut all: Vec<(String, String, f64)> = constant.chain(noise).collect();
+    all.sort_by(|a, b| b.2.total_cmp(&a.2));
+    let mut rows: Vec<(String, String, f64)> = all.iter().take(SHARE_ROWS).cloned().collect();
+    if all.len() > SHARE_ROWS {
+        let rest: f64 = all.iter().skip(SHARE_ROWS).map(|r| r.2).sum();
         rows.push((
-            format!("{} others", budget.terms.len() - SHARE_ROWS),
+            format!("{} others", all.len() - SHARE_ROWS),
             "the rest together".to_owned(),
             rest,
         ));

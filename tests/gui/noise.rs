@@ -1,0 +1,77 @@
+//! The random errors in the app: the controls' noise groups edit the scenario, and the Error
+//! budget lists the noise among its terms, saying it is noise.
+
+use crate::harness::open;
+use egui_kittest::kittest::Queryable;
+use rins_explorer::design::budget::budget;
+use rins_explorer::design::job::Job;
+use rins_explorer::gui::design::DesignTab;
+use rins_explorer::scenario::{Axis, NoiseTable, Scenario};
+
+fn with_noise() -> Scenario {
+    Scenario::from_toml_str(
+        "[gyro_bias_deg_h_sigma]\nx = 0.001\n[gyro_arw_deg_rt_h]\ny = 0.004\n[run]\nduration_h = 6.0\n",
+        "noise",
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_noise_group_edits_the_scenario_and_refuses_a_negative_level() {
+    let mut h = open(Scenario::default());
+    h.get_by_label("Gyro angle random walk  N_g (noise)")
+        .click();
+    h.run();
+    h.get_by_label("N_g_z").set_value_accesskit(0.003);
+    h.run();
+    assert_eq!(
+        h.state()
+            .scenario()
+            .noise_value(NoiseTable::GyroArw, Axis::Z),
+        0.003
+    );
+    h.get_by_label("N_g_z").set_value_accesskit(-1.0);
+    h.run();
+    assert_eq!(
+        h.state()
+            .scenario()
+            .noise_value(NoiseTable::GyroArw, Axis::Z),
+        0.003
+    );
+    let message = h
+        .state()
+        .field_error("gyro_arw_deg_rt_h.z")
+        .unwrap_or_default()
+        .to_owned();
+    assert!(message.contains("-1"), "{message}");
+}
+
+#[test]
+fn the_error_budget_lists_the_noise_and_says_so() {
+    let mut h = open(with_noise());
+    h.state_mut().design_mut().set_tab(DesignTab::Budget);
+    h.state_mut().design_mut().set_draws(20);
+    for _ in 0..2000 {
+        h.step();
+        if h.state()
+            .design()
+            .budget_job()
+            .is_some_and(Job::is_finished)
+        {
+            break;
+        }
+    }
+    h.step();
+    let shown = h
+        .state()
+        .design()
+        .budget_job()
+        .and_then(Job::result)
+        .cloned()
+        .unwrap();
+    assert_eq!(shown, budget(h.state().scenario()).unwrap());
+    assert_eq!(shown.noise.len(), 1);
+    assert!(shown.noise[0].position_variance_share > 0.5);
+    // The share chart names the noise term as noise.
+    h.get_by_label_contains("gyro_arw_deg_rt_h.y (noise)");
+}
