@@ -558,7 +558,7 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
         let painter = ui.painter_at(rect);
         let text = ui.visuals().text_color();
         // Painted, so named for screen readers (and tests) as the row's label.
-        response.widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::Label, true, &label));
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &label));
         painter.text(
             Pos2::new(rect.left(), rect.center().y),
             egui::Align2::LEFT_CENTER,
