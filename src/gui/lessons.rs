@@ -178,7 +178,7 @@ pub fn index_of(id: &str) -> Option<usize> {
 
 /// The lessons: first the auto-compensation the paper builds on (its introduction), then the
 /// paper's sections in order, then the moving vehicle.
-pub const LESSONS: [Lesson; 16] = [
+pub const LESSONS: [Lesson; 17] = [
     lesson(
         "A. Auto-compensation (1/2): a static IMU",
         scenario_file!("intro_1_auto_compensation_static.toml"),
@@ -478,6 +478,27 @@ lesson(
             fig("at_rest_per_period_e_arcsec", "−0.0758"),
             fig("acc_24h_e_arcsec", "−54.07"),
             fig("at_rest_acc_24h_e_arcsec", "−54.56"),
+        ],
+    ),
+    lesson(
+        "N. Noise: what no rotation cancels",
+        scenario_file!("noise_1_what_rotation_cannot_cancel.toml"),
+        "P' = F P + P Fᵀ + G(t) Q G(t)ᵀ,   C Q Cᵀ = Q for white noise alike on every axis",
+        "Open the Error budget tab: this IMU has no constant error, only a gyro bias \
+         instability of 0.005°/h on each axis, a Gauss-Markov bias that wanders slowly \
+         (τ = 10 h, far longer than dual-axis-16's 800 s period). Rotation modulates it like a \
+         constant bias: after 24 h the rms position error is {rot_long_m} m turning against \
+         {static_long_km} km static. With τ = 10 s, shorter than a step, the bias is white noise of \
+         PSD 2s²τ and rotation barely helps: {rot_short_m} m against {static_short_m} m static. An angle random \
+         walk of 0.002°/√h is white noise alike on every axis, which no turn changes \
+         (C Q Cᵀ = Q): {arw_m} m static and turning. The budget marks such terms (noise): no \
+         calibration removes them, only a better sensor.",
+        &[
+            fig("rot_long_m", "21"),
+            fig("static_long_km", "10.0"),
+            fig("rot_short_m", "307"),
+            fig("static_short_m", "353"),
+            fig("arw_m", "1896"),
         ],
     ),
 ];

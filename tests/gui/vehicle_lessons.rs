@@ -167,3 +167,45 @@ fn screenshot_of_the_exact_strapdown_parting_from_the_linear_model() {
     let image = h.render().unwrap();
     image.save(dir.join("exact-parting.png")).unwrap();
 }
+
+#[test]
+fn the_noise_lesson_states_the_budgets_numbers_static_and_turning() {
+    use rins_explorer::design::budget::budget;
+    use rins_explorer::scenario::{Axis, NoiseTable, SchemePreset};
+    const NOISE: &str = "noise_1_what_rotation_cannot_cancel.toml";
+    let base = lesson(NOISE).scenario().unwrap();
+    let rms = |s: &rins_explorer::scenario::Scenario| {
+        budget(s).unwrap().final_sample().position_error_m_rms
+    };
+    let static_of = |s: &rins_explorer::scenario::Scenario| {
+        let mut t = s.clone();
+        t.scheme.preset = SchemePreset::Static;
+        t
+    };
+    // The lesson's own scenario: tau = 10 h, turning; and the same IMU static.
+    let rot_long = rms(&base);
+    let static_long = rms(&static_of(&base));
+    shows(rot_long, NOISE, "rot_long_m");
+    shows(static_long / 1000.0, NOISE, "static_long_km");
+    // tau = 10 s.
+    let mut short = base.clone();
+    for axis in Axis::ALL {
+        *short.noise_value_mut(NoiseTable::GyroBiasCorrelation, axis) = 10.0;
+    }
+    let (rot_short, static_short) = (rms(&short), rms(&static_of(&short)));
+    shows(rot_short, NOISE, "rot_short_m");
+    shows(static_short, NOISE, "static_short_m");
+    // The crossover the text describes: rotation wins by orders of magnitude for a long tau,
+    // by little for a short one.
+    assert!(static_long > 100.0 * rot_long);
+    assert!(static_short < 1.5 * rot_short && static_short > rot_short);
+    // Angle random walk only: the same under both.
+    let mut arw = base.clone();
+    for axis in Axis::ALL {
+        *arw.noise_value_mut(NoiseTable::GyroBiasInstability, axis) = 0.0;
+        *arw.noise_value_mut(NoiseTable::GyroArw, axis) = 0.002;
+    }
+    let (rot_arw, static_arw) = (rms(&arw), rms(&static_of(&arw)));
+    assert!((rot_arw - static_arw).abs() < 1e-6 * static_arw);
+    shows(rot_arw, NOISE, "arw_m");
+}
