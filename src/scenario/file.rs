@@ -156,3 +156,49 @@ fn line_of_key(text: &str, key: &str) -> Option<usize> {
     }
     span.map(|s| line_of_offset(text, s.start))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{SchemePreset, StepSpec};
+
+    /// The tables and keys a written file holds at its top level and in `[scheme]`.
+    fn written_keys(s: &Scenario) -> (Vec<String>, Vec<String>) {
+        let table: toml::Table = toml::from_str(&s.to_toml_string()).expect("written TOML reads");
+        let scheme = table
+            .get("scheme")
+            .and_then(toml::Value::as_table)
+            .map(|t| t.keys().cloned().collect())
+            .unwrap_or_default();
+        (table.keys().cloned().collect(), scheme)
+    }
+
+    #[test]
+    fn a_saved_file_leaves_out_zero_tables_and_a_presets_steps() {
+        // Issue 16.12: the docs say zero tables are left out and `steps` is `custom`'s only.
+        let mut s = Scenario::default();
+        s.scheme.preset = SchemePreset::FourPosition;
+        let (top, scheme) = written_keys(&s);
+        for table in [
+            "gyro_mounting_arcsec",
+            "accel_mounting_arcsec",
+            "gyro_bias_deg_h",
+        ] {
+            assert!(!top.iter().any(|k| k == table), "{table} in {top:?}");
+        }
+        assert!(!scheme.iter().any(|k| k == "steps"), "{scheme:?}");
+        let back = Scenario::from_toml_str(&s.to_toml_string(), "saved").expect("reads back");
+        assert_eq!(back, s);
+
+        // A nonzero table and a custom scheme's steps are written, and read back the same.
+        s.gyro_mounting_arcsec.xz = 2.5;
+        s.scheme.preset = SchemePreset::Custom;
+        s.scheme.steps = vec![StepSpec::Dwell { dwell_s: 10.0 }];
+        let (top, scheme) = written_keys(&s);
+        assert!(top.iter().any(|k| k == "gyro_mounting_arcsec"), "{top:?}");
+        assert!(!top.iter().any(|k| k == "accel_mounting_arcsec"), "{top:?}");
+        assert!(scheme.iter().any(|k| k == "steps"), "{scheme:?}");
+        let back = Scenario::from_toml_str(&s.to_toml_string(), "saved").expect("reads back");
+        assert_eq!(back, s);
+    }
+}

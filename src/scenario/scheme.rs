@@ -192,7 +192,9 @@ pub struct SchemeSpec {
     pub rate_deg_s: f64,
     /// Presets with stops: the dwell at each stop, s.
     pub dwell_s: f64,
-    /// `custom`: the steps.
+    /// `custom`: the steps (left out of a written file when there are none: a preset has none,
+    /// and a custom scheme without steps is refused either way).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub steps: Vec<StepSpec>,
 }
 

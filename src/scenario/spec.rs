@@ -19,9 +19,12 @@ pub struct Scenario {
     /// Earth model.
     #[serde(with = "EarthModelSpelling")]
     pub earth: EarthModel,
-    /// Gyro mounting angles `eta_ij` of eq. (8), arcsec.
+    /// Gyro mounting angles `eta_ij` of eq. (8), arcsec (left out of a written file when all
+    /// zero, as every error table: `docs/scenario-format.md`).
+    #[serde(skip_serializing_if = "MountingArcsec::is_zero")]
     pub gyro_mounting_arcsec: MountingArcsec,
     /// Accelerometer mounting angles, arcsec.
+    #[serde(skip_serializing_if = "MountingArcsec::is_zero")]
     pub accel_mounting_arcsec: MountingArcsec,
     /// `b_g`, constant gyro bias per body axis, deg/h.
     #[serde(skip_serializing_if = "AxesSpec::is_zero")]
