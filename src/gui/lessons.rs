@@ -257,7 +257,8 @@ pub const LESSONS: [Lesson; 13] = [
          error δKa·|ω| does not change sign with the direction, so each 120 s period adds \
          2 × {per_turn_arcsec}\" = {per_period_u_arcsec}\", as much as one-way rotation would: after 24 h ∫ε_U dt is \
          about {acc_24h_u_arcsec}\" and the position error about {pos_24h_km} km. No closed form is shown (the \
-         readout says so): |ω| has kinks where a body rate changes sign.",
+         readout says “eq. (17): no closed form with asymmetry”): |ω| has kinks where a body \
+         rate changes sign.",
         &[
             fig("per_turn_arcsec", "12.96"),
             fig("per_period_u_arcsec", "25.92"),

@@ -490,3 +490,38 @@ fn scale_factor_and_asymmetry_lessons_state_the_engines_numbers() {
     );
     assert!(asym.closed_form_period_rad.is_none());
 }
+
+/// The app opened on lesson `file`, text and all.
+fn open_lesson(file: &str) -> egui_kittest::Harness<'static, rins_explorer::gui::RinsApp> {
+    let l = lesson(file);
+    crate::harness::open_with(
+        rins_explorer::gui::Startup {
+            scenario: Some(l.scenario().expect("parses")),
+            lesson: Some(l.id().to_owned()),
+            ..Default::default()
+        },
+        crate::harness::WINDOW,
+    )
+}
+
+#[test]
+fn the_asymmetry_lessons_readout_says_there_is_no_closed_form() {
+    use egui_kittest::kittest::Queryable;
+    // Issue 16.1: the text said the readout says so; the readout left the row out.
+    let f = "intro_4_asymmetry.toml";
+    let line = "eq. (17): no closed form with asymmetry";
+    let text = lesson(f).text();
+    assert!(text.contains(line), "{text}");
+    let h = open_lesson(f);
+    assert!(h
+        .state()
+        .output()
+        .expect("a run")
+        .closed_form_period_rad
+        .is_none());
+    assert!(h.query_by_label(line).is_some(), "the readout says it");
+    // A lesson with the closed form shows its row instead.
+    let h = open_lesson(ONE_WAY);
+    assert!(h.query_by_label(line).is_none());
+    assert!(h.query_by_label("eq. (17)").is_some());
+}

@@ -61,3 +61,101 @@ fn screenshots_at_the_sizes_of_issue_10() {
             .expect("write png");
     }
 }
+
+/// Renders the views of issue 16 into `$RINS_SHOTS_DIR` (default `target/shots`) as
+/// `issue16-*.png`, for a person to look at: `cargo test --test gui issue_16 -- --ignored`.
+/// `$RINS_SHOTS` picks some by name (comma-separated), all by default.
+#[test]
+#[ignore = "writes screenshots for review; run with --ignored"]
+fn screenshots_of_issue_16() {
+    use eframe::egui::vec2;
+    use rins_explorer::gui::design::DesignTab;
+    use rins_explorer::gui::lessons::LESSONS;
+    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
+        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
+        std::path::PathBuf::from,
+    );
+    std::fs::create_dir_all(&dir).expect("shots folder");
+    let wanted = std::env::var("RINS_SHOTS").unwrap_or_default();
+    let want = |name: &str| wanted.is_empty() || wanted.split(',').any(|w| w == name);
+    let lesson_startup = |id: &str| {
+        let lesson = LESSONS.iter().find(|l| l.id() == id).expect("lesson");
+        Startup {
+            scenario: Some(lesson.scenario().expect("lesson scenario")),
+            lesson: Some(id.to_owned()),
+            ..Default::default()
+        }
+    };
+    let save = |h: &mut egui_kittest::Harness<'static, rins_explorer::gui::RinsApp>, name: &str| {
+        let image = h.render().expect("render");
+        image
+            .save(dir.join(format!("issue16-{name}.png")))
+            .expect("write png");
+    };
+    for (name, id) in [
+        ("lesson-a-static", "intro_1_auto_compensation_static"),
+        ("lesson-c", "intro_3_scale_factor"),
+        ("lesson-d", "intro_4_asymmetry"),
+        ("bad-order", "dual_axis_bad_order"),
+    ] {
+        if want(name) {
+            let mut h = rendered(lesson_startup(id), WINDOW, 1000.0);
+            save(&mut h, name);
+        }
+    }
+    if want("lesson-c-reversing") {
+        let mut startup = lesson_startup("intro_3_scale_factor");
+        if let Some(s) = startup.scenario.as_mut() {
+            s.scheme.preset = rins_explorer::scenario::SchemePreset::Reversing;
+        }
+        let mut h = rendered(startup, WINDOW, 1000.0);
+        save(&mut h, "lesson-c-reversing");
+    }
+    if want("lessons-tab-1024") {
+        let mut h = rendered(
+            lesson_startup("dual_axis_bad_order"),
+            vec2(1024.0, 700.0),
+            0.0,
+        );
+        use egui_kittest::kittest::Queryable;
+        h.get_by_label("Lessons").click();
+        h.run();
+        h.run();
+        save(&mut h, "lessons-tab-1024");
+    }
+    // The design views' scenario: `$RINS_SHOTS_SCENARIO`, or the skew lesson's.
+    let design = std::env::var("RINS_SHOTS_SCENARIO")
+        .ok()
+        .and_then(|path| std::fs::read_to_string(path).ok());
+    for (name, tab, size) in [
+        ("compare-1024", DesignTab::Compare, vec2(1024.0, 700.0)),
+        ("compare-1600", DesignTab::Compare, WINDOW),
+        ("matrix-1024", DesignTab::Sensitivity, vec2(1024.0, 700.0)),
+        ("budget-1024", DesignTab::Budget, vec2(1024.0, 700.0)),
+    ] {
+        if !want(name) {
+            continue;
+        }
+        let startup = match &design {
+            Some(text) => Startup {
+                scenario: Some(
+                    rins_explorer::scenario::Scenario::from_toml_str(text, "design")
+                        .expect("parses"),
+                ),
+                ..Default::default()
+            },
+            None => lesson_startup("sec3_3_skew_dual_axis"),
+        };
+        let mut h = rendered(startup, size, 0.0);
+        h.state_mut().design_mut().set_tab(tab);
+        h.state_mut().design_mut().set_draws(100);
+        for _ in 0..3000 {
+            h.step();
+            if h.state().design().is_open_view_finished() {
+                break;
+            }
+        }
+        h.run();
+        save(&mut h, name);
+    }
+}

@@ -78,7 +78,24 @@ fn period_rows(ui: &mut egui::Ui, run: &Run) {
     }
     if let Some(c) = out.closed_form_period_rad {
         vector_row(ui, "eq. (17)", "closed form, E, N, U, arcsec", c * a, 4);
+    } else if let Some((line, why)) = no_closed_form(run) {
+        // Said, not left out: lesson D's text points here to say there is none.
+        ui.label(line).on_hover_text(why);
+        ui.add_space(3.0);
     }
+}
+
+/// The line the readout shows where eq. (17)'s row would be, with its hover text, when the
+/// gyro asymmetry is what rules the closed form out (the engine checks it first:
+/// `SimulationInput::closed_form_period_integral`). Other schemes without the closed form (any
+/// but one continuous turn) show no row, as before.
+fn no_closed_form(run: &Run) -> Option<(&'static str, &'static str)> {
+    let rotates = run.output.rotation_period_s.is_some();
+    (rotates && run.input.gyro.has_asymmetry()).then_some((
+        "eq. (17): no closed form with asymmetry",
+        "The asymmetry's error δKa·|ω| has kinks where a body rate changes sign: no closed form \
+         in general.",
+    ))
 }
 
 /// The accumulation at the end of the last whole cycle, where the run ends inside a period
