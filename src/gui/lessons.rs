@@ -237,7 +237,8 @@ pub const LESSONS: [Lesson; 13] = [
          drift of {drift_deg_h}°/h, about 22 times the bias of lesson A. After 24 h ∫ε_U dt is about {acc_24h_u_arcsec}\" \
          ({acc_24h_u_deg}°), and through the longitude error (ε_U sin L) the position error reaches about \
          {pos_24h_km} km. Choose reversing: the ±2π terms cancel, {rev_per_period_u_arcsec}\" per 120 s period remains and \
-         the position error drops to about {rev_pos_24h_m} m.",
+         the position error drops: it peaks at about {rev_peak_m} m, {rev_peak_h} h in, and is \
+         about {rev_pos_24h_m} m at 24 h.",
         &[
             fig("per_turn_arcsec", "12.96"),
             fig("drift_deg_h", "0.216"),
@@ -245,6 +246,8 @@ pub const LESSONS: [Lesson; 13] = [
             fig("acc_24h_u_deg", "5.2"),
             fig("pos_24h_km", "249"),
             fig("rev_per_period_u_arcsec", "0.009"),
+            fig("rev_peak_m", "251"),
+            fig("rev_peak_h", "8.1"),
             fig("rev_pos_24h_m", "88"),
         ],
     ),

@@ -525,3 +525,26 @@ fn the_asymmetry_lessons_readout_says_there_is_no_closed_form() {
     assert!(h.query_by_label(line).is_none());
     assert!(h.query_by_label("eq. (17)").is_some());
 }
+
+#[test]
+fn the_scale_factor_lesson_quotes_the_reversing_peak_and_end() {
+    use rins_explorer::gui::model::NAV_SAMPLES;
+    // Issue 16.2: "drops to about 88 m" was the end value; the plot peaks near 250 m mid-run.
+    let f = "intro_3_scale_factor.toml";
+    let mut rev = lesson(f).scenario().expect("parses");
+    rev.scheme.preset = rins_explorer::scenario::SchemePreset::Reversing;
+    let input = rev.to_input().expect("valid");
+    // The peak the plot shows (its samples), and the run's (ten times finer): the same figure.
+    for samples in [NAV_SAMPLES, 10 * NAV_SAMPLES] {
+        let out = simulate(&input, samples);
+        let peak = out
+            .samples
+            .iter()
+            .max_by(|a, b| a.position_error_m.total_cmp(&b.position_error_m))
+            .expect("samples");
+        shows(peak.position_error_m, f, "rev_peak_m");
+        shows(peak.t_s / 3600.0, f, "rev_peak_h");
+        shows(out.final_sample.position_error_m, f, "rev_pos_24h_m");
+        assert!(peak.position_error_m > 2.0 * out.final_sample.position_error_m);
+    }
+}
