@@ -409,8 +409,9 @@ pub const LESSONS: [Lesson; 13] = [
          way (outer +180°, inner +180°, {period_s} s period). It is back at its start only every two \
          periods ({cycle_s} s): period 1 adds about [{p1_e_arcsec}, {p1_n_arcsec}, {p1_u_arcsec}]\" and period 2 \
          [{p2_e_arcsec}, {p2_n_arcsec}, {p2_u_arcsec}]\", so E and U alternate and nearly cancel over the cycle while N \
-         adds about {cycle_n_arcsec}\" per cycle. The period plot draws both periods (E and U zigzag), \
-         the readout lists period 1, period 2 and the cycle. Conclusion (4)'s rule is broken \
+         adds about {cycle_n_arcsec}\" per cycle. The period plot draws the odd and the even periods \
+         as bars of their own (E and U on either side of zero), the readout lists period 1, \
+         period 2 and the cycle. Conclusion (4)'s rule is broken \
          on both axes: after {end_h} h ({cycles} cycles) ∫ε_N dt is about {end_n_arcsec}\" ({end_n_deg}°) against \
          {dual16_n_arcsec}\" for the sixteen-position sequence with the same IMU.",
         &[

@@ -142,6 +142,10 @@ pub struct Plotted {
     pub period_accumulation_arcsec: Vec<[f64; 4]>,
     /// Periods between two drawn period bars (1: all drawn).
     pub period_stride: usize,
+    /// Periods the scheme takes to come back to its start ([`Run::cycle_periods`]; 1 when it
+    /// is back after every period, or never): the period plot draws each period of a short
+    /// cycle apart.
+    pub cycle_periods: usize,
     /// Eq. (17), arcsec, where it applies.
     pub closed_form_arcsec: Option<[f64; 3]>,
     /// Navigation attitude error `phi` (arcsec) as `[t_h, E, N, U]`.
@@ -157,7 +161,8 @@ impl Plotted {
     pub fn from_run(run: &Run) -> Self {
         let out = &run.output;
         let count = out.periods.len();
-        let stride = period_stride(count, run.cycle_periods.unwrap_or(1));
+        let cycle = run.cycle_periods.unwrap_or(1);
+        let stride = period_stride(count, cycle);
         let period_accumulation_arcsec = (0..count)
             .step_by(stride)
             .filter_map(|k| out.periods.get(k).map(|v| (k, v * ARCSEC_PER_RAD)))
@@ -170,6 +175,7 @@ impl Plotted {
             eps_n_deg_h: Vec::new(),
             period_accumulation_arcsec,
             period_stride: stride,
+            cycle_periods: cycle,
             closed_form_arcsec: out.closed_form_period_rad.map(|v| {
                 [
                     v.x * ARCSEC_PER_RAD,

@@ -14,13 +14,15 @@
 //! in view: zoomed in, the same series is the real curve again.
 //!
 //! One idea per file under `plots/`: the axes and their ticks, the legends, the dense series,
-//! their envelopes, and the panel of the four plots; their public items are re-exported here.
+//! their envelopes, the period plot, and the panel of the four plots; their public items are
+//! re-exported here.
 
 mod axes;
 mod dense;
 pub mod envelope;
 mod legend;
 mod panel;
+pub mod periods;
 
 pub use axes::{nice_step, plot, tick_label, tick_marks, x_axis, y_axis, X_LABEL_PX, Y_LABEL_PX};
 pub use dense::{dense_series, SeriesStyle, BAND_ALPHA, ENVELOPE_COLUMN_PX};

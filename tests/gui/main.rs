@@ -10,6 +10,7 @@ mod design;
 mod extremes;
 mod harness;
 mod lessons;
+mod period_plot;
 mod scene;
 mod shaders;
 mod snapshot;

@@ -91,6 +91,23 @@ fn screenshots_of_issue_16() {
         image
             .save(dir.join(format!("issue16-{name}.png")))
             .expect("write png");
+        // The period plot's cell, at full size, to look at closely.
+        let plots = h.state().layout().plots;
+        if plots.is_positive() && h.state().design().tab() == DesignTab::Run {
+            let cell = plots
+                .with_min_x(plots.center().x)
+                .with_max_y(plots.center().y);
+            let crop = image::imageops::crop_imm(
+                &image,
+                cell.left() as u32,
+                cell.top() as u32,
+                cell.width() as u32,
+                cell.height() as u32,
+            )
+            .to_image();
+            crop.save(dir.join(format!("issue16-{name}-periods.png")))
+                .expect("write png");
+        }
     };
     for (name, id) in [
         ("lesson-a-static", "intro_1_auto_compensation_static"),

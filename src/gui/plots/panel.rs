@@ -3,14 +3,12 @@
 //! draws a cursor at the current time, and a click on a plot moves the time there.
 
 use super::{
-    dense_series, legend_row, plot, x_axis, y_axis, Dash, LegendEntry, SeriesStyle, BAND_LEGEND,
-    ENU_COLORS, ENU_LIGHT,
+    dense_series, legend_row, periods, plot, x_axis, y_axis, Dash, LegendEntry, SeriesStyle,
+    BAND_LEGEND, ENU_COLORS, ENU_LIGHT,
 };
 use crate::gui::model::{Plotted, M_PER_NMI, S_PER_H};
 use eframe::egui::{self, Color32};
-use egui_plot::{
-    AxisHints, Bar, BarChart, HLine, HPlacement, Line, LineStyle, PlotPoints, PlotUi, VLine,
-};
+use egui_plot::{AxisHints, HPlacement, Line, LineStyle, PlotPoints, PlotUi, VLine};
 
 const CURSOR: Color32 = Color32::from_rgb(250, 220, 90);
 const POSITION: Color32 = Color32::from_rgb(230, 170, 80);
@@ -49,15 +47,6 @@ fn series(points: &[[f64; 4]], c: usize) -> PlotPoints<'static> {
 /// Scheme periods in the window of the run-wide plots' envelopes.
 pub const ENVELOPE_PERIODS: f64 = 2.0;
 
-/// A staircase: each period's value held across the period, so it reads as steps.
-fn steps(points: &[[f64; 4]], c: usize, stride: usize) -> PlotPoints<'static> {
-    let half = 0.5 * stride as f64;
-    points
-        .iter()
-        .flat_map(|p| [[p[0] - half, p[c + 1]], [p[0] + half, p[c + 1]]])
-        .collect()
-}
-
 /// An English ordinal: `1st`, `2nd`, `3rd`, `4th`, `11th`, `12th`, `13th`, `21st`, `29th`.
 pub fn ordinal(n: usize) -> String {
     let suffix = match (n % 10, n % 100) {
@@ -69,9 +58,6 @@ pub fn ordinal(n: usize) -> String {
     };
     format!("{n}{suffix}")
 }
-
-/// The smallest half-span of the period plot's y axis, arcsec.
-const MIN_PERIOD_SPAN_ARCSEC: f64 = 1e-5;
 
 /// The unit the position plot uses: metres below a nautical mile, nautical miles above, so
 /// that the ticks are round numbers of the unit shown.
@@ -85,7 +71,7 @@ pub fn position_unit(peak_m: f64) -> (&'static str, f64) {
 
 /// Draws the time cursor at `cursor_x` (none: no cursor) and gives the time (s) a click on the
 /// plot asks for, `x_to_s` turning the plot's x into seconds: every plot does both.
-fn time_cursor(
+pub(super) fn time_cursor(
     p: &mut PlotUi<'_>,
     cursor_x: Option<f64>,
     x_to_s: impl Fn(f64) -> f64,
@@ -234,7 +220,9 @@ pub fn plots_ui(
     let (mut out, periods_clicked) = grid.row(ui, |ui| {
         (
             grid.cell(ui, |ui| eps_plot(ui, &frame, follow_eps)),
-            grid.cell(ui, |ui| periods_plot(ui, &frame)),
+            grid.cell(ui, |ui| {
+                periods::periods_plot(ui, frame.plotted, frame.t_s, frame.width)
+            }),
         )
     });
     let (phi_clicked, position_clicked) = grid.row(ui, |ui| {
@@ -318,119 +306,6 @@ fn follow_button(ui: &mut egui::Ui, plot_rect: egui::Rect) -> bool {
              double-click the plot) to follow the cursor again.",
         )
         .clicked()
-}
-
-/// The accumulation per period's legend: the three components and eq. (17), or what a static
-/// IMU has instead.
-fn periods_legend(ui: &mut egui::Ui, plotted: &Plotted) {
-    let mut entries: Vec<_> = (0..3)
-        .map(|c| {
-            LegendEntry::new(
-                ENU_COLORS[c],
-                Dash::Bar,
-                format!("∫ε_{} dt per period", ENU[c]),
-            )
-        })
-        .collect();
-    if plotted.closed_form_arcsec.is_some() {
-        entries.push(LegendEntry::many(
-            &ENU_LIGHT,
-            Dash::Dashed,
-            "eq. (17), E N U",
-        ));
-    }
-    if !plotted.rotates {
-        // A static IMU has no period: say so where the bars would be.
-        entries = vec![LegendEntry::new(
-            Color32::GRAY,
-            Dash::Bar,
-            "static IMU: no rotation period, nothing accumulates per period",
-        )];
-    }
-    legend_row(ui, &entries);
-}
-
-/// The y range of the period plot, arcsec: the accumulations and eq. (17), zero included.
-fn periods_range(plotted: &Plotted) -> (f64, f64) {
-    let (lo, hi) = plotted
-        .period_accumulation_arcsec
-        .iter()
-        .flat_map(|v| v[1..].iter().copied())
-        .chain(plotted.closed_form_arcsec.into_iter().flatten())
-        .filter(|v| v.is_finite())
-        .fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    // A floor on the span: where the accumulations cancel (eq. 24) they are rounding, ~1e-13
-    // arcsec, and must read as zero, not fill the plot. Real residues are larger (eq. 22's is
-    // ~1e-4 arcsec per 60 s period).
-    if hi - lo < MIN_PERIOD_SPAN_ARCSEC {
-        (-MIN_PERIOD_SPAN_ARCSEC, MIN_PERIOD_SPAN_ARCSEC)
-    } else {
-        (lo * 1.05, hi * 1.05)
-    }
-}
-
-/// The accumulation per period beside eq. (17), with its legend; returns a clicked time, s.
-fn periods_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>) -> Option<f64> {
-    let plotted = frame.plotted;
-    periods_legend(ui, plotted);
-    let (lo, hi) = periods_range(plotted);
-    let x_label = if plotted.period_stride > 1 {
-        format!("period k (every {} shown)", ordinal(plotted.period_stride))
-    } else {
-        "period k".to_owned()
-    };
-    plot(
-        "plot_periods",
-        frame.width,
-        ui.available_height().max(80.0),
-        true,
-    )
-    .include_y(lo)
-    .include_y(hi)
-    .custom_x_axes(vec![x_axis(&x_label, true)])
-    .custom_y_axes(vec![y_axis("per period (arcsec)")])
-    .show(ui, |p| {
-        period_series(p, plotted);
-        // The period the time is in, numbered from 1.
-        let k_now = (plotted.period_s > 0.0).then(|| (frame.t_s / plotted.period_s).floor() + 1.0);
-        time_cursor(p, k_now, |k| (k - 0.5).max(0.0) * plotted.period_s)
-    })
-    .inner
-}
-
-/// Each component's accumulation per period (bars while they fit, else a staircase) and
-/// eq. (17)'s closed form as dashed lines.
-fn period_series(p: &mut PlotUi<'_>, plotted: &Plotted) {
-    let n = plotted.period_accumulation_arcsec.len();
-    let bar_width = 0.28 * plotted.period_stride as f64;
-    for c in 0..3 {
-        let name = format!("∫ε_{} dt over period k", ENU[c]);
-        if n <= 60 {
-            let offset = (c as f64 - 1.0) * bar_width;
-            let bars: Vec<Bar> = plotted
-                .period_accumulation_arcsec
-                .iter()
-                .map(|v| Bar::new(v[0] + offset, v[c + 1]).width(bar_width))
-                .collect();
-            p.bar_chart(BarChart::new(name, bars).color(ENU_COLORS[c]));
-        } else {
-            let points = steps(
-                &plotted.period_accumulation_arcsec,
-                c,
-                plotted.period_stride,
-            );
-            p.line(Line::new(name, points).color(ENU_COLORS[c]));
-        }
-    }
-    if let Some(cf) = plotted.closed_form_arcsec {
-        for c in 0..3 {
-            p.hline(
-                HLine::new(format!("eq. (17) closed form, {}", ENU[c]), cf[c])
-                    .color(ENU_LIGHT[c])
-                    .style(LineStyle::dashed_loose()),
-            );
-        }
-    }
 }
 
 /// `phi` beside the paper's accumulated angle over the run, with its legend; returns a clicked
