@@ -1,6 +1,6 @@
 //! The period plot as drawn (wgpu, one pixel per point): the pixels of its cell say what a
 //! student sees. Bars from zero, not lines; both periods of a scheme that alternates, with no
-//! series hidden behind another.
+//! series hidden behind another; no cursor on a static IMU's plot, which has no period.
 
 use crate::harness::{rendered, WINDOW};
 use eframe::egui::Color32;
@@ -8,6 +8,9 @@ use image::RgbaImage;
 use rins_explorer::gui::lessons::LESSONS;
 use rins_explorer::gui::plots::{ENU_COLORS, ENU_LIGHT};
 use rins_explorer::gui::Startup;
+
+/// The colour of the plots' time cursor (`plots::panel`).
+const CURSOR: Color32 = Color32::from_rgb(250, 220, 90);
 
 /// The period plot's cell (the top-right of the four plots) of lesson `id`, rendered at
 /// `t_s`.
@@ -75,4 +78,14 @@ fn alternating_periods_show_both_levels_and_every_component() {
     assert!(e_odd > 600, "E, odd periods: {e_odd} pixels");
     assert!(e_even > 400, "E, even periods: {e_even} pixels");
     assert!(u_even > 200, "U, even periods: {u_even} pixels");
+}
+
+#[test]
+fn a_static_imus_period_plot_has_no_cursor() {
+    // Issue 16.4: a "period k" cursor where there is no period.
+    let cell = period_cell("intro_1_auto_compensation_static", 1000.0);
+    assert_eq!(count_near(&cell, CURSOR, 30), 0, "a cursor on no period");
+    // A turning IMU's plot keeps its cursor.
+    let cell = period_cell("intro_1_auto_compensation", 1000.0);
+    assert!(count_near(&cell, CURSOR, 30) > 20);
 }

@@ -83,9 +83,9 @@ pub fn period_series(plotted: &Plotted) -> Vec<PeriodSeries> {
 }
 
 /// Where the period plot's cursor goes at time `t_s`: the period the time is in, numbered from
-/// 1.
+/// 1; none for a static IMU, which has no period.
 pub fn period_cursor(plotted: &Plotted, t_s: f64) -> Option<f64> {
-    (plotted.period_s > 0.0).then(|| (t_s / plotted.period_s).floor() + 1.0)
+    (plotted.rotates && plotted.period_s > 0.0).then(|| (t_s / plotted.period_s).floor() + 1.0)
 }
 
 /// The accumulation per period's legend: the three components (each period of a cycle when
@@ -336,5 +336,13 @@ mod tests {
         let series = period_series(&one);
         assert_eq!(series.len(), 3);
         assert!(series.iter().all(|s| s.phases == 1 && s.span == 3.0));
+    }
+
+    #[test]
+    fn a_static_imu_has_no_period_cursor() {
+        let mut plotted = alternating(10, 1);
+        assert_eq!(period_cursor(&plotted, 500.0), Some(4.0));
+        plotted.rotates = false;
+        assert_eq!(period_cursor(&plotted, 500.0), None);
     }
 }
