@@ -633,3 +633,37 @@ fn a_static_imu_says_it_has_no_period_and_shows_its_bias() {
     // The bias group is open with its three values.
     assert!(h.query_by_label("b_g_x").is_some());
 }
+
+/// Whether `label`'s widget lies in the side panel's scrolled part: below the tabs (a widget
+/// scrolled above them is clipped, though its rect is still in the window) and in the window.
+fn in_side_panel(h: &Harness<'static, RinsApp>, label: &str, size: eframe::egui::Vec2) -> bool {
+    let below = h.get_by_label("Scenario").rect().bottom();
+    on_screen(h, label, size) && h.get_all_by_label(label).all(|n| n.rect().top() >= below)
+}
+
+#[test]
+fn the_lessons_tab_opens_at_the_top_after_the_scenario_was_scrolled() {
+    use rins_explorer::gui::lessons::LESSONS;
+    // Issue 16.5: the two tabs shared one scroll offset, so the Lessons tab opened as far down
+    // as the scenario had been scrolled, lessons A-D above the panel.
+    let size = eframe::egui::vec2(1024.0, 700.0);
+    let mut h = open_at(lesson_scenario("dual_axis_bad_order.toml"), size);
+    h.get_by_label("Earth model").scroll_to_me();
+    h.run();
+    assert!(
+        !in_side_panel(&h, "eta_xy", size),
+        "the scenario is scrolled down"
+    );
+    h.get_by_label("Lessons").click();
+    h.run();
+    h.run();
+    for lesson in &LESSONS[..5] {
+        let title = lesson.title;
+        assert!(in_side_panel(&h, title, size), "{title} is scrolled away");
+    }
+    // Back on the scenario, it is where the user left it.
+    h.get_by_label("Scenario").click();
+    h.run();
+    h.run();
+    assert!(in_side_panel(&h, "Earth model", size));
+}

@@ -161,10 +161,18 @@ impl RinsApp {
                 ui.add_space(4.0);
                 self.side_tabs(ui);
                 ui.separator();
-                egui::ScrollArea::vertical().show(ui, |ui| match self.side_tab {
-                    SideTab::Scenario => self.controls_ui(ui),
-                    SideTab::Lessons => self.lesson_panel(ui, false),
-                });
+                // A scroll offset per tab: one shared offset opened the lessons as far down as
+                // the scenario had been scrolled, the first lessons above the panel.
+                let salt = match self.side_tab {
+                    SideTab::Scenario => "side_scenario_scroll",
+                    SideTab::Lessons => "side_lessons_scroll",
+                };
+                egui::ScrollArea::vertical()
+                    .id_salt(salt)
+                    .show(ui, |ui| match self.side_tab {
+                        SideTab::Scenario => self.controls_ui(ui),
+                        SideTab::Lessons => self.lesson_panel(ui, false),
+                    });
             });
         match self.side_tab {
             SideTab::Scenario => self.layout.controls_width = side.response.rect.width(),
