@@ -249,6 +249,7 @@ impl RinsApp {
                 let lesson = lessons::LESSONS
                     .iter()
                     .position(|l| l.scenario().is_ok_and(|ls| ls == s));
+                self.design.forget_scenario();
                 self.set_scenario(ctx, s, lesson);
                 self.notice = Some(Notice::info(format!("opened {name}")));
                 true
@@ -269,6 +270,7 @@ impl RinsApp {
         };
         match lesson.scenario() {
             Ok(s) => {
+                self.design.forget_scenario();
                 self.set_scenario(ctx, s, Some(index));
                 self.view.t_s = 0.0;
                 self.update_eps_window();

@@ -508,3 +508,47 @@ fn schemes_of_lessons_and_files_are_added_to_compare_and_the_matrix() {
     finish(&mut h);
     assert_eq!(matrix_labels(&h).len(), 7);
 }
+
+/// The labels of the comparison's columns, once its job has finished.
+fn compare_labels(h: &mut Harness<'static, RinsApp>) -> Vec<String> {
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(h);
+    h.state()
+        .design()
+        .compare_job()
+        .expect("a comparison")
+        .list()
+        .columns
+        .iter()
+        .map(|c| c.label.clone())
+        .collect()
+}
+
+/// Issue 16.8: after a custom lesson, a file without custom steps still had a "custom (yours)"
+/// column, the lesson's 160 s steps: the design views kept their copy of the scheme.
+#[test]
+fn an_opened_file_or_lesson_leaves_no_custom_column_of_the_scenario_before() {
+    let mut h = open(scenario());
+    let bad_order = rins_explorer::gui::lessons::index_of("dual_axis_bad_order").expect("lesson");
+    let ctx = h.ctx.clone();
+    h.state_mut().open_lesson(&ctx, bad_order);
+    h.step();
+    assert!(compare_labels(&mut h).iter().any(|l| l == CUSTOM_LABEL));
+    // A file with a preset: no custom column, and nothing custom in the matrix either.
+    accept_scenario(&mut h, "four.toml", &scenario());
+    h.step();
+    let labels = compare_labels(&mut h);
+    assert!(!labels.iter().any(|l| l == CUSTOM_LABEL), "{labels:?}");
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    finish(&mut h);
+    assert!(!matrix_labels(&h).iter().any(|l| l == CUSTOM_LABEL));
+    // The same after a lesson with a preset.
+    h.state_mut().open_lesson(&ctx, bad_order);
+    h.step();
+    let reversing =
+        rins_explorer::gui::lessons::index_of("sec3_1_forward_reverse").expect("lesson");
+    h.state_mut().open_lesson(&ctx, reversing);
+    h.step();
+    let labels = compare_labels(&mut h);
+    assert!(!labels.iter().any(|l| l == CUSTOM_LABEL), "{labels:?}");
+}

@@ -424,6 +424,15 @@ impl DesignViews {
         self.added.retain(|(l, _)| l != label);
     }
 
+    /// Forgets the custom scheme of the scenario before: a file or a lesson that is opened
+    /// replaces the scenario whole, and a custom column left from an earlier one would show
+    /// steps the new scenario never had. (A row's or a cell's scenario loaded from a view keeps
+    /// it: that is the same user's scheme under another preset.) The schemes added from files
+    /// stay: they are the user's choice, not the scenario's.
+    pub fn forget_scenario(&mut self) {
+        self.custom = None;
+    }
+
     /// Adds the scheme of a scenario file's text (the file picker's hook, and the tests'): the
     /// file's name labels the column. The notice to show, or the file's error.
     pub fn open_scheme_bytes(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
