@@ -65,6 +65,17 @@ impl SchemePreset {
         )
     }
 
+    /// The dwell a rotate-stop preset stops for where a scenario gives none (`dwell_s = 0`, as
+    /// a continuous or reversing scenario has): the paper's 300 s of the four-position scheme
+    /// (sec. 4) and 60 s of the dual-axis sequences (sec. 3.3); 0 for the presets without stops.
+    pub fn default_dwell_s(self) -> f64 {
+        match self {
+            SchemePreset::FourPosition => 300.0,
+            SchemePreset::DualAxis8 | SchemePreset::DualAxis16 => 60.0,
+            _ => 0.0,
+        }
+    }
+
     /// Whether `rate_deg_s` applies to the preset (every one but `static` and `custom`).
     pub fn has_rate(self) -> bool {
         !matches!(self, SchemePreset::Static | SchemePreset::Custom)

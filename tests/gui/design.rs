@@ -552,3 +552,69 @@ fn an_opened_file_or_lesson_leaves_no_custom_column_of_the_scenario_before() {
     let labels = compare_labels(&mut h);
     assert!(!labels.iter().any(|l| l == CUSTOM_LABEL), "{labels:?}");
 }
+
+/// Issue 16.9: "four-position" under a file whose dwell is 0 s ran without stops (a 90 s
+/// period). A rotate-stop column takes its preset's default dwell there, and its tooltip says so.
+#[test]
+fn a_rotate_stop_column_without_a_dwell_stops_for_its_presets_default() {
+    let mut s = scenario();
+    s.scheme.preset = SchemePreset::Reversing;
+    s.scheme.dwell_s = 0.0;
+    let mut h = open(s.clone());
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(&mut h);
+    let job = h.state().design().compare_job().expect("a comparison");
+    let mut four = None;
+    for (i, (column, run)) in job.list().columns.iter().zip(job.outputs()).enumerate() {
+        let dwell = run.scenario.scheme.dwell_s;
+        match column.choice {
+            SchemeChoice::Preset(p) if p.has_stops() => {
+                assert!(p.default_dwell_s() > 0.0);
+                assert_eq!(dwell, p.default_dwell_s(), "{}", column.label);
+                assert!(
+                    column.describe(&s).contains("default dwell"),
+                    "{}",
+                    column.label
+                );
+                if p == SchemePreset::FourPosition {
+                    four = Some((i, run.output.period_s));
+                }
+            }
+            _ => {
+                assert_eq!(dwell, 0.0, "{}", column.label);
+                assert!(!column.describe(&s).contains("default dwell"));
+            }
+        }
+    }
+    // 540 deg of turns at 10 deg/s and four stops of 300 s.
+    let (i, period_s) = four.expect("a four-position row");
+    assert!((period_s - (54.0 + 4.0 * 300.0)).abs() < 1e-9, "{period_s}");
+    let rank = compare_view::ranking(job.outputs())
+        .iter()
+        .position(|&k| k == i)
+        .expect("ranked");
+    h.get_by_label(&compare_view::row_label(rank, "four-position"))
+        .hover();
+    h.run();
+    h.get_by_label_contains("dwell 300 s (the preset's own default dwell");
+    // The matrix's cells run the same scheme.
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    finish(&mut h);
+    let job = h.state().design().sensitivity_job().expect("a matrix");
+    let list = job.list();
+    let j = list
+        .columns
+        .iter()
+        .position(|c| c.label == "four-position")
+        .expect("a column");
+    assert_eq!(list.specs[j].scenario.scheme.dwell_s, 300.0);
+    // A scenario with a dwell of its own keeps it.
+    let own = scenario();
+    let column = &list.columns[j];
+    assert_eq!(
+        rins_explorer::design::DesignScheme::apply(column, &own)
+            .scheme
+            .dwell_s,
+        60.0
+    );
+}

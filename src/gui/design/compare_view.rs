@@ -98,7 +98,7 @@ pub fn compare_ui(
         "The current IMU (its errors and attitude) under every scheme, ranked by the position \
          error at the end of the run. Click a row to make its scheme the current one.",
     );
-    let mut action = super::schemes_bar(ui, added);
+    let mut action = super::schemes_bar(ui, added, scenario);
     let job = job?;
     if let Some(e) = job.error() {
         ui.colored_label(ui.visuals().error_fg_color, e.to_string());
@@ -152,9 +152,10 @@ fn table_ui(
                 };
                 let current = column.is_current(scenario);
                 let text = RichText::new(row_label(rank, &column.label)).color(column.color);
-                let r = ui
-                    .selectable_label(current, text)
-                    .on_hover_text("Make this the current scheme.");
+                let r = ui.selectable_label(current, text).on_hover_text(format!(
+                    "{}\nClick: make this the current scheme.",
+                    column.describe(scenario)
+                ));
                 if r.clicked() && !current {
                     action = Some(DesignAction::Load {
                         scenario: run.scenario.clone(),

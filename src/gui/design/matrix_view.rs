@@ -153,7 +153,7 @@ pub fn matrix_ui(
          the scheme removes it; bright: it survives. Hover for numbers, click to load the cell.",
     );
     sizes_ui(ui, sizes);
-    let added = super::schemes_bar(ui, extra);
+    let added = super::schemes_bar(ui, extra, scenario);
     let job = job?;
     if let Some(e) = job.error() {
         ui.colored_label(ui.visuals().error_fg_color, e.to_string());
@@ -392,6 +392,7 @@ fn heatmap_ui(
             cell_ui(ui, &painter, r, cell, scale, show_values);
         }
     }
+    header_tooltip(&response, &grid, &list.columns, scenario);
     // The row and column under the pointer.
     let (i, j) = response.hover_pos().and_then(|p| grid.cell_at(p))?;
     painter.rect_stroke(
@@ -409,11 +410,37 @@ fn heatmap_ui(
     let size = list.sizes.get(term.table);
     let cell = job.outputs().get(index).copied();
     let response = response.on_hover_ui_at_pointer(|ui| {
-        cell_tooltip(ui, *term, size, &column.label, cell);
+        cell_tooltip(
+            ui,
+            *term,
+            size,
+            (&column.label, &column.describe(scenario)),
+            cell,
+        );
     });
     response
         .clicked()
         .then(|| cell_action(*term, size, column, spec))
+}
+
+/// What the scheme of the column header under the pointer runs, on hover (a preset's rate and
+/// dwell, and whether the dwell is its default).
+fn header_tooltip(
+    response: &egui::Response,
+    grid: &HeatmapGrid,
+    columns: &[SchemeColumn],
+    scenario: &Scenario,
+) {
+    let Some(d) = response.hover_pos().map(|p| p - grid.origin) else {
+        return;
+    };
+    if d.y < 0.0 && d.x >= 0.0 {
+        if let Some(column) = columns.get((d.x / grid.cell_w) as usize) {
+            response
+                .clone()
+                .on_hover_text_at_pointer(column.describe(scenario));
+        }
+    }
 }
 
 /// The columns' labels, in their colour when current or not a preset.
@@ -536,7 +563,14 @@ pub fn cell_action(
     }
 }
 
-fn cell_tooltip(ui: &mut egui::Ui, term: ErrorTerm, size: f64, label: &str, cell: Option<Cell>) {
+/// A cell's numbers; `(label, scheme)` name its column and say what the column runs.
+fn cell_tooltip(
+    ui: &mut egui::Ui,
+    term: ErrorTerm,
+    size: f64,
+    (label, scheme): (&str, &str),
+    cell: Option<Cell>,
+) {
     ui.label(
         RichText::new(format!(
             "{} = {} under {label}",
@@ -545,6 +579,7 @@ fn cell_tooltip(ui: &mut egui::Ui, term: ErrorTerm, size: f64, label: &str, cell
         ))
         .strong(),
     );
+    ui.weak(scheme);
     let Some(cell) = cell else {
         ui.weak("not computed yet");
         return;

@@ -9,8 +9,11 @@
 //! the main view does not throw away the matrix or the ranking it came from.
 
 pub mod budget_view;
+mod column;
 pub mod compare_view;
 pub mod matrix_view;
+
+pub use column::{SchemeColumn, CUSTOM_LABEL};
 
 use super::clock::now_ms;
 use super::RinsApp;
@@ -20,7 +23,7 @@ use crate::design::job::{Job, StepLimit};
 use crate::design::monte_carlo::{MonteCarloList, DEFAULT_SEED};
 use crate::design::run_list::RunList;
 use crate::design::sensitivity::{SensitivityList, UnitSizes};
-use crate::design::{DesignScheme, SchemeChoice};
+use crate::design::SchemeChoice;
 use crate::scenario::{ErrorTerm, Scenario, SchemePreset, SchemeSpec};
 use eframe::egui::{self, Color32, RichText};
 
@@ -106,72 +109,6 @@ pub enum DesignAction {
     /// Remove the column with this label (an added scheme, or the custom one).
     RemoveScheme(String),
 }
-
-/// One scheme of the design views: a row of the comparison, a column of the matrix.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SchemeColumn {
-    /// What the views call it: the preset's name, `custom (yours)`, or a file's name.
-    pub label: String,
-    /// How the engine's design functions see it: a preset, or `file` (the scenario's scheme as
-    /// it is, `scheme` below put in first).
-    pub choice: SchemeChoice,
-    /// The whole scheme, for the user's custom one and a file's; `None` for a preset, which
-    /// takes the current scenario's rate and dwell.
-    pub scheme: Option<SchemeSpec>,
-    /// Its colour, the same in every view.
-    pub color: Color32,
-}
-
-impl SchemeColumn {
-    /// A preset (or `file`, the scenario's own scheme) as the views label and colour it.
-    pub fn preset(choice: SchemeChoice) -> Self {
-        Self {
-            label: scheme_label(choice).to_owned(),
-            choice,
-            scheme: None,
-            color: scheme_color(choice),
-        }
-    }
-
-    /// A whole scheme (the user's custom one, a file's) under `label`.
-    pub fn scheme(label: impl Into<String>, scheme: SchemeSpec, color: Color32) -> Self {
-        Self {
-            label: label.into(),
-            choice: SchemeChoice::File,
-            scheme: Some(scheme),
-            color,
-        }
-    }
-
-    /// Whether `scenario` runs this scheme (highlighted in the views).
-    pub fn is_current(&self, scenario: &Scenario) -> bool {
-        match &self.scheme {
-            Some(spec) => &scenario.scheme == spec,
-            None => is_current(self.choice, scenario),
-        }
-    }
-}
-
-impl DesignScheme for SchemeColumn {
-    fn choice(&self) -> SchemeChoice {
-        self.choice
-    }
-
-    /// The whole scheme put in, or the preset applied.
-    fn apply(&self, scenario: &Scenario) -> Scenario {
-        match &self.scheme {
-            Some(spec) => {
-                let mut s = scenario.clone();
-                s.scheme = spec.clone();
-                s
-            }
-            None => self.choice.apply(scenario),
-        }
-    }
-}
-
-/// The label of the user's custom scheme's column.
-pub const CUSTOM_LABEL: &str = "custom (yours)";
 
 /// Colours of the schemes added from files, in turn (apart from the presets' and the custom
 /// one's).
@@ -701,7 +638,11 @@ pub fn format_drift3(d: nalgebra::Vector3<f64>) -> String {
 /// The line of the Compare and Sensitivity views that adds and removes schemes: the menu of
 /// the shipped lessons' scenarios, a scenario file, and each column past the presets with a
 /// button that removes it.
-fn schemes_bar(ui: &mut egui::Ui, extra: &[SchemeColumn]) -> Option<DesignAction> {
+fn schemes_bar(
+    ui: &mut egui::Ui,
+    extra: &[SchemeColumn],
+    scenario: &Scenario,
+) -> Option<DesignAction> {
     let mut action = None;
     ui.horizontal_wrapped(|ui| {
         ui.menu_button("add scheme from a lesson/scenario…", |ui| {
@@ -735,7 +676,7 @@ fn schemes_bar(ui: &mut egui::Ui, extra: &[SchemeColumn]) -> Option<DesignAction
         });
         for column in extra {
             ui.label(RichText::new(&column.label).color(column.color))
-                .on_hover_text(column_hover(column));
+                .on_hover_text(column.describe(scenario));
             if ui
                 .small_button("×")
                 .on_hover_text(format!("Remove the column {}.", column.label))
@@ -746,23 +687,6 @@ fn schemes_bar(ui: &mut egui::Ui, extra: &[SchemeColumn]) -> Option<DesignAction
         }
     });
     action
-}
-
-/// What a column's scheme is, for a tooltip.
-fn column_hover(column: &SchemeColumn) -> String {
-    match &column.scheme {
-        Some(spec) if spec.preset == SchemePreset::Custom => {
-            format!("{}: custom, {} steps", column.label, spec.steps.len())
-        }
-        Some(spec) => format!(
-            "{}: {} at {} °/s, dwell {} s",
-            column.label,
-            spec.preset.name(),
-            spec.rate_deg_s,
-            spec.dwell_s
-        ),
-        None => column.label.clone(),
-    }
 }
 
 /// A short heading with a weak explanation after it.
