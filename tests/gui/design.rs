@@ -618,3 +618,35 @@ fn a_rotate_stop_column_without_a_dwell_stops_for_its_presets_default() {
         60.0
     );
 }
+
+/// Issue 16.10: the Monte Carlo showed no seed. It shows the command line's default, takes
+/// another, and its draws are then `rins-explorer budget FILE --monte-carlo N --seed S`'s.
+#[test]
+fn the_monte_carlo_shows_its_seed_and_draws_what_the_command_line_draws() {
+    use rins_explorer::design::monte_carlo::rms;
+    let mut h = open(scenario());
+    h.state_mut().design_mut().set_tab(DesignTab::Budget);
+    h.state_mut().design_mut().set_draws(12);
+    finish(&mut h);
+    assert_eq!(h.state().design().seed(), DEFAULT_SEED);
+    h.get_by_label_contains(&format!("%), seed {DEFAULT_SEED}"));
+    h.get_by_label("seed").set_value_accesskit(4242.0);
+    h.step();
+    finish(&mut h);
+    assert_eq!(h.state().design().seed(), 4242);
+    let job = h.state().design().monte_carlo_job().expect("a Monte Carlo");
+    assert_eq!(job.list().seed, 4242);
+    // The function `budget --monte-carlo 12 --seed 4242` runs, on the same scenario.
+    let cli = monte_carlo(&scenario(), 12, 4242).expect("draws");
+    let got = job.result().expect("finished");
+    assert_eq!(got.position_errors_m, cli.position_errors_m);
+    let rms_text = rins_explorer::gui::design::format_m(rms(&cli.position_errors_m));
+    h.get_by_label_contains(&format!("Monte Carlo {rms_text} (12 draws)"));
+    h.get_by_label_contains("%), seed 4242");
+    assert_ne!(
+        cli.position_errors_m,
+        monte_carlo(&scenario(), 12, DEFAULT_SEED)
+            .expect("draws")
+            .position_errors_m
+    );
+}

@@ -9,7 +9,7 @@ use super::{format_m, heading, DesignAction, MAX_DRAWS};
 use crate::design::budget::Budget;
 use crate::design::budget::BudgetList;
 use crate::design::job::Job;
-use crate::design::monte_carlo::{rms, MonteCarloList};
+use crate::design::monte_carlo::{rms, MonteCarloList, DEFAULT_DRAWS, DEFAULT_SEED};
 use crate::engine::earth::EarthAtLatitude;
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::model::S_PER_H;
@@ -27,6 +27,30 @@ pub const HISTOGRAM_BINS: usize = 40;
 /// Terms listed by name in the share chart; the rest are summed.
 const SHARE_ROWS: usize = 12;
 const ENU: [&str; 3] = ["E", "N", "U"];
+
+/// What the Monte Carlo check draws: how many, and from which seed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DrawSettings {
+    /// Number of draws, 1 ..= [`MAX_DRAWS`].
+    pub draws: usize,
+    /// The draws' seed: with the same scenario and number, the same draws as
+    /// `rins-explorer budget FILE --monte-carlo N --seed S`.
+    pub seed: u64,
+}
+
+impl Default for DrawSettings {
+    /// The command line's defaults.
+    fn default() -> Self {
+        Self {
+            draws: DEFAULT_DRAWS,
+            seed: DEFAULT_SEED,
+        }
+    }
+}
+
+/// The largest seed the field takes: every integer up to it is exact in the `f64` a drag
+/// value edits (the command line takes any `u64`).
+pub const MAX_SEED: u64 = 1 << 53;
 
 /// The view's own settings.
 #[derive(Clone, Debug)]
@@ -199,7 +223,7 @@ pub fn budget_ui(
     state: &mut BudgetUi,
     budget: Option<&Job<BudgetList>>,
     monte_carlo: Option<&Job<MonteCarloList>>,
-    draws: &mut usize,
+    draws: &mut DrawSettings,
     scenario: &Scenario,
 ) -> Option<DesignAction> {
     heading(
@@ -407,7 +431,7 @@ fn results_ui(
     state: &mut BudgetUi,
     budget_job: Option<&Job<BudgetList>>,
     mc_job: Option<&Job<MonteCarloList>>,
-    draws: &mut usize,
+    draws: &mut DrawSettings,
 ) {
     let Some(job) = budget_job else {
         return;
@@ -625,7 +649,7 @@ fn monte_carlo_ui(
     state: &mut BudgetUi,
     budget: &Budget,
     job: Option<&Job<MonteCarloList>>,
-    draws: &mut usize,
+    draws: &mut DrawSettings,
     width: f32,
     height: f32,
 ) {
@@ -646,7 +670,12 @@ fn monte_carlo_ui(
     let min = (mean_m - 5.0 * spread_m).max(0.0);
     let max = (mean_m + 5.0 * spread_m).max(min + 1e-9);
     let bins = histogram(&values, HISTOGRAM_BINS, min, max);
-    rms_line(ui, &values, budget.final_sample().position_error_m_rms);
+    rms_line(
+        ui,
+        &values,
+        job.list().seed,
+        budget.final_sample().position_error_m_rms,
+    );
     // Kilometres past 10 km: the axis labels of metres would not fit.
     let unit = if max >= 1e4 { (1e3, "km") } else { (1.0, "m") };
     let pdf = cached_pdf(&mut state.pdf_cache, budget, min, max).map(|points| -> Vec<[f64; 2]> {
@@ -665,16 +694,18 @@ fn monte_carlo_ui(
     histogram_plot(ui, &bins, pdf, unit, width, (height - 72.0).max(120.0));
 }
 
-/// The check's heading, the number of draws (editable: it restarts the check) and its progress.
-fn draws_header(ui: &mut egui::Ui, job: Option<&Job<MonteCarloList>>, draws: &mut usize) {
-    ui.horizontal(|ui| {
+/// The check's heading, the number of draws and their seed (editable: each restarts the
+/// check) and its progress.
+fn draws_header(ui: &mut egui::Ui, job: Option<&Job<MonteCarloList>>, draws: &mut DrawSettings) {
+    // Wrapped: on a narrow window the progress goes to the next line, not past the edge.
+    ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("Monte Carlo check").strong())
             .on_hover_text(
                 "Random draws of every term (value + sigma × a standard normal), each through the \
              full engine, not through the budget's responses.",
             );
         let label = ui.label("N");
-        let mut n = *draws;
+        let mut n = draws.draws;
         let r = ui
             .add(
                 egui::DragValue::new(&mut n)
@@ -684,8 +715,9 @@ fn draws_header(ui: &mut egui::Ui, job: Option<&Job<MonteCarloList>>, draws: &mu
             .labelled_by(label.id)
             .on_hover_text("Number of draws (restarts the check).");
         if r.changed() {
-            *draws = n.clamp(1, MAX_DRAWS);
+            draws.draws = n.clamp(1, MAX_DRAWS);
         }
+        seed_field(ui, draws);
         if let Some(job) = job {
             if job.is_finished() {
                 ui.weak(format!("{} draws", job.done()));
@@ -697,11 +729,33 @@ fn draws_header(ui: &mut egui::Ui, job: Option<&Job<MonteCarloList>>, draws: &mu
     });
 }
 
-/// The draws' rms position error beside the budget's exact one.
-fn rms_line(ui: &mut egui::Ui, values: &[f64], analytic_rms: f64) {
+/// The draws' seed, editable; its hover names the command line that draws the same.
+fn seed_field(ui: &mut egui::Ui, draws: &mut DrawSettings) {
+    let label = ui.label("seed");
+    let mut seed = draws.seed;
+    let r = ui
+        .add(
+            egui::DragValue::new(&mut seed)
+                .range(0..=MAX_SEED)
+                .speed(1.0),
+        )
+        .labelled_by(label.id)
+        .on_hover_text(format!(
+            "The draws' seed (restarts the check). The same scenario file gives the same draws \
+             and the same rms with `rins-explorer budget FILE --monte-carlo {} --seed {}`; \
+             {DEFAULT_SEED} is the command line's default.",
+            draws.draws, draws.seed
+        ));
+    if r.changed() {
+        draws.seed = seed.min(MAX_SEED);
+    }
+}
+
+/// The draws' rms position error (the draws of `seed`) beside the budget's exact one.
+fn rms_line(ui: &mut egui::Ui, values: &[f64], seed: u64, analytic_rms: f64) {
     let mc_rms = rms(values);
     ui.label(format!(
-        "rms: Monte Carlo {} ({} draws) vs budget {} ({:+.1} %)",
+        "rms: Monte Carlo {} ({} draws) vs budget {} ({:+.1} %), seed {seed}",
         format_m(mc_rms),
         values.len(),
         format_m(analytic_rms),

@@ -20,7 +20,7 @@ use super::RinsApp;
 use crate::design::budget::BudgetList;
 use crate::design::compare::CompareList;
 use crate::design::job::{Job, StepLimit};
-use crate::design::monte_carlo::{MonteCarloList, DEFAULT_SEED};
+use crate::design::monte_carlo::MonteCarloList;
 use crate::design::run_list::RunList;
 use crate::design::sensitivity::{SensitivityList, UnitSizes};
 use crate::design::SchemeChoice;
@@ -138,7 +138,7 @@ pub struct DesignViews {
     tab: DesignTab,
     step_limit: StepLimit,
     sizes: UnitSizes,
-    draws: usize,
+    draws: budget_view::DrawSettings,
     compare: Option<Keyed<CompareList<SchemeColumn>>>,
     sensitivity: Option<Keyed<SensitivityList<SchemeColumn>>>,
     budget: Option<Keyed<BudgetList>>,
@@ -162,7 +162,7 @@ impl Default for DesignViews {
             tab: DesignTab::Run,
             step_limit: StepLimit::default(),
             sizes: UnitSizes::default(),
-            draws: crate::design::monte_carlo::DEFAULT_DRAWS,
+            draws: budget_view::DrawSettings::default(),
             compare: None,
             sensitivity: None,
             budget: None,
@@ -253,12 +253,23 @@ impl DesignViews {
 
     /// Number of Monte Carlo draws.
     pub fn draws(&self) -> usize {
-        self.draws
+        self.draws.draws
     }
 
     /// Changes the number of Monte Carlo draws (clamped to 1 ..= [`MAX_DRAWS`]).
     pub fn set_draws(&mut self, draws: usize) {
-        self.draws = draws.clamp(1, MAX_DRAWS);
+        self.draws.draws = draws.clamp(1, MAX_DRAWS);
+    }
+
+    /// The Monte Carlo draws' seed ([`crate::design::monte_carlo::DEFAULT_SEED`] unless set: the command line's default,
+    /// so that `rins-explorer budget FILE --monte-carlo N --seed S` draws the same).
+    pub fn seed(&self) -> u64 {
+        self.draws.seed
+    }
+
+    /// Changes the Monte Carlo draws' seed (restarts the check).
+    pub fn set_seed(&mut self, seed: u64) {
+        self.draws.seed = seed;
     }
 
     /// How many times a job was replaced because its inputs changed (or first made).
@@ -444,14 +455,15 @@ impl DesignViews {
         let has_sigma = ErrorTerm::all()
             .into_iter()
             .any(|t| scenario.sigma(t) > 0.0);
-        let draws = if has_sigma { self.draws } else { 0 };
+        let draws = if has_sigma { self.draws.draws } else { 0 };
+        let seed = self.draws.seed;
         if ensure(
             &mut self.monte_carlo,
             key,
-            |l| l.draws == draws,
+            |l| l.draws == draws && l.seed == seed,
             || MonteCarloList {
                 scenario: scenario.clone(),
-                seed: DEFAULT_SEED,
+                seed,
                 draws,
             },
         ) {
