@@ -237,7 +237,8 @@ pub const LESSONS: [Lesson; 17] = [
          drift of {drift_deg_h}°/h, about 22 times the bias of lesson A. After 24 h ∫ε_U dt is about {acc_24h_u_arcsec}\" \
          ({acc_24h_u_deg}°), and through the longitude error (ε_U sin L) the position error reaches about \
          {pos_24h_km} km. Choose reversing: the ±2π terms cancel, {rev_per_period_u_arcsec}\" per 120 s period remains and \
-         the position error drops to about {rev_pos_24h_m} m.",
+         the position error drops: it peaks at about {rev_peak_m} m, {rev_peak_h} h in, and is \
+         about {rev_pos_24h_m} m at 24 h.",
         &[
             fig("per_turn_arcsec", "12.96"),
             fig("drift_deg_h", "0.216"),
@@ -245,6 +246,8 @@ pub const LESSONS: [Lesson; 17] = [
             fig("acc_24h_u_deg", "5.2"),
             fig("pos_24h_km", "249"),
             fig("rev_per_period_u_arcsec", "0.009"),
+            fig("rev_peak_m", "251"),
+            fig("rev_peak_h", "8.1"),
             fig("rev_pos_24h_m", "88"),
         ],
     ),
@@ -257,7 +260,8 @@ pub const LESSONS: [Lesson; 17] = [
          error δKa·|ω| does not change sign with the direction, so each 120 s period adds \
          2 × {per_turn_arcsec}\" = {per_period_u_arcsec}\", as much as one-way rotation would: after 24 h ∫ε_U dt is \
          about {acc_24h_u_arcsec}\" and the position error about {pos_24h_km} km. No closed form is shown (the \
-         readout says so): |ω| has kinks where a body rate changes sign.",
+         readout says “eq. (17): no closed form with asymmetry”): |ω| has kinks where a body \
+         rate changes sign.",
         &[
             fig("per_turn_arcsec", "12.96"),
             fig("per_period_u_arcsec", "25.92"),
@@ -405,8 +409,9 @@ pub const LESSONS: [Lesson; 17] = [
          way (outer +180°, inner +180°, {period_s} s period). It is back at its start only every two \
          periods ({cycle_s} s): period 1 adds about [{p1_e_arcsec}, {p1_n_arcsec}, {p1_u_arcsec}]\" and period 2 \
          [{p2_e_arcsec}, {p2_n_arcsec}, {p2_u_arcsec}]\", so E and U alternate and nearly cancel over the cycle while N \
-         adds about {cycle_n_arcsec}\" per cycle. The period plot draws both periods (E and U zigzag), \
-         the readout lists period 1, period 2 and the cycle. Conclusion (4)'s rule is broken \
+         adds about {cycle_n_arcsec}\" per cycle. The period plot draws the odd and the even periods \
+         as bars of their own (E and U on either side of zero), the readout lists period 1, \
+         period 2 and the cycle. Conclusion (4)'s rule is broken \
          on both axes: after {end_h} h ({cycles} cycles) ∫ε_N dt is about {end_n_arcsec}\" ({end_n_deg}°) against \
          {dual16_n_arcsec}\" for the sixteen-position sequence with the same IMU.",
         &[
@@ -483,15 +488,15 @@ lesson(
     lesson(
         "N. Noise: what no rotation cancels",
         scenario_file!("noise_1_what_rotation_cannot_cancel.toml"),
-        "P' = F P + P Fᵀ + G(t) Q G(t)ᵀ,   C Q Cᵀ = Q for white noise alike on every axis",
+        "P' = F P + P F^T + G(t) Q G(t)^T,   C Q C^T = Q for white noise alike on every axis",
         "Open the Error budget tab: this IMU has no constant error, only a gyro bias \
          instability of 0.005°/h on each axis, a Gauss-Markov bias that wanders slowly \
          (τ = 10 h, far longer than dual-axis-16's 800 s period). Rotation modulates it like a \
          constant bias: after 24 h the rms position error is {rot_long_m} m turning against \
          {static_long_km} km static. With τ = 10 s, shorter than a step, the bias is white noise of \
          PSD 2s²τ and rotation barely helps: {rot_short_m} m against {static_short_m} m static. An angle random \
-         walk of 0.002°/√h is white noise alike on every axis, which no turn changes \
-         (C Q Cᵀ = Q): {arw_m} m static and turning. The budget marks such terms (noise): no \
+         walk of 0.002°/sqrt(h) is white noise alike on every axis, which no turn changes \
+         (C Q C^T = Q): {arw_m} m static and turning. The budget marks such terms (noise): no \
          calibration removes them, only a better sensor.",
         &[
             fig("rot_long_m", "21"),

@@ -65,6 +65,17 @@ impl SchemePreset {
         )
     }
 
+    /// The dwell a rotate-stop preset stops for where a scenario gives none (`dwell_s = 0`, as
+    /// a continuous or reversing scenario has): the paper's 300 s of the four-position scheme
+    /// (sec. 4) and 60 s of the dual-axis sequences (sec. 3.3); 0 for the presets without stops.
+    pub fn default_dwell_s(self) -> f64 {
+        match self {
+            SchemePreset::FourPosition => 300.0,
+            SchemePreset::DualAxis8 | SchemePreset::DualAxis16 => 60.0,
+            _ => 0.0,
+        }
+    }
+
     /// Whether `rate_deg_s` applies to the preset (every one but `static` and `custom`).
     pub fn has_rate(self) -> bool {
         !matches!(self, SchemePreset::Static | SchemePreset::Custom)
@@ -192,7 +203,9 @@ pub struct SchemeSpec {
     pub rate_deg_s: f64,
     /// Presets with stops: the dwell at each stop, s.
     pub dwell_s: f64,
-    /// `custom`: the steps.
+    /// `custom`: the steps (left out of a written file when there are none: a preset has none,
+    /// and a custom scheme without steps is refused either way).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub steps: Vec<StepSpec>,
 }
 

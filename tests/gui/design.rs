@@ -504,3 +504,145 @@ fn schemes_of_lessons_and_files_are_added_to_compare_and_the_matrix() {
     finish(&mut h);
     assert_eq!(matrix_labels(&h).len(), 7);
 }
+
+/// The labels of the comparison's columns, once its job has finished.
+fn compare_labels(h: &mut Harness<'static, RinsApp>) -> Vec<String> {
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(h);
+    h.state()
+        .design()
+        .compare_job()
+        .expect("a comparison")
+        .list()
+        .columns
+        .iter()
+        .map(|c| c.label.clone())
+        .collect()
+}
+
+/// Issue 16.8: after a custom lesson, a file without custom steps still had a "custom (yours)"
+/// column, the lesson's 160 s steps: the design views kept their copy of the scheme.
+#[test]
+fn an_opened_file_or_lesson_leaves_no_custom_column_of_the_scenario_before() {
+    let mut h = open(scenario());
+    let bad_order = rins_explorer::gui::lessons::index_of("dual_axis_bad_order").expect("lesson");
+    let ctx = h.ctx.clone();
+    h.state_mut().open_lesson(&ctx, bad_order);
+    h.step();
+    assert!(compare_labels(&mut h).iter().any(|l| l == CUSTOM_LABEL));
+    // A file with a preset: no custom column, and nothing custom in the matrix either.
+    accept_scenario(&mut h, "four.toml", &scenario());
+    h.step();
+    let labels = compare_labels(&mut h);
+    assert!(!labels.iter().any(|l| l == CUSTOM_LABEL), "{labels:?}");
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    finish(&mut h);
+    assert!(!matrix_labels(&h).iter().any(|l| l == CUSTOM_LABEL));
+    // The same after a lesson with a preset.
+    h.state_mut().open_lesson(&ctx, bad_order);
+    h.step();
+    let reversing =
+        rins_explorer::gui::lessons::index_of("sec3_1_forward_reverse").expect("lesson");
+    h.state_mut().open_lesson(&ctx, reversing);
+    h.step();
+    let labels = compare_labels(&mut h);
+    assert!(!labels.iter().any(|l| l == CUSTOM_LABEL), "{labels:?}");
+}
+
+/// Issue 16.9: "four-position" under a file whose dwell is 0 s ran without stops (a 90 s
+/// period). A rotate-stop column takes its preset's default dwell there, and its tooltip says so.
+#[test]
+fn a_rotate_stop_column_without_a_dwell_stops_for_its_presets_default() {
+    let mut s = scenario();
+    s.scheme.preset = SchemePreset::Reversing;
+    s.scheme.dwell_s = 0.0;
+    let mut h = open(s.clone());
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(&mut h);
+    let job = h.state().design().compare_job().expect("a comparison");
+    let mut four = None;
+    for (i, (column, run)) in job.list().columns.iter().zip(job.outputs()).enumerate() {
+        let dwell = run.scenario.scheme.dwell_s;
+        match column.choice {
+            SchemeChoice::Preset(p) if p.has_stops() => {
+                assert!(p.default_dwell_s() > 0.0);
+                assert_eq!(dwell, p.default_dwell_s(), "{}", column.label);
+                assert!(
+                    column.describe(&s).contains("default dwell"),
+                    "{}",
+                    column.label
+                );
+                if p == SchemePreset::FourPosition {
+                    four = Some((i, run.output.period_s));
+                }
+            }
+            _ => {
+                assert_eq!(dwell, 0.0, "{}", column.label);
+                assert!(!column.describe(&s).contains("default dwell"));
+            }
+        }
+    }
+    // 540 deg of turns at 10 deg/s and four stops of 300 s.
+    let (i, period_s) = four.expect("a four-position row");
+    assert!((period_s - (54.0 + 4.0 * 300.0)).abs() < 1e-9, "{period_s}");
+    let rank = compare_view::ranking(job.outputs())
+        .iter()
+        .position(|&k| k == i)
+        .expect("ranked");
+    h.get_by_label(&compare_view::row_label(rank, "four-position"))
+        .hover();
+    h.run();
+    h.get_by_label_contains("dwell 300 s (the preset's own default dwell");
+    // The matrix's cells run the same scheme.
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    finish(&mut h);
+    let job = h.state().design().sensitivity_job().expect("a matrix");
+    let list = job.list();
+    let j = list
+        .columns
+        .iter()
+        .position(|c| c.label == "four-position")
+        .expect("a column");
+    assert_eq!(list.specs[j].scenario.scheme.dwell_s, 300.0);
+    // A scenario with a dwell of its own keeps it.
+    let own = scenario();
+    let column = &list.columns[j];
+    assert_eq!(
+        rins_explorer::design::DesignScheme::apply(column, &own)
+            .scheme
+            .dwell_s,
+        60.0
+    );
+}
+
+/// Issue 16.10: the Monte Carlo showed no seed. It shows the command line's default, takes
+/// another, and its draws are then `rins-explorer budget FILE --monte-carlo N --seed S`'s.
+#[test]
+fn the_monte_carlo_shows_its_seed_and_draws_what_the_command_line_draws() {
+    use rins_explorer::design::monte_carlo::rms;
+    let mut h = open(scenario());
+    h.state_mut().design_mut().set_tab(DesignTab::Budget);
+    h.state_mut().design_mut().set_draws(12);
+    finish(&mut h);
+    assert_eq!(h.state().design().seed(), DEFAULT_SEED);
+    h.get_by_label_contains(&format!("%), seed {DEFAULT_SEED}"));
+    h.get_by_label("seed").set_value_accesskit(4242.0);
+    h.step();
+    finish(&mut h);
+    assert_eq!(h.state().design().seed(), 4242);
+    let job = h.state().design().monte_carlo_job().expect("a Monte Carlo");
+    assert_eq!(job.list().seed, 4242);
+    // The function `budget --monte-carlo 12 --seed 4242` runs, on the same scenario.
+    let cli = monte_carlo(&scenario(), 12, 4242).expect("draws");
+    let got = job.result().expect("finished");
+    assert_eq!(got.position_errors_m, cli.position_errors_m);
+    let rms_text = rins_explorer::gui::design::format_m(rms(&cli.position_errors_m));
+    h.get_by_label_contains(&format!("Monte Carlo {rms_text} (12 draws)"));
+    h.get_by_label_contains("%), seed 4242");
+    assert_ne!(
+        cli.position_errors_m,
+        monte_carlo(&scenario(), 12, DEFAULT_SEED)
+            .expect("draws")
+            .position_errors_m
+    );
+}

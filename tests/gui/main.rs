@@ -13,6 +13,7 @@ mod extremes;
 mod harness;
 mod lessons;
 mod noise;
+mod period_plot;
 mod scene;
 mod shaders;
 mod snapshot;

@@ -21,8 +21,8 @@ const NOISE_GROUPS: [(&str, &[NoiseEntry]); 4] = [
             NoiseTable::GyroArw,
             "N_g",
             "gyro angle random walk on body axis {k}: white rate noise of PSD N_g², an angle \
-             variance N_g²·t (1 °/√h = (π/180)/60 rad/√s = 0.0167 °/h/√Hz). No rotation \
-             changes it: C·Q·Cᵀ = Q",
+             variance N_g²·t (1 °/sqrt(h) = (π/180)/60 rad/sqrt(s) = 0.0167 °/h/sqrt(Hz)). No rotation \
+             changes it: C·Q·C^T = Q",
         )],
     ),
     (
@@ -48,7 +48,7 @@ const NOISE_GROUPS: [(&str, &[NoiseEntry]); 4] = [
             NoiseTable::AccelVrw,
             "N_a",
             "accelerometer velocity random walk on body axis {k}: white force noise of PSD \
-             N_a², a velocity variance N_a²·t (1 µg/√Hz = 9.80665e-6 m/s²/√Hz)",
+             N_a², a velocity variance N_a²·t (1 µg/sqrt(Hz) = 9.80665e-6 m/s²/sqrt(Hz))",
         )],
     ),
     (

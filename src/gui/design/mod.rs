@@ -9,18 +9,21 @@
 //! the main view does not throw away the matrix or the ranking it came from.
 
 pub mod budget_view;
+mod column;
 pub mod compare_view;
 pub mod matrix_view;
+
+pub use column::{SchemeColumn, CUSTOM_LABEL};
 
 use super::clock::now_ms;
 use super::RinsApp;
 use crate::design::budget::BudgetList;
 use crate::design::compare::CompareList;
 use crate::design::job::{Job, StepLimit};
-use crate::design::monte_carlo::{MonteCarloList, DEFAULT_SEED};
+use crate::design::monte_carlo::MonteCarloList;
 use crate::design::run_list::RunList;
 use crate::design::sensitivity::{SensitivityList, UnitSizes};
-use crate::design::{DesignScheme, SchemeChoice};
+use crate::design::SchemeChoice;
 use crate::scenario::{ErrorTerm, Scenario, SchemePreset, SchemeSpec};
 use eframe::egui::{self, Color32, RichText};
 
@@ -107,72 +110,6 @@ pub enum DesignAction {
     RemoveScheme(String),
 }
 
-/// One scheme of the design views: a row of the comparison, a column of the matrix.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SchemeColumn {
-    /// What the views call it: the preset's name, `custom (yours)`, or a file's name.
-    pub label: String,
-    /// How the engine's design functions see it: a preset, or `file` (the scenario's scheme as
-    /// it is, `scheme` below put in first).
-    pub choice: SchemeChoice,
-    /// The whole scheme, for the user's custom one and a file's; `None` for a preset, which
-    /// takes the current scenario's rate and dwell.
-    pub scheme: Option<SchemeSpec>,
-    /// Its colour, the same in every view.
-    pub color: Color32,
-}
-
-impl SchemeColumn {
-    /// A preset (or `file`, the scenario's own scheme) as the views label and colour it.
-    pub fn preset(choice: SchemeChoice) -> Self {
-        Self {
-            label: scheme_label(choice).to_owned(),
-            choice,
-            scheme: None,
-            color: scheme_color(choice),
-        }
-    }
-
-    /// A whole scheme (the user's custom one, a file's) under `label`.
-    pub fn scheme(label: impl Into<String>, scheme: SchemeSpec, color: Color32) -> Self {
-        Self {
-            label: label.into(),
-            choice: SchemeChoice::File,
-            scheme: Some(scheme),
-            color,
-        }
-    }
-
-    /// Whether `scenario` runs this scheme (highlighted in the views).
-    pub fn is_current(&self, scenario: &Scenario) -> bool {
-        match &self.scheme {
-            Some(spec) => &scenario.scheme == spec,
-            None => is_current(self.choice, scenario),
-        }
-    }
-}
-
-impl DesignScheme for SchemeColumn {
-    fn choice(&self) -> SchemeChoice {
-        self.choice
-    }
-
-    /// The whole scheme put in, or the preset applied.
-    fn apply(&self, scenario: &Scenario) -> Scenario {
-        match &self.scheme {
-            Some(spec) => {
-                let mut s = scenario.clone();
-                s.scheme = spec.clone();
-                s
-            }
-            None => self.choice.apply(scenario),
-        }
-    }
-}
-
-/// The label of the user's custom scheme's column.
-pub const CUSTOM_LABEL: &str = "custom (yours)";
-
 /// Colours of the schemes added from files, in turn (apart from the presets' and the custom
 /// one's).
 const ADDED_COLORS: [Color32; 6] = [
@@ -201,7 +138,7 @@ pub struct DesignViews {
     tab: DesignTab,
     step_limit: StepLimit,
     sizes: UnitSizes,
-    draws: usize,
+    draws: budget_view::DrawSettings,
     compare: Option<Keyed<CompareList<SchemeColumn>>>,
     sensitivity: Option<Keyed<SensitivityList<SchemeColumn>>>,
     budget: Option<Keyed<BudgetList>>,
@@ -225,7 +162,7 @@ impl Default for DesignViews {
             tab: DesignTab::Run,
             step_limit: StepLimit::default(),
             sizes: UnitSizes::default(),
-            draws: crate::design::monte_carlo::DEFAULT_DRAWS,
+            draws: budget_view::DrawSettings::default(),
             compare: None,
             sensitivity: None,
             budget: None,
@@ -316,12 +253,23 @@ impl DesignViews {
 
     /// Number of Monte Carlo draws.
     pub fn draws(&self) -> usize {
-        self.draws
+        self.draws.draws
     }
 
     /// Changes the number of Monte Carlo draws (clamped to 1 ..= [`MAX_DRAWS`]).
     pub fn set_draws(&mut self, draws: usize) {
-        self.draws = draws.clamp(1, MAX_DRAWS);
+        self.draws.draws = draws.clamp(1, MAX_DRAWS);
+    }
+
+    /// The Monte Carlo draws' seed ([`crate::design::monte_carlo::DEFAULT_SEED`] unless set: the command line's default,
+    /// so that `rins-explorer budget FILE --monte-carlo N --seed S` draws the same).
+    pub fn seed(&self) -> u64 {
+        self.draws.seed
+    }
+
+    /// Changes the Monte Carlo draws' seed (restarts the check).
+    pub fn set_seed(&mut self, seed: u64) {
+        self.draws.seed = seed;
     }
 
     /// How many times a job was replaced because its inputs changed (or first made).
@@ -424,6 +372,15 @@ impl DesignViews {
         self.added.retain(|(l, _)| l != label);
     }
 
+    /// Forgets the custom scheme of the scenario before: a file or a lesson that is opened
+    /// replaces the scenario whole, and a custom column left from an earlier one would show
+    /// steps the new scenario never had. (A row's or a cell's scenario loaded from a view keeps
+    /// it: that is the same user's scheme under another preset.) The schemes added from files
+    /// stay: they are the user's choice, not the scenario's.
+    pub fn forget_scenario(&mut self) {
+        self.custom = None;
+    }
+
     /// Adds the scheme of a scenario file's text (the file picker's hook, and the tests'): the
     /// file's name labels the column. The notice to show, or the file's error.
     pub fn open_scheme_bytes(&mut self, name: &str, bytes: &[u8]) -> Result<String, String> {
@@ -498,12 +455,13 @@ impl DesignViews {
         let has_sigma = ErrorTerm::all()
             .into_iter()
             .any(|t| scenario.sigma(t) > 0.0);
-        let draws = if has_sigma { self.draws } else { 0 };
+        let draws = if has_sigma { self.draws.draws } else { 0 };
+        let seed = self.draws.seed;
         if ensure(
             &mut self.monte_carlo,
             key,
-            |l| l.draws == draws,
-            || MonteCarloList::new(scenario, DEFAULT_SEED, draws),
+            |l| l.draws == draws && l.seed == seed,
+            || MonteCarloList::new(scenario, seed, draws),
         ) {
             self.restarts += 1;
         }
@@ -688,7 +646,11 @@ pub fn format_drift3(d: nalgebra::Vector3<f64>) -> String {
 /// The line of the Compare and Sensitivity views that adds and removes schemes: the menu of
 /// the shipped lessons' scenarios, a scenario file, and each column past the presets with a
 /// button that removes it.
-fn schemes_bar(ui: &mut egui::Ui, extra: &[SchemeColumn]) -> Option<DesignAction> {
+fn schemes_bar(
+    ui: &mut egui::Ui,
+    extra: &[SchemeColumn],
+    scenario: &Scenario,
+) -> Option<DesignAction> {
     let mut action = None;
     ui.horizontal_wrapped(|ui| {
         ui.menu_button("add scheme from a lesson/scenario…", |ui| {
@@ -722,7 +684,7 @@ fn schemes_bar(ui: &mut egui::Ui, extra: &[SchemeColumn]) -> Option<DesignAction
         });
         for column in extra {
             ui.label(RichText::new(&column.label).color(column.color))
-                .on_hover_text(column_hover(column));
+                .on_hover_text(column.describe(scenario));
             if ui
                 .small_button("×")
                 .on_hover_text(format!("Remove the column {}.", column.label))
@@ -733,23 +695,6 @@ fn schemes_bar(ui: &mut egui::Ui, extra: &[SchemeColumn]) -> Option<DesignAction
         }
     });
     action
-}
-
-/// What a column's scheme is, for a tooltip.
-fn column_hover(column: &SchemeColumn) -> String {
-    match &column.scheme {
-        Some(spec) if spec.preset == SchemePreset::Custom => {
-            format!("{}: custom, {} steps", column.label, spec.steps.len())
-        }
-        Some(spec) => format!(
-            "{}: {} at {} °/s, dwell {} s",
-            column.label,
-            spec.preset.name(),
-            spec.rate_deg_s,
-            spec.dwell_s
-        ),
-        None => column.label.clone(),
-    }
 }
 
 /// A short heading with a weak explanation after it.
