@@ -141,5 +141,72 @@ fn ship_at_sea(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, pipeline);
+/// Issue 18: the covariance of all twelve random sources (ARW, VRW and Gauss-Markov biases of
+/// both triads on three axes) over 72 h with a sample every 7.2 min, for the budget beside its
+/// 27 constant terms (the whole process within 300 ms on one core). Dual-axis-16 returns to
+/// its start every period, so the covariance jumps whole cycles; the same run walked piece by
+/// piece, and a ship at sea (the general path throughout), show what that saves.
+fn random_errors(c: &mut Criterion) {
+    use rins_explorer::engine::covariance::{
+        propagate_covariance, propagate_covariance_with, sample_times_s,
+    };
+    use rins_explorer::engine::random_errors::{NoiseSource, RandomErrors};
+    use rins_explorer::engine::units::{
+        deg_h_to_rad_s, deg_rt_h_to_rad_rt_s, ug_rt_hz_to_mps2_rt_hz,
+    };
+    use rins_explorer::engine::vehicle::{Sway, VehicleMotion};
+    let errors = RandomErrors {
+        gyro_arw_rad_rt_s: Vector3::repeat(deg_rt_h_to_rad_rt_s(0.002)),
+        gyro_bias_instability_rad_s: Vector3::repeat(deg_h_to_rad_s(0.003)),
+        accel_vrw_mps2_rt_hz: Vector3::repeat(ug_rt_hz_to_mps2_rt_hz(20.0)),
+        accel_bias_instability_mps2: Vector3::repeat(2e-5),
+        ..RandomErrors::default()
+    };
+    let sources = NoiseSource::all();
+    let mut group = c.benchmark_group("random_errors_72h");
+    group.sample_size(10);
+    for (name, scheme) in [
+        (
+            "all_12_dual_axis_16",
+            Scheme::dual_axis_16(9f64.to_radians(), 60.0),
+        ),
+        ("all_12_static", Ok(Scheme::stationary())),
+        (
+            "all_12_continuous_6deg_s",
+            Scheme::continuous(6f64.to_radians()),
+        ),
+    ] {
+        let Ok(scheme) = scheme else { continue };
+        let input = input(scheme);
+        let times = sample_times_s(input.duration_s, 600);
+        group.bench_function(name, |b| {
+            b.iter(|| propagate_covariance(black_box(&input), &errors, &sources, &times))
+        });
+    }
+    let Ok(scheme) = Scheme::dual_axis_16(9f64.to_radians(), 60.0) else {
+        return;
+    };
+    let mut input = input(scheme);
+    let times = sample_times_s(input.duration_s, 600);
+    let walked = PropagationOptions {
+        use_periodicity: false,
+        ..Default::default()
+    };
+    group.bench_function("all_12_dual_axis_16_walked", |b| {
+        b.iter(|| propagate_covariance_with(black_box(&input), &errors, &sources, &times, &walked))
+    });
+    input.vehicle = VehicleMotion {
+        roll: Sway {
+            amplitude_rad: 10f64.to_radians(),
+            period_s: 10.0,
+        },
+        ..VehicleMotion::default()
+    };
+    group.bench_function("all_12_dual_axis_16_rolling_ship", |b| {
+        b.iter(|| propagate_covariance(black_box(&input), &errors, &sources, &times))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, pipeline, random_errors);
 criterion_main!(benches);

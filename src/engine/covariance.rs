@@ -6,9 +6,9 @@
 //! with `P = 0` but for the bias, which starts in its steady state (`s^2`). Over each piece of
 //! the run `P -> T P T^T + F F^T` ([`super::noise_discretisation`]), exact to the rounding of
 //! the piece's quadrature. When the forcing repeats with a cycle ([`PieceLayout::repeats`]) the
-//! cycle's map `P -> T_c P T_c^T + Q_c` is built once and the run jumps whole cycles; a sample
-//! inside a cycle is read from the partial map at the piece end it falls on (the position rows
-//! only), so samples cost nothing like a walk.
+//! map `P -> T_c P T_c^T + Q_c` of a stretch of cycles is built once and the run jumps whole
+//! stretches; a sample inside a stretch is read from the partial map at the piece end it falls
+//! on (the position rows only), so samples cost nothing like a walk.
 
 use super::navigation::{NavErrorState, StateMatrix, STATE_DIM};
 use super::noise_discretisation::{
@@ -153,13 +153,12 @@ pub fn propagate_covariance_with(
         rows,
         plan: &plan,
         next_point: 0,
-        point_samples: vec![vec![Matrix2::zeros(); disc.sources().len()]; plan.points.len()],
+        point_samples: vec![None; plan.points.len()],
     };
     let whole = disc.whole_cycles();
     let mut next_cycle = 0;
     if disc.layout().repeats && whole > 0 {
-        run.jump_cycles(&disc, whole);
-        next_cycle = whole;
+        next_cycle = run.jump_cycles(&disc, whole);
     }
     while !disc.walk_cycle(next_cycle, &mut run) {
         next_cycle += 1;
@@ -283,8 +282,9 @@ struct Walk<'a> {
     plan: &'a SamplePlan,
     /// The next plan point not yet sampled.
     next_point: usize,
-    /// The position covariance of each source at each plan point.
-    point_samples: Vec<Vec<Matrix2<f64>>>,
+    /// The position covariance of each source at each plan point, once the walk has been
+    /// there.
+    point_samples: Vec<Option<Vec<Matrix2<f64>>>>,
 }
 
 impl NoiseVisitor for Walk<'_> {
@@ -299,54 +299,68 @@ impl NoiseVisitor for Walk<'_> {
             if (c, j) != (cycle, piece) {
                 break;
             }
-            for (s, p) in self.p.iter().enumerate() {
-                self.point_samples[self.next_point][s] = self.rows * p * self.rows.transpose();
-            }
+            let at_point = self
+                .p
+                .iter()
+                .map(|p| self.rows * p * self.rows.transpose())
+                .collect();
+            self.point_samples[self.next_point] = Some(at_point);
             self.next_point += 1;
         }
     }
 }
 
 impl Walk<'_> {
-    /// Builds the cycle's map once and jumps `whole` cycles, reading the samples that fall
-    /// inside them off the cycle's partial maps.
-    fn jump_cycles(&mut self, disc: &NoiseDiscretisation, whole: usize) {
-        let needed: Vec<usize> = {
-            let mut js: Vec<usize> = self
-                .plan
-                .points
-                .iter()
-                .filter(|q| q.0 < whole)
-                .map(|q| q.1)
-                .collect();
-            js.sort_unstable();
-            js.dedup();
-            js
-        };
+    /// Builds the map of a stretch of `m` cycles once and jumps as many such stretches as the
+    /// `whole` cycles hold, reading the samples that fall inside them off the stretch's partial
+    /// maps; returns the cycles jumped (the rest is walked). A stretch of several cycles saves
+    /// jumps where the cycle is short (a static IMU's 120 s, a continuous turn's 60 s): `m`
+    /// balances building `m` cycles (three products a piece) against `whole / m` jumps (one).
+    fn jump_cycles(&mut self, disc: &NoiseDiscretisation, whole: usize) -> usize {
+        let pieces = disc.layout().pieces.len().max(1);
+        let m = ((whole as f64 / (3.0 * pieces as f64)).sqrt().round() as usize).clamp(1, whole);
+        let stretches = whole / m;
+        let jumped = stretches * m;
+        // A point's piece within its stretch.
+        let key = |c: usize, j: usize| (c % m) * pieces + j;
+        let mut needed: Vec<usize> = self
+            .plan
+            .points
+            .iter()
+            .filter(|q| q.0 < jumped)
+            .map(|q| key(q.0, q.1))
+            .collect();
+        needed.sort_unstable();
+        needed.dedup();
         let sources = disc.sources().len();
         let mut builder = CycleBuilder {
             transition: vec![AugMatrix::identity(); sources],
             added: vec![AugMatrix::zeros(); sources],
             rows: self.rows,
+            pieces,
             needed: &needed,
             partials: vec![Vec::new(); needed.len()],
         };
-        disc.walk_cycle(0, &mut builder);
-        for c in 0..whole {
-            while let Some(&(pc, j, _)) = self.plan.points.get(self.next_point) {
-                if pc != c {
+        for c in 0..m {
+            disc.walk_cycle(c, &mut builder);
+        }
+        for stretch in 0..stretches {
+            while let Some(&(c, j, _)) = self.plan.points.get(self.next_point) {
+                if c / m != stretch {
                     break;
                 }
-                // Every point of a whole cycle has its piece in `needed`, built in cycle 0.
+                // Every point of a jumped stretch has its piece in `needed`, built above.
                 let partial = needed
-                    .binary_search(&j)
+                    .binary_search(&key(c, j))
                     .ok()
-                    .and_then(|slot| builder.partials.get(slot));
-                for (s, p) in self.p.iter().enumerate() {
-                    if let Some((rt, rq)) = partial.and_then(|ps| ps.get(s)) {
-                        self.point_samples[self.next_point][s] = rt * p * rt.transpose() + rq;
-                    }
-                }
+                    .and_then(|slot| builder.partials.get(slot))
+                    .filter(|ps| ps.len() == self.p.len());
+                self.point_samples[self.next_point] = partial.map(|ps| {
+                    ps.iter()
+                        .zip(&self.p)
+                        .map(|((rt, rq), p)| rt * p * rt.transpose() + rq)
+                        .collect()
+                });
                 self.next_point += 1;
             }
             for (s, p) in self.p.iter_mut().enumerate() {
@@ -354,6 +368,7 @@ impl Walk<'_> {
                 *p = t * *p * t.transpose() + builder.added[s];
             }
         }
+        jumped
     }
 
     fn output(self, disc: &NoiseDiscretisation, plan: &SamplePlan) -> RandomCovariance {
@@ -373,9 +388,16 @@ impl Walk<'_> {
                             t_s: 0.0,
                             position_covariance_m2: Matrix2::zeros(),
                         },
-                        SampleAt::Point(i) => CovarianceSample {
-                            t_s: plan.points[i].2,
-                            position_covariance_m2: self.point_samples[i][s],
+                        // A point the walk never reached (none should be) reads the end.
+                        SampleAt::Point(i) => match &self.point_samples[i] {
+                            Some(at_point) => CovarianceSample {
+                                t_s: plan.points[i].2,
+                                position_covariance_m2: at_point[s],
+                            },
+                            None => CovarianceSample {
+                                t_s: duration_s,
+                                position_covariance_m2: final_position,
+                            },
                         },
                         SampleAt::End => CovarianceSample {
                             t_s: duration_s,
@@ -399,13 +421,15 @@ impl Walk<'_> {
     }
 }
 
-/// Walks one cycle from the identity, keeping each source's cycle map `(T_c, Q_c)` and the
+/// Walks a stretch of cycles from the identity, keeping each source's map `(T_c, Q_c)` and the
 /// position rows of the partial maps at the piece ends samples fall on.
 struct CycleBuilder<'a> {
     transition: Vec<AugMatrix>,
     added: Vec<AugMatrix>,
     rows: PositionRows,
-    /// The pieces whose ends are sampled, sorted.
+    /// Pieces in a cycle.
+    pieces: usize,
+    /// The pieces of the stretch (`cycle * pieces + piece`) whose ends are sampled, sorted.
     needed: &'a [usize],
     /// Per needed piece, per source: `(R T(t_j), R Q(t_j) R^T)`.
     partials: Vec<Vec<(PositionRows, Matrix2<f64>)>>,
@@ -419,8 +443,8 @@ impl NoiseVisitor for CycleBuilder<'_> {
         }
     }
 
-    fn piece_end(&mut self, _cycle: usize, piece: usize, _t_s: f64) {
-        if let Ok(slot) = self.needed.binary_search(&piece) {
+    fn piece_end(&mut self, cycle: usize, piece: usize, _t_s: f64) {
+        if let Ok(slot) = self.needed.binary_search(&(cycle * self.pieces + piece)) {
             self.partials[slot] = self
                 .transition
                 .iter()

@@ -22,6 +22,12 @@
 //!    gimbals, `C_b^n = C_v^n L(t) R(t) M`;
 //! 7. [`navigation`] and [`simulation`]: the error model at a fixed site over the run.
 //!
+//! The random sensor errors (angle and velocity random walk, Gauss-Markov biases) take the same
+//! pieces: [`random_errors`] names them, [`markov_quadrature`] integrates a Gauss-Markov bias
+//! over a piece, [`noise_discretisation`] gives each piece's discrete-time equivalent,
+//! [`covariance`] propagates the navigation error's covariance over the run and
+//! [`noise_draws`] draws Monte Carlo realisations of it.
+//!
 //! [`earth`] holds the Earth's rate, radii and gravity, [`units`] every conversion factor.
 //! The engine knows nothing of a GUI, a file format or a clock.
 

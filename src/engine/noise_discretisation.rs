@@ -24,15 +24,11 @@ use super::markov_quadrature::{GaussLegendre, MarkovPieceWeights, MARKOV_NOISE_D
 use super::navigation::{
     error_dynamics_matrix, forcing_vector, IntervalMap, StateMatrix, STATE_DIM,
 };
-use super::random_errors::{NoiseSource, RandomErrors, RandomErrorsError, SourceStrength};
-use super::simulation::{
-    time_tolerance_s, PieceLayout, PieceSpan, PropagationOptions, SimulationInput,
+use super::random_errors::{
+    NoiseSource, RandomErrors, RandomErrorsError, SourceStrength, MAX_DURATION_S,
 };
+use super::simulation::{time_tolerance_s, PieceLayout, PropagationOptions, SimulationInput};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
-
-/// The longest run the random errors are propagated over, s (about 2800 h, four times the
-/// scenario files' limit): the walk's cost grows with the run.
-pub const MAX_DURATION_S: f64 = 1e7;
 
 /// States of one source: the 10 navigation error states and its Gauss-Markov bias.
 pub const AUG_DIM: usize = STATE_DIM + 1;
@@ -46,6 +42,19 @@ pub type AugVector = SVector<f64, AUG_DIM>;
 pub type NoiseFactor = SMatrix<f64, AUG_DIM, MARKOV_NOISE_DIM>;
 /// The coupling of one sensor triad into the error state at a node, one column per body axis.
 type NodeCoupling = SMatrix<f64, STATE_DIM, 3>;
+
+/// A stretch of the run within one scheme step: a piece, or the part of one.
+#[derive(Clone, Copy, Debug)]
+struct Stretch {
+    /// The period it lies in.
+    period_k: f64,
+    step_index: usize,
+    /// Its start's offset from the step's start, s.
+    offset_in_step_s: f64,
+    /// Its start in run time, s.
+    t0_s: f64,
+    length_s: f64,
+}
 
 /// One source's discrete-time equivalent over one part of the run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,10 +74,31 @@ impl PieceNoise {
         }
     }
 
-    /// `T P T^T + F F^T`.
+    /// `T P T^T + F F^T`, by blocks: `T = [[Phi, Gamma], [0, d]]` is zero below the diagonal
+    /// block, which saves a sixth of the work of the full product.
     pub fn propagate(&self, p: &AugMatrix) -> AugMatrix {
         let t = &self.transition;
-        t * p * t.transpose() + self.factor * self.factor.transpose()
+        let phi = t.fixed_view::<STATE_DIM, STATE_DIM>(0, 0);
+        let gamma = t.fixed_view::<STATE_DIM, 1>(0, BIAS);
+        let d = t[(BIAS, BIAS)];
+        let p_xx = p.fixed_view::<STATE_DIM, STATE_DIM>(0, 0);
+        let p_xb = p.fixed_view::<STATE_DIM, 1>(0, BIAS);
+        let p_bb = p[(BIAS, BIAS)];
+        // [x; b] -> [Phi x + Gamma b; d b].
+        let phi_p_xb = phi * p_xb;
+        let cross = phi_p_xb + gamma * p_bb;
+        let xx =
+            phi * p_xx * phi.transpose() + phi_p_xb * gamma.transpose() + gamma * cross.transpose();
+        let mut out = self.factor * self.factor.transpose();
+        let mut block = out.fixed_view_mut::<STATE_DIM, STATE_DIM>(0, 0);
+        block += xx;
+        let xb = cross * d;
+        for i in 0..STATE_DIM {
+            out[(i, BIAS)] += xb[i];
+            out[(BIAS, i)] += xb[i];
+        }
+        out[(BIAS, BIAS)] += d * d * p_bb;
+        out
     }
 }
 
@@ -95,8 +125,10 @@ struct LengthMaps {
     gyro: [NodeCoupling; NODES],
     accel: [NodeCoupling; NODES],
     root_weights: [f64; NODES],
-    /// One per source (`None` for a white one).
-    markov: Vec<Option<MarkovPieceWeights>>,
+    /// The Gauss-Markov weights of each correlation time in use, once each.
+    markov: Vec<MarkovPieceWeights>,
+    /// Per source, its weights in `markov` (`None` for a white or zero one).
+    markov_of: Vec<Option<usize>>,
 }
 
 /// The random sources of a run, ready to be discretised piece by piece.
@@ -213,12 +245,19 @@ impl NoiseDiscretisation {
         };
         let gyro = std::array::from_fn(|k| unweighted(k) * self.g_gyro);
         let accel = std::array::from_fn(|k| unweighted(k) * self.g_accel);
-        let markov = self
+        let mut markov: Vec<MarkovPieceWeights> = Vec::new();
+        let markov_of = self
             .sources
             .iter()
             .map(|(_, strength)| match *strength {
                 SourceStrength::Markov { tau_s, .. } if !strength.is_zero() => {
-                    Some(MarkovPieceWeights::new(h_s, tau_s, &self.rule))
+                    Some(match markov.iter().position(|w| w.tau_s == tau_s) {
+                        Some(i) => i,
+                        None => {
+                            markov.push(MarkovPieceWeights::new(h_s, tau_s, &self.rule));
+                            markov.len() - 1
+                        }
+                    })
                 }
                 _ => None,
             })
@@ -231,6 +270,7 @@ impl NoiseDiscretisation {
             accel,
             root_weights: weights.map(|w| w.max(0.0).sqrt()),
             markov,
+            markov_of,
         }
     }
 
@@ -246,27 +286,25 @@ impl NoiseDiscretisation {
             if remaining_s <= self.tolerance_s {
                 return true;
             }
-            let period_k = (cycle * self.layout.periods + piece.period_in_cycle) as f64;
+            let at = Stretch {
+                period_k: (cycle * self.layout.periods + piece.period_in_cycle) as f64,
+                step_index: piece.step_index,
+                offset_in_step_s: piece.offset_in_step_s,
+                t0_s,
+                length_s: piece.length_s,
+            };
             if remaining_s < piece.length_s - self.tolerance_s {
                 // The run ends inside this piece: one-off maps for the part that is left.
-                self.walk_parts(
-                    piece,
-                    period_k,
-                    t0_s,
-                    remaining_s,
-                    None,
-                    &mut noise,
-                    visitor,
-                );
+                let rest = Stretch {
+                    length_s: remaining_s,
+                    ..at
+                };
+                self.walk_parts(rest, None, &mut noise, visitor);
                 return true;
             }
-            let maps = &self.maps[self.piece_maps[j]];
             self.walk_parts(
-                piece,
-                period_k,
-                t0_s,
-                piece.length_s,
-                Some(maps),
+                at,
+                Some(&self.maps[self.piece_maps[j]]),
                 &mut noise,
                 visitor,
             );
@@ -275,44 +313,38 @@ impl NoiseDiscretisation {
         cycle_start_s + self.layout.length_s >= self.duration_s - self.tolerance_s
     }
 
-    /// The parts of `length_s` of `piece` from run time `t0_s`: the whole with `maps` where the
-    /// forcing is smooth over it, else split where a course change starts or ends.
-    #[allow(clippy::too_many_arguments)]
+    /// The parts of `at`: the whole with `maps` where the forcing is smooth over it (one-off
+    /// maps of its length without), else split where a course change starts or ends.
     fn walk_parts(
         &self,
-        piece: &PieceSpan,
-        period_k: f64,
-        t0_s: f64,
-        length_s: f64,
+        at: Stretch,
         maps: Option<&LengthMaps>,
         noise: &mut [PieceNoise],
         visitor: &mut dyn NoiseVisitor,
     ) {
-        let cuts = self.kinks(t0_s, length_s);
+        let cuts = self.kinks(at.t0_s, at.length_s);
         if cuts.is_empty() {
             let one_off;
             let maps = match maps {
                 Some(m) => m,
                 None => {
-                    one_off = self.length_maps(length_s);
+                    one_off = self.length_maps(at.length_s);
                     &one_off
                 }
             };
-            self.discretise(
-                period_k,
-                piece.step_index,
-                piece.offset_in_step_s,
-                maps,
-                noise,
-            );
+            self.discretise(&at, maps, noise);
             visitor.part(noise);
             return;
         }
         let mut start_s = 0.0;
-        for end_s in cuts.into_iter().chain(std::iter::once(length_s)) {
-            let part = self.length_maps(end_s - start_s);
-            let offset_s = piece.offset_in_step_s + start_s;
-            self.discretise(period_k, piece.step_index, offset_s, &part, noise);
+        for end_s in cuts.into_iter().chain(std::iter::once(at.length_s)) {
+            let part = Stretch {
+                offset_in_step_s: at.offset_in_step_s + start_s,
+                t0_s: at.t0_s + start_s,
+                length_s: end_s - start_s,
+                ..at
+            };
+            self.discretise(&part, &self.length_maps(part.length_s), noise);
             visitor.part(noise);
             start_s = end_s;
         }
@@ -337,20 +369,12 @@ impl NoiseDiscretisation {
         kept
     }
 
-    /// Every source's discrete equivalent over the part of `maps.h_s` starting
-    /// `offset_in_step_s` into step `step_index` of period `period_k`.
-    fn discretise(
-        &self,
-        period_k: f64,
-        step_index: usize,
-        offset_in_step_s: f64,
-        maps: &LengthMaps,
-        out: &mut [PieceNoise],
-    ) {
+    /// Every source's discrete equivalent over `at` (whose length `maps` is of).
+    fn discretise(&self, at: &Stretch, maps: &LengthMaps, out: &mut [PieceNoise]) {
         let c_b_n: [Matrix3<f64>; NODES] = std::array::from_fn(|k| {
-            let offset_s = offset_in_step_s + maps.node_offsets_s[k];
+            let offset_s = at.offset_in_step_s + maps.node_offsets_s[k];
             self.input
-                .imu_motion_in_step(period_k, step_index, offset_s)
+                .imu_motion_in_step(at.period_k, at.step_index, offset_s)
                 .c_b_n
         });
         let gyro: [NodeCoupling; NODES] = std::array::from_fn(|k| maps.gyro[k] * c_b_n[k]);
@@ -360,7 +384,8 @@ impl NoiseDiscretisation {
             let nodes = if source.kind.is_gyro() { &gyro } else { &accel };
             let axis = source.axis.index();
             let u = SMatrix::<f64, STATE_DIM, NODES>::from_fn(|r, k| nodes[k][(r, axis)]);
-            *noise = match (*strength, &maps.markov[i]) {
+            let weights = maps.markov_of[i].and_then(|w| maps.markov.get(w));
+            *noise = match (*strength, weights) {
                 (SourceStrength::Markov { sigma, .. }, Some(weights)) => {
                     markov_piece(&maps.transition, &u, sigma, weights)
                 }

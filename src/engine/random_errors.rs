@@ -22,6 +22,10 @@ pub const DEFAULT_CORRELATION_S: f64 = 3600.0;
 /// covariance is built of) stays finite with room for the products of a run.
 pub const MAX_NOISE_VALUE: f64 = 1e100;
 
+/// The longest run the random errors are propagated over, s (about 2800 h, four times the
+/// scenario files' limit): the walk's cost grows with the run.
+pub const MAX_DURATION_S: f64 = 1e7;
+
 /// The random sensor errors, per body axis, SI.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RandomErrors {
@@ -188,8 +192,8 @@ pub enum RandomErrorsError {
         /// The correlation time given, s.
         tau_s: f64,
     },
-    /// The run's duration is not within `0 ..= noise_discretisation::MAX_DURATION_S`.
-    #[error("the run's duration {duration_s} s must be within 0 ..= 1e7 s")]
+    /// The run's duration is not within `0 ..= MAX_DURATION_S`.
+    #[error("the run's duration {duration_s} s must be within 0 ..= {MAX_DURATION_S:e} s")]
     BadDuration {
         /// The duration given, s.
         duration_s: f64,

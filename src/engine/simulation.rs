@@ -2,14 +2,14 @@
 //! closed form where it applies, and the navigation error over the run. It reads as three
 //! sentences:
 //!
-//! 1. **Quadrature.** The run is cut into [`Piece`]s short enough for 8-point Gauss-Legendre
-//!    quadrature to be exact to rounding (at most 30 deg of gimbal travel or 120 s each, and on
-//!    a moving vehicle at most an eighth of the shortest sway period and 30 deg of a course
-//!    change), never straddling a step boundary; over each piece the linear error model is
-//!    propagated exactly ([`IntervalMap`]). Where the forcing has a kink inside a piece, the
-//!    piece is split there: the asymmetry term `dKa_g |w|` where a body rate crosses zero (found
-//!    in closed form on a vehicle at rest, see [`Quadrature::rate_sign_changes`], and bracketed
-//!    numerically on a moving one), and a course change's start and end.
+//! 1. **Quadrature.** The run is cut into pieces ([`PieceLayout`]) short enough for 8-point
+//!    Gauss-Legendre quadrature to be exact to rounding (at most 30 deg of gimbal travel or
+//!    120 s each, and on a moving vehicle at most an eighth of the shortest sway period and
+//!    30 deg of a course change), never straddling a step boundary; over each piece the linear
+//!    error model is propagated exactly ([`IntervalMap`]). Where the forcing has a kink inside a
+//!    piece, the piece is split there: the asymmetry term `dKa_g |w|` where a body rate crosses
+//!    zero (found in closed form on a vehicle at rest, see [`Quadrature::rate_sign_changes`],
+//!    and bracketed numerically on a moving one), and a course change's start and end.
 //! 2. **Cycles.** When the IMU returns to its starting attitude after `m` periods (a
 //!    [`Cycle`]), the forcing repeats with the cycle, so the cycle's affine map `x -> Phi x + g`
 //!    is computed once and the run jumps a cycle at a time; a scheme that never returns, or a
@@ -364,7 +364,7 @@ pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
 }
 
 /// How close two times of a run of `duration_s` under a scheme of period `period_s` may be and
-/// still be the same time, s ([`TIME_TOLERANCE`] of the period, or of the run if shorter).
+/// still be the same time, s (a billionth of the period, or of the run if shorter).
 pub fn time_tolerance_s(period_s: f64, duration_s: f64) -> f64 {
     TIME_TOLERANCE * period_s.min(duration_s.max(f64::MIN_POSITIVE))
 }

@@ -486,45 +486,43 @@ fn covariance_on_a_swaying_turning_ship_agrees_with_rk4() {
 
 #[test]
 fn cycle_jumps_halved_pieces_and_the_walk_agree() {
-    let run = input(dual_axis_16(), tilted(), 30.0 * 3600.0 + 500.0);
+    // Dual-axis-16 jumps one cycle at a time; a continuous turn (60 s) and a static IMU (120 s)
+    // jump stretches of several cycles, with samples inside them.
     let errors = mixed_errors();
     let sources = mixed_sources();
-    let times = sample_times_s(run.duration_s, 50);
-    let jumped = propagate_covariance(&run, &errors, &sources, &times).unwrap();
-    let walked = propagate_covariance_with(
-        &run,
-        &errors,
-        &sources,
-        &times,
-        &PropagationOptions {
-            use_periodicity: false,
-            ..PropagationOptions::default()
-        },
-    )
-    .unwrap();
-    let halved = propagate_covariance_with(
-        &run,
-        &errors,
-        &sources,
-        &[],
-        &PropagationOptions {
-            refinement: 2,
-            ..PropagationOptions::default()
-        },
-    )
-    .unwrap();
-    let total = jumped.total_final_covariance();
-    assert!(scaled_difference(&walked.total_final_covariance(), &total) < 1e-11);
-    assert!(scaled_difference(&halved.total_final_covariance(), &total) < 1e-9);
-    for (a, b) in jumped
-        .total_position_covariance_m2()
-        .iter()
-        .zip(walked.total_position_covariance_m2())
-    {
-        assert_eq!(a.t_s, b.t_s);
-        let scale = b.position_covariance_m2.trace();
-        assert!((a.position_covariance_m2 - b.position_covariance_m2).amax() <= 1e-11 * scale);
+    let walk = PropagationOptions {
+        use_periodicity: false,
+        ..PropagationOptions::default()
+    };
+    for scheme in [dual_axis_16(), continuous(), Scheme::stationary()] {
+        let run = input(scheme, tilted(), 30.0 * 3600.0 + 500.0);
+        let times = sample_times_s(run.duration_s, 50);
+        let jumped = propagate_covariance(&run, &errors, &sources, &times).unwrap();
+        let walked = propagate_covariance_with(&run, &errors, &sources, &times, &walk).unwrap();
+        let total = jumped.total_final_covariance();
+        assert!(scaled_difference(&walked.total_final_covariance(), &total) < 1e-11);
+        for (a, b) in jumped
+            .total_position_covariance_m2()
+            .iter()
+            .zip(walked.total_position_covariance_m2())
+        {
+            assert_eq!(a.t_s, b.t_s);
+            let scale = b.position_covariance_m2.trace();
+            assert!((a.position_covariance_m2 - b.position_covariance_m2).amax() <= 1e-11 * scale);
+        }
     }
+    let run = input(dual_axis_16(), tilted(), 30.0 * 3600.0 + 500.0);
+    let halved = PropagationOptions {
+        refinement: 2,
+        ..PropagationOptions::default()
+    };
+    let fine = propagate_covariance_with(&run, &errors, &sources, &[], &halved).unwrap();
+    let coarse = propagate_covariance(&run, &errors, &sources, &[]).unwrap();
+    let d = scaled_difference(
+        &fine.total_final_covariance(),
+        &coarse.total_final_covariance(),
+    );
+    assert!(d < 1e-9, "{d:e}");
 }
 
 #[test]
