@@ -12,7 +12,8 @@
 
 use super::navigation::{NavErrorState, StateMatrix, STATE_DIM};
 use super::noise_discretisation::{
-    initial_covariance, AugMatrix, NoiseDiscretisation, NoiseVisitor, PieceNoise, AUG_DIM,
+    compose, congruence, initial_covariance, AugMatrix, NoiseDiscretisation, NoiseVisitor,
+    PieceNoise, AUG_DIM,
 };
 use super::random_errors::{NoiseSource, RandomErrors, RandomErrorsError};
 use super::simulation::{PieceLayout, PropagationOptions, SimulationInput};
@@ -133,7 +134,8 @@ pub fn propagate_covariance(
 }
 
 /// [`propagate_covariance`] with explicit options: `use_periodicity: false` walks every piece
-/// (no cycle jump), `refinement` divides the pieces (convergence checks).
+/// (no cycle jump), `refinement` divides the pieces (convergence checks); the sampling options
+/// do not apply (the times are asked for).
 pub fn propagate_covariance_with(
     input: &SimulationInput,
     errors: &RandomErrors,
@@ -364,8 +366,7 @@ impl Walk<'_> {
                 self.next_point += 1;
             }
             for (s, p) in self.p.iter_mut().enumerate() {
-                let t = &builder.transition[s];
-                *p = t * *p * t.transpose() + builder.added[s];
+                *p = congruence(&builder.transition[s], p) + builder.added[s];
             }
         }
         jumped
@@ -438,7 +439,7 @@ struct CycleBuilder<'a> {
 impl NoiseVisitor for CycleBuilder<'_> {
     fn part(&mut self, noise: &[PieceNoise]) {
         for ((t, q), n) in self.transition.iter_mut().zip(&mut self.added).zip(noise) {
-            *t = n.transition * *t;
+            *t = compose(&n.transition, t);
             *q = n.propagate(q);
         }
     }

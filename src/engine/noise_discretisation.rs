@@ -74,32 +74,51 @@ impl PieceNoise {
         }
     }
 
-    /// `T P T^T + F F^T`, by blocks: `T = [[Phi, Gamma], [0, d]]` is zero below the diagonal
-    /// block, which saves a sixth of the work of the full product.
+    /// `T P T^T + F F^T` ([`congruence`] by blocks).
     pub fn propagate(&self, p: &AugMatrix) -> AugMatrix {
-        let t = &self.transition;
-        let phi = t.fixed_view::<STATE_DIM, STATE_DIM>(0, 0);
-        let gamma = t.fixed_view::<STATE_DIM, 1>(0, BIAS);
-        let d = t[(BIAS, BIAS)];
-        let p_xx = p.fixed_view::<STATE_DIM, STATE_DIM>(0, 0);
-        let p_xb = p.fixed_view::<STATE_DIM, 1>(0, BIAS);
-        let p_bb = p[(BIAS, BIAS)];
-        // [x; b] -> [Phi x + Gamma b; d b].
-        let phi_p_xb = phi * p_xb;
-        let cross = phi_p_xb + gamma * p_bb;
-        let xx =
-            phi * p_xx * phi.transpose() + phi_p_xb * gamma.transpose() + gamma * cross.transpose();
-        let mut out = self.factor * self.factor.transpose();
-        let mut block = out.fixed_view_mut::<STATE_DIM, STATE_DIM>(0, 0);
-        block += xx;
-        let xb = cross * d;
-        for i in 0..STATE_DIM {
-            out[(i, BIAS)] += xb[i];
-            out[(BIAS, i)] += xb[i];
-        }
-        out[(BIAS, BIAS)] += d * d * p_bb;
-        out
+        congruence(&self.transition, p) + self.factor * self.factor.transpose()
     }
+}
+
+/// `T P T^T` for a transition of the form every piece and cycle has, `T = [[Phi, Gamma],
+/// [0, d]]` (the navigation error does not drive the bias): by blocks, which saves a sixth of
+/// the work of the full product.
+pub fn congruence(t: &AugMatrix, p: &AugMatrix) -> AugMatrix {
+    let phi = t.fixed_view::<STATE_DIM, STATE_DIM>(0, 0);
+    let gamma = t.fixed_view::<STATE_DIM, 1>(0, BIAS);
+    let d = t[(BIAS, BIAS)];
+    let p_xx = p.fixed_view::<STATE_DIM, STATE_DIM>(0, 0);
+    let p_xb = p.fixed_view::<STATE_DIM, 1>(0, BIAS);
+    let p_bb = p[(BIAS, BIAS)];
+    // [x; b] -> [Phi x + Gamma b; d b].
+    let phi_p_xb = phi * p_xb;
+    let cross = phi_p_xb + gamma * p_bb;
+    let xx =
+        phi * p_xx * phi.transpose() + phi_p_xb * gamma.transpose() + gamma * cross.transpose();
+    let mut out = AugMatrix::zeros();
+    out.fixed_view_mut::<STATE_DIM, STATE_DIM>(0, 0)
+        .copy_from(&xx);
+    let xb = cross * d;
+    out.fixed_view_mut::<STATE_DIM, 1>(0, BIAS).copy_from(&xb);
+    out.fixed_view_mut::<1, STATE_DIM>(BIAS, 0)
+        .copy_from(&xb.transpose());
+    out[(BIAS, BIAS)] = d * d * p_bb;
+    out
+}
+
+/// `T_2 T_1` for two transitions of that form: `[[Phi_2 Phi_1, Phi_2 Gamma_1 + Gamma_2 d_1],
+/// [0, d_2 d_1]]`.
+pub fn compose(t2: &AugMatrix, t1: &AugMatrix) -> AugMatrix {
+    let phi2 = t2.fixed_view::<STATE_DIM, STATE_DIM>(0, 0);
+    let mut out = AugMatrix::zeros();
+    out.fixed_view_mut::<STATE_DIM, STATE_DIM>(0, 0)
+        .copy_from(&(phi2 * t1.fixed_view::<STATE_DIM, STATE_DIM>(0, 0)));
+    let gamma = phi2 * t1.fixed_view::<STATE_DIM, 1>(0, BIAS)
+        + t2.fixed_view::<STATE_DIM, 1>(0, BIAS) * t1[(BIAS, BIAS)];
+    out.fixed_view_mut::<STATE_DIM, 1>(0, BIAS)
+        .copy_from(&gamma);
+    out[(BIAS, BIAS)] = t2[(BIAS, BIAS)] * t1[(BIAS, BIAS)];
+    out
 }
 
 /// What a walk over the run is told, in order.
@@ -457,4 +476,49 @@ pub fn initial_covariance(strength: &SourceStrength) -> AugMatrix {
         p[(BIAS, BIAS)] = sigma * sigma;
     }
     p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn block_propagation_is_the_full_congruence() {
+        // T = [[Phi, Gamma], [0, d]] as the pieces make it, P symmetric positive definite.
+        let mut t = AugMatrix::from_fn(|i, j| ((i * 7 + j * 3) % 11) as f64 / 11.0 - 0.4);
+        for j in 0..BIAS {
+            t[(BIAS, j)] = 0.0;
+        }
+        t[(BIAS, BIAS)] = 0.93;
+        let a = AugMatrix::from_fn(|i, j| ((i * 5 + j * 2) % 13) as f64 / 13.0 - 0.5);
+        let p = a * a.transpose() + AugMatrix::identity();
+        let factor = NoiseFactor::from_fn(|i, j| ((i + 2 * j) % 5) as f64 - 2.0);
+        let noise = PieceNoise {
+            transition: t,
+            factor,
+        };
+        let want = t * p * t.transpose() + factor * factor.transpose();
+        let got = noise.propagate(&p);
+        assert!((got - want).amax() < 1e-13 * want.amax());
+        let t2 = congruence(&t, &AugMatrix::identity());
+        let mut t2 = t2 * 0.1;
+        for j in 0..BIAS {
+            t2[(BIAS, j)] = 0.0;
+        }
+        assert!((compose(&t2, &t) - t2 * t).amax() < 1e-14 * (t2 * t).amax());
+    }
+
+    #[test]
+    fn initial_covariance_is_zero_but_for_the_bias_steady_state() {
+        let p = initial_covariance(&SourceStrength::Markov {
+            sigma: 3.0,
+            tau_s: 10.0,
+        });
+        assert_eq!(p[(BIAS, BIAS)], 9.0);
+        assert_eq!(p.sum(), 9.0);
+        assert_eq!(
+            initial_covariance(&SourceStrength::White { psd: 2.0 }),
+            AugMatrix::zeros()
+        );
+    }
 }
