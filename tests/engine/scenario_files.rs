@@ -108,6 +108,10 @@ fn arb_scenario() -> impl Strategy<Value = Scenario> {
                     ];
                 }
                 s.run.duration_h = hours;
+                // Random errors from the same draws: a noise level and a correlation time.
+                s.gyro_arw_deg_rt_h.z = tilt / 100.0;
+                s.accel_bias_instability_ug.x = lat.abs();
+                s.accel_bias_correlation_s.x = 1.0 + dwell;
                 // A vehicle from the same draws: a heading, a roll and, half the time, a turn.
                 s.vehicle.heading_deg = eta[3] / 10.0;
                 s.vehicle.roll_amplitude_deg = tilt / 2.0;
