@@ -1,0 +1,174 @@
+//! How a run is cut into quadrature pieces: the piece rules (gimbal travel, length, the
+//! vehicle's sway), their one home [`PieceLayout`], and when a run may jump whole cycles.
+
+use super::*;
+
+/// Longest gimbal travel in one quadrature piece, rad.
+pub(super) const MAX_PIECE_ANGLE_RAD: f64 = PI / 6.0;
+/// Longest quadrature piece, s.
+pub(super) const MAX_PIECE_S: f64 = 120.0;
+/// Times closer than this fraction of a period (or of the run, if shorter) are the same time:
+/// the walk adds piece lengths, so its clock is off the exact step times by rounding only
+/// (about 1e-16 relative per piece), far below this.
+pub(super) const TIME_TOLERANCE: f64 = 1e-9;
+
+/// Most quadrature pieces one period of a scheme may hold; the scenario files refuse more (a
+/// piece costs about 130 bytes while its cycle is kept and a microsecond each time it is walked:
+/// 10,000 steps of 600 deg each are 200,000 pieces).
+pub const MAX_PIECES_PER_PERIOD: f64 = 200_000.0;
+/// Most pieces a cycle may hold for the run to jump whole cycles (about 260 MB at most); a
+/// longer cycle is walked period by period, as a scheme that never returns is, in the memory
+/// of one period.
+pub(super) const MAX_CYCLE_PIECES: f64 = 2_000_000.0;
+
+/// How many quadrature pieces a step of `angle_rad` (0 for a dwell) lasting `duration_s` is
+/// cut into: at most 30 deg of travel and 120 s each, at least one.
+pub fn step_pieces(angle_rad: f64, duration_s: f64) -> f64 {
+    (angle_rad.abs() / MAX_PIECE_ANGLE_RAD)
+        .ceil()
+        .max((duration_s / MAX_PIECE_S).ceil())
+        .max(1.0)
+}
+
+/// How many quadrature pieces `step` is cut into on `vehicle`: [`step_pieces`], and pieces no
+/// longer than the vehicle's motion allows ([`VehicleMotion::max_piece_s`]).
+pub fn step_pieces_on(step: &Step, vehicle: &VehicleMotion) -> f64 {
+    let angle_rad = match *step {
+        Step::Rotate { angle_rad, .. } => angle_rad,
+        Step::Dwell { .. } => 0.0,
+    };
+    let duration_s = step.duration_s();
+    let pieces = step_pieces(angle_rad, duration_s);
+    match vehicle.max_piece_s() {
+        Some(max_s) => pieces.max((duration_s / max_s).ceil()),
+        None => pieces,
+    }
+}
+
+/// How many quadrature pieces one period of `scheme` is cut into on `vehicle`.
+pub fn pieces_per_period(scheme: &Scheme, vehicle: &VehicleMotion) -> f64 {
+    scheme
+        .steps()
+        .iter()
+        .map(|step| step_pieces_on(step, vehicle))
+        .sum()
+}
+
+/// After how many periods the run jumps whole cycles: the scheme's return to its start
+/// ([`cycle_periods`]), if its cycle is small enough to keep ([`MAX_CYCLE_PIECES`]) and the
+/// vehicle does not move (a swaying or turning vehicle makes the forcing aperiodic).
+pub(super) fn jumps_after(scheme: &Scheme, vehicle: &VehicleMotion) -> Option<usize> {
+    if vehicle.is_moving() {
+        return None;
+    }
+    cycle_periods(scheme)
+        .filter(|&m| m as f64 * pieces_per_period(scheme, vehicle) <= MAX_CYCLE_PIECES)
+}
+
+/// How many quadrature pieces a run walks one by one when it cannot jump whole cycles (a
+/// scheme that never returns to its start: the general path), `None` when it jumps. The cost
+/// of a run is about a microsecond a piece: callers warn when this is large.
+pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
+    if jumps_after(&input.scheme, &input.vehicle).is_some() {
+        return None;
+    }
+    let periods = (input.duration_s / input.scheme.period_s()).ceil();
+    Some(pieces_per_period(&input.scheme, &input.vehicle) * periods)
+}
+
+/// How close two times of a run of `duration_s` under a scheme of period `period_s` may be and
+/// still be the same time, s (a billionth of the period, or of the run if shorter).
+pub fn time_tolerance_s(period_s: f64, duration_s: f64) -> f64 {
+    TIME_TOLERANCE * period_s.min(duration_s.max(f64::MIN_POSITIVE))
+}
+
+/// One quadrature piece of a cycle as the run cuts it: part of one step of one period. The
+/// engine's other walks over a run (`engine::covariance`) take the same pieces from
+/// [`PieceLayout`], so the rules have one home.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PieceSpan {
+    /// Period within the cycle.
+    pub period_in_cycle: usize,
+    /// Index of the scheme step the piece lies in.
+    pub step_index: usize,
+    /// Offset of the piece's start from its step's start, s.
+    pub offset_in_step_s: f64,
+    /// Start relative to the cycle's start, s.
+    pub start_in_cycle_s: f64,
+    /// Length, s.
+    pub length_s: f64,
+}
+
+/// How a run is cut into quadrature pieces: the pieces of one cycle (sentences 1 and 2 of the
+/// module doc). A piece never straddles a step boundary and is at most 30 deg of gimbal
+/// travel, 120 s and the vehicle's [`VehicleMotion::max_piece_s`]; a course change's start or
+/// end inside a piece is a kink the walker splits the piece at
+/// ([`VehicleMotion::rate_jumps_inside`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PieceLayout {
+    /// Periods in the cycle: the periods after which the IMU is back at its start when the
+    /// forcing repeats, else 1.
+    pub periods: usize,
+    /// The cycle's length, s.
+    pub length_s: f64,
+    /// Whether the forcing repeats with the cycle (the scheme returns to its start, the
+    /// vehicle does not move and the cycle is small enough to keep), so a run may jump whole
+    /// cycles.
+    pub repeats: bool,
+    /// The pieces in order.
+    pub pieces: Vec<PieceSpan>,
+}
+
+impl PieceLayout {
+    /// The layout of a run of `scheme` on `vehicle` under `options` (its periodicity and its
+    /// refinement).
+    pub fn new(scheme: &Scheme, vehicle: &VehicleMotion, options: &PropagationOptions) -> Self {
+        let returns_after = if options.use_periodicity {
+            jumps_after(scheme, vehicle)
+        } else {
+            None
+        };
+        let periods = returns_after.unwrap_or(1);
+        let refinement = options.refinement.max(1) as f64;
+        let mut pieces = Vec::new();
+        for period_in_cycle in 0..periods {
+            for (step_index, step) in scheme.steps().iter().enumerate() {
+                let count = step_pieces_on(step, vehicle) * refinement;
+                let length_s = step.duration_s() / count;
+                let step_start_s =
+                    period_in_cycle as f64 * scheme.period_s() + scheme.step_starts_s()[step_index];
+                for i in 0..count as usize {
+                    pieces.push(PieceSpan {
+                        period_in_cycle,
+                        step_index,
+                        offset_in_step_s: i as f64 * length_s,
+                        start_in_cycle_s: step_start_s + i as f64 * length_s,
+                        length_s,
+                    });
+                }
+            }
+        }
+        Self {
+            periods,
+            length_s: scheme.period_s() * periods as f64,
+            repeats: returns_after.is_some(),
+            pieces,
+        }
+    }
+}
+
+/// One quadrature piece of a cycle: part of one step of one period.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Piece {
+    /// Period within the cycle.
+    pub(super) period_in_cycle: usize,
+    pub(super) step_index: usize,
+    /// Offset of the piece's start from its step's start, s.
+    pub(super) offset_in_step_s: f64,
+    /// Start relative to the cycle's start, s.
+    pub(super) start_in_cycle_s: f64,
+    /// Length, s.
+    pub(super) length_s: f64,
+    /// Index of the piece's [`IntervalMap`] in [`Cycle::maps`] (pieces of one length share it).
+    pub(super) map_index: usize,
+}

@@ -1,0 +1,217 @@
+//! The walk of a run in slices ([`Propagation`]): cycle by cycle, jumping whole cycles where the
+//! forcing repeats, the same run to the bit however it is sliced.
+
+use super::*;
+
+/// A run part way through: [`simulate_streaming`] cut into slices a caller can spread out. The
+/// web app, which has no threads, walks a slow run a few milliseconds a frame with
+/// [`Propagation::advance`] (the page stays live and shows [`Propagation::fraction_done`]);
+/// [`Propagation::finish`] walks what is left and gives the run's output, the same to the bit
+/// however the run was sliced (tested).
+pub struct Propagation {
+    pub(super) earth: EarthAtLatitude,
+    pub(super) quadrature: Quadrature,
+    pub(super) cycle: Cycle,
+    /// Samples only at cycle ends ([`PropagationOptions::samples_at_cycle_ends`], when it
+    /// applies).
+    pub(super) strobe: bool,
+    pub(super) exact_sample_times: bool,
+    pub(super) sampler: Sampler,
+    /// `int eps^n dt` of the period being walked, rad (the general path).
+    pub(super) open_period_rad: Vector3<f64>,
+    /// Periods handed to the observer so far (the general path).
+    pub(super) recorded: usize,
+    /// Whole periods in the run.
+    pub(super) whole_periods: usize,
+    /// The navigation error state where the walk is.
+    pub(super) x: StateVector,
+    /// The next cycle to walk.
+    pub(super) next_cycle: usize,
+    pub(super) period_s: f64,
+    pub(super) duration_s: f64,
+    pub(super) tolerance_s: f64,
+    pub(super) rotates: bool,
+    pub(super) closed_form_period_rad: Option<Vector3<f64>>,
+    /// Whether the walk has reached the run's end.
+    pub(super) done: bool,
+}
+
+impl Propagation {
+    /// The run of `input` at its start, with about `max_samples` navigation samples. Building it
+    /// cuts one cycle into pieces (and, when the scheme returns to its start, integrates that
+    /// cycle once): the cost of a few periods.
+    pub fn new(input: &SimulationInput, max_samples: usize, options: PropagationOptions) -> Self {
+        let earth = input.earth();
+        let quadrature = Quadrature {
+            scheme: input.scheme.clone(),
+            vehicle: input.vehicle.clone(),
+            sources: input.sources(),
+            a: error_dynamics_matrix(&earth),
+        };
+        let period_s = input.scheme.period_s();
+        let duration_s = input.duration_s.max(0.0);
+        let tolerance_s = time_tolerance_s(period_s, duration_s);
+        let cycle = Cycle::new(&quadrature, &options);
+        let strobe = options.samples_at_cycle_ends && cycle.repeat.is_some();
+        let mut sampler = Sampler::new(duration_s, max_samples, tolerance_s);
+        let rotates = input.scheme.turns();
+        let whole_periods = if rotates {
+            // A run of exactly n periods holds n, whatever the rounding of n * period.
+            ((duration_s / period_s) * (1.0 + 1e-12)).floor() as usize
+        } else {
+            0
+        };
+        let x = input.initial_state.to_vector();
+        sampler.offer(0.0, &x, &earth);
+        Self {
+            earth,
+            quadrature,
+            cycle,
+            strobe,
+            exact_sample_times: options.exact_sample_times,
+            sampler,
+            open_period_rad: Vector3::zeros(),
+            recorded: 0,
+            whole_periods,
+            x,
+            next_cycle: 0,
+            period_s,
+            duration_s,
+            tolerance_s,
+            rotates,
+            closed_form_period_rad: input.closed_form_period_integral(),
+            done: false,
+        }
+    }
+
+    /// Whether the walk has reached the run's end.
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// How far the walk is, from 0 at the start to 1 at the end of the run.
+    pub fn fraction_done(&self) -> f64 {
+        if self.done || self.duration_s <= 0.0 {
+            return 1.0;
+        }
+        (self.next_cycle as f64 * self.cycle.length_s / self.duration_s).clamp(0.0, 1.0)
+    }
+
+    /// Walks on by whole cycles until about `work` units are done (a unit is one quadrature
+    /// piece walked or one cycle jumped, each about a microsecond natively) or the run ends;
+    /// returns [`Propagation::is_done`]. A slice never ends inside a cycle, so
+    /// a slice is at least one cycle (at most [`MAX_PIECES_PER_PERIOD`] pieces when the cycle is
+    /// walked).
+    pub fn advance(&mut self, sink: &mut dyn RunObserver, work: usize) -> bool {
+        let mut done = 0usize;
+        while !self.done && done < work {
+            let c = self.next_cycle;
+            let cycle_start_s = c as f64 * self.cycle.length_s;
+            if cycle_start_s >= self.duration_s - self.tolerance_s {
+                self.done = true;
+                break;
+            }
+            self.next_cycle += 1;
+            done += self.walk_cycle(c, sink);
+        }
+        self.is_done()
+    }
+
+    /// Walks cycle `c` (jumping it where its map repeats and no sample falls inside); returns
+    /// the work done. Sets [`Propagation::done`] when the run ends inside the cycle.
+    pub(super) fn walk_cycle(&mut self, c: usize, sink: &mut dyn RunObserver) -> usize {
+        let cycle = &self.cycle;
+        let cycle_start_s = c as f64 * cycle.length_s;
+        let cycle_end_s = cycle_start_s + cycle.length_s;
+        if let Some(repeat) = &cycle.repeat {
+            let whole = cycle_end_s <= self.duration_s + self.tolerance_s;
+            if whole && (self.strobe || !self.sampler.wants_sample_before(cycle_end_s)) {
+                self.x = repeat.phi * self.x + repeat.offset;
+                if self.strobe {
+                    self.sampler.offer(cycle_end_s, &self.x, &self.earth);
+                }
+                return 1;
+            }
+        }
+        let quadrature = &self.quadrature;
+        for (j, piece) in cycle.pieces.iter().enumerate() {
+            let t0_s = cycle_start_s + piece.start_in_cycle_s;
+            let remaining_s = self.duration_s - t0_s;
+            if remaining_s <= self.tolerance_s {
+                self.done = true;
+                return j + 1;
+            }
+            let period_k = (c * cycle.periods + piece.period_in_cycle) as f64;
+            if remaining_s < piece.length_s - self.tolerance_s {
+                // The run ends inside this piece: a one-off map for the part that is left.
+                let map = IntervalMap::new(&quadrature.a, remaining_s);
+                let g = quadrature.forced(&map, period_k, piece);
+                self.x = map.transition * self.x + g;
+                self.done = true;
+                return j + 1;
+            }
+            let map = &cycle.maps[piece.map_index];
+            if self.exact_sample_times && !self.strobe {
+                let t1_s = t0_s + piece.length_s;
+                while let Some(t_s) = self.sampler.next_grid_time_inside(t0_s, t1_s) {
+                    let part = IntervalMap::new(&quadrature.a, t_s - t0_s);
+                    let x_at = part.transition * self.x + quadrature.forced(&part, period_k, piece);
+                    self.sampler.offer(t_s, &x_at, &self.earth);
+                }
+            }
+            let g = match &cycle.repeat {
+                Some(repeat) => repeat.forced[j],
+                None => {
+                    let g = quadrature.forced(map, period_k, piece);
+                    // The general path: the period's integral is gathered piece by piece and
+                    // handed on as the period completes (never more than the run's whole
+                    // periods: the last piece can end a rounding past the run's end).
+                    self.open_period_rad += eps_integral_part(&g);
+                    if cycle.ends_period(j) {
+                        if self.recorded < self.whole_periods {
+                            sink.period(self.open_period_rad);
+                            self.recorded += 1;
+                        }
+                        self.open_period_rad = Vector3::zeros();
+                    }
+                    g
+                }
+            };
+            self.x = map.transition * self.x + g;
+            if !self.strobe {
+                self.sampler
+                    .offer(t0_s + piece.length_s, &self.x, &self.earth);
+            }
+        }
+        cycle.pieces.len()
+    }
+
+    /// Walks what is left of the run and gives its output; the periods went to `sink` (the same
+    /// observer every slice was given).
+    pub fn finish(mut self, sink: &mut dyn RunObserver) -> StreamedOutput {
+        while !self.advance(sink, usize::MAX) {}
+        let final_sample = NavSample::new(self.duration_s, &self.x, &self.earth);
+        let samples = self.sampler.finish(final_sample);
+        let period_count = match &self.cycle.repeat {
+            Some(repeat) => {
+                sink.repeating(&repeat.period_integrals, self.whole_periods);
+                self.whole_periods
+            }
+            None => self.recorded,
+        };
+        StreamedOutput {
+            period_s: self.period_s,
+            rotation_period_s: self.rotates.then_some(self.period_s),
+            period_count,
+            closed_form_period_rad: self.closed_form_period_rad,
+            samples,
+            final_sample,
+        }
+    }
+}
+
+/// The accumulated angle `int eps^n dt` in a forced response: the accumulated-angle rows have
+/// no dynamics, so their forced response is the plain integral of `eps^n` over the piece.
+pub(super) fn eps_integral_part(x: &StateVector) -> Vector3<f64> {
+    NavErrorState::from_vector(x).eps_integral_n
+}
