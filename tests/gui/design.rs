@@ -650,3 +650,94 @@ fn the_monte_carlo_shows_its_seed_and_draws_what_the_command_line_draws() {
             .position_errors_m
     );
 }
+
+/// The FILE's IMU a whole day under a static scheme without a dwell: dual-axis-8's error
+/// peaks far above its final value, and the schemes rank differently by final and by maximum.
+fn day_long() -> Scenario {
+    let mut s = scenario();
+    s.run.duration_h = 24.0;
+    s.scheme.preset = SchemePreset::Static;
+    s.scheme.dwell_s = 0.0;
+    s
+}
+
+/// Each row's label is in the place of its rank under `by`.
+fn assert_rows_ranked(h: &Harness<'static, RinsApp>, by: compare_view::RankBy) {
+    let job = h.state().design().compare_job().expect("a comparison");
+    let columns = &job.list().columns;
+    for (rank, &i) in compare_view::ranking_by(job.outputs(), by)
+        .iter()
+        .enumerate()
+    {
+        h.get_by_label(&compare_view::row_label(rank, &columns[i].label));
+    }
+}
+
+/// Issue 16.7: Compare ranked by the final position error only.
+#[test]
+fn compare_ranks_by_final_or_maximum_error_and_marks_a_high_peak() {
+    use compare_view::RankBy;
+    let mut h = open(day_long());
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(&mut h);
+    h.get_by_label_contains("ranked by the final position error.");
+    h.get_by_label("scheme (by final error)");
+    h.get_by_label("final position error (ranked)");
+    assert_rows_ranked(&h, RankBy::Final);
+    // A scheme whose maximum is more than three times its final value is marked.
+    let job = h.state().design().compare_job().expect("a comparison");
+    let runs = job.outputs();
+    let (by_final, by_max) = (
+        compare_view::ranking_by(runs, RankBy::Final),
+        compare_view::ranking_by(runs, RankBy::Max),
+    );
+    assert_ne!(by_final, by_max, "the two rankings differ for this IMU");
+    let peaked: Vec<f64> = runs.iter().filter_map(compare_view::peak_ratio).collect();
+    assert!(!peaked.is_empty());
+    for ratio in &peaked {
+        assert!(*ratio > compare_view::PEAK_RATIO);
+        h.get_by_label_contains(&format!("peak ×{ratio:.0}"));
+    }
+    // Ranked by the maximum over the run: the header says so, the rows follow.
+    h.get_by_label("max over the run").click();
+    h.run();
+    h.get_by_label_contains("ranked by the largest position error over the run.");
+    h.get_by_label("scheme (by max over run)");
+    h.get_by_label("max over run (ranked)");
+    assert_rows_ranked(&h, RankBy::Max);
+}
+
+/// Whether `label`'s widget lies inside the window `size` and right of the side panel.
+fn in_view(h: &Harness<'static, RinsApp>, label: &str, size: eframe::egui::Vec2) -> bool {
+    let left = h.state().layout().controls_width;
+    let view = eframe::egui::Rect::from_min_max(eframe::egui::pos2(left, 0.0), size.to_pos2());
+    let nodes: Vec<_> = h.get_all_by_label(label).collect();
+    !nodes.is_empty()
+        && nodes
+            .iter()
+            .all(|n| view.expand(0.5).contains_rect(n.rect()))
+}
+
+/// Issue 16.11: at 1024 points the ranked column of Compare was behind a sideways scroll that
+/// took the scheme names away.
+#[test]
+fn at_1024_the_scheme_names_and_the_ranked_columns_are_in_view() {
+    let size = eframe::egui::vec2(1024.0, 700.0);
+    let mut h = open_at(day_long(), size);
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(&mut h);
+    for label in [
+        "scheme (by final error)",
+        "final position error (ranked)",
+        "max over run",
+    ] {
+        assert!(in_view(&h, label, size), "{label} is out of view");
+    }
+    let job = h.state().design().compare_job().expect("a comparison");
+    let columns = &job.list().columns;
+    let order = compare_view::ranking(job.outputs());
+    for (rank, &i) in order.iter().enumerate() {
+        let label = compare_view::row_label(rank, &columns[i].label);
+        assert!(in_view(&h, &label, size), "{label} is out of view");
+    }
+}

@@ -3,17 +3,18 @@
 //! error `phi_U`, level tilt) and ranked in a table by the position error at the end of the
 //! run. A click on a row makes its scheme the current one.
 
+pub use super::compare_table::{peak_ratio, ranking, ranking_by, row_label, RankBy, PEAK_RATIO};
 use super::{format_m, heading, DesignAction, SchemeColumn};
 use crate::design::compare::CompareList;
 use crate::design::compare::SchemeRun;
 use crate::design::job::Job;
 use crate::engine::mounting::ARCSEC_PER_RAD;
-use crate::gui::model::{M_PER_NMI, S_PER_H};
+use crate::gui::model::S_PER_H;
 use crate::gui::plots::{
     self, dense_series, legend_row, Dash, LegendEntry, SeriesStyle, ENVELOPE_PERIODS,
 };
 use crate::scenario::Scenario;
-use eframe::egui::{self, Color32, RichText};
+use eframe::egui::{self, Color32};
 
 /// The smallest position error the log plot shows, m (a run starts at zero).
 pub const LOG_FLOOR_M: f64 = 1e-3;
@@ -23,11 +24,16 @@ pub const LOG_FLOOR_M: f64 = 1e-3;
 pub struct CompareUi {
     /// Position error on a log axis (the schemes differ by decades).
     pub log_position: bool,
+    /// What the table ranks by.
+    pub rank_by: RankBy,
 }
 
 impl Default for CompareUi {
     fn default() -> Self {
-        Self { log_position: true }
+        Self {
+            log_position: true,
+            rank_by: RankBy::Final,
+        }
     }
 }
 
@@ -65,25 +71,6 @@ impl CompareSeries {
     }
 }
 
-/// The label of a ranked row (also what a test clicks): `"1. reversing"`.
-pub fn row_label(rank: usize, label: &str) -> String {
-    format!("{}. {label}", rank + 1)
-}
-
-/// The indices of `runs` ranked by the run-length position error, smallest first (ties keep
-/// their order), as [`crate::design::compare::rank`] sorts the runs themselves.
-pub fn ranking(runs: &[SchemeRun]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..runs.len()).collect();
-    order.sort_by(|&a, &b| {
-        runs[a]
-            .output
-            .final_sample
-            .position_error_m
-            .total_cmp(&runs[b].output.final_sample.position_error_m)
-    });
-    order
-}
-
 /// Draws the view; a clicked row asks to make its scheme current.
 pub fn compare_ui(
     ui: &mut egui::Ui,
@@ -95,10 +82,14 @@ pub fn compare_ui(
     heading(
         ui,
         "Compare schemes",
-        "The current IMU (its errors and attitude) under every scheme, ranked by the position \
-         error at the end of the run. Click a row to make its scheme the current one.",
+        &format!(
+            "The current IMU (its errors and attitude) under every scheme, ranked by {}. Click \
+             a row to make its scheme the current one.",
+            state.rank_by.words()
+        ),
     );
     let mut action = super::schemes_bar(ui, added, scenario);
+    rank_choice(ui, state);
     let job = job?;
     if let Some(e) = job.error() {
         ui.colored_label(ui.visuals().error_fg_color, e.to_string());
@@ -108,78 +99,34 @@ pub fn compare_ui(
     // final one when all are done.
     let runs = job.outputs();
     let columns = &job.list().columns;
-    let order = ranking(runs);
-    // A narrow window scrolls the table sideways rather than squeezing its numbers.
-    let clicked = egui::ScrollArea::horizontal()
-        .id_salt("compare_table_scroll")
-        .show(ui, |ui| table_ui(ui, runs, columns, &order, scenario))
-        .inner;
-    action = action.or(clicked);
+    let order = ranking_by(runs, state.rank_by);
+    let table = super::compare_table::Table {
+        runs,
+        columns,
+        order: &order,
+        scenario,
+        rank_by: state.rank_by,
+    };
+    action = action.or(table.ui(ui));
     ui.add_space(6.0);
     plots_ui(ui, state, runs, columns, &order, scenario);
     action
 }
 
-fn table_ui(
-    ui: &mut egui::Ui,
-    runs: &[SchemeRun],
-    columns: &[SchemeColumn],
-    order: &[usize],
-    scenario: &Scenario,
-) -> Option<DesignAction> {
-    let mut action = None;
-    let a = ARCSEC_PER_RAD;
-    egui::Grid::new("compare_table")
-        .num_columns(6)
-        .striped(true)
-        .spacing([14.0, 3.0])
-        .show(ui, |ui| {
-            ui.label(RichText::new("scheme (ranked)").strong());
-            ui.label(RichText::new("period").strong());
-            ui.label(RichText::new("residual drift E N U (°/h)").strong())
-                .on_hover_text(
-                    "Mean per-period ∫ε^n dt over the run divided by the time: what the scheme \
-                     leaves of the drift on average.",
-                );
-            ui.label(RichText::new("final φ E N U (\")").strong());
-            ui.label(RichText::new("position error").strong())
-                .on_hover_text("At the end of the run: the ranking.");
-            ui.label(RichText::new("max over run").strong());
-            ui.end_row();
-            for (rank, &i) in order.iter().enumerate() {
-                let (Some(run), Some(column)) = (runs.get(i), columns.get(i)) else {
-                    continue;
-                };
-                let current = column.is_current(scenario);
-                let text = RichText::new(row_label(rank, &column.label)).color(column.color);
-                let r = ui.selectable_label(current, text).on_hover_text(format!(
-                    "{}\nClick: make this the current scheme.",
-                    column.describe(scenario)
-                ));
-                if r.clicked() && !current {
-                    action = Some(DesignAction::Load {
-                        scenario: run.scenario.clone(),
-                        notice: Some(format!("scheme {} (from the comparison)", column.label)),
-                        show_run: false,
-                    });
-                }
-                match run.output.rotation_period_s {
-                    Some(p) => ui.monospace(format!("{p:.0} s")),
-                    None => ui.weak("static"),
-                };
-                match run.residual_drift_deg_h() {
-                    Some(d) => ui.monospace(super::format_drift3(d)),
-                    None => ui.weak("no rotation"),
-                };
-                let phi = run.output.final_sample.state.phi_n * a;
-                ui.monospace(format!("{:+9.2} {:+9.2} {:+9.2}", phi.x, phi.y, phi.z));
-                let pos = run.output.final_sample.position_error_m;
-                ui.monospace(format!("{} ({:.3} nmi)", format_m(pos), pos / M_PER_NMI));
-                ui.monospace(format_m(run.max_position_error_m));
-                ui.end_row();
-            }
-        });
-    action
+/// The choice of what the table ranks by.
+fn rank_choice(ui: &mut egui::Ui, state: &mut CompareUi) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label("rank by:");
+        ui.selectable_value(&mut state.rank_by, RankBy::Final, "final position error")
+            .on_hover_text(
+                "The position error at the end of the run (as `rins-explorer compare`).",
+            );
+        ui.selectable_value(&mut state.rank_by, RankBy::Max, "max over the run")
+            .on_hover_text(
+                "The largest position error over the run: a scheme that peaks mid-run and comes \
+                 back by the end ranks by its peak.",
+            );
+    });
 }
 
 /// A log axis's tick label: the length at a whole decade, nothing between.

@@ -10,6 +10,7 @@
 
 pub mod budget_view;
 mod column;
+mod compare_table;
 pub mod compare_view;
 pub mod matrix_view;
 
@@ -68,7 +69,8 @@ impl DesignTab {
             DesignTab::Run => "The current scenario: 3D view and plots.",
             DesignTab::Compare => {
                 "The current IMU under every scheme, ranked by the position error at the end of \
-                 the run. Click a row to make its scheme the current one."
+                 the run or by its maximum over the run. Click a row to make its scheme the \
+                 current one."
             }
             DesignTab::Sensitivity => {
                 "Which error survives which scheme: each error term alone, at a unit size, \
