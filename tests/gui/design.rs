@@ -741,3 +741,37 @@ fn at_1024_the_scheme_names_and_the_ranked_columns_are_in_view() {
         assert!(in_view(&h, &label, size), "{label} is out of view");
     }
 }
+
+/// Issue 16.11: the Compare plots drew each scheme's 600 samples as a line, the level tilt
+/// hundreds of overlapping spikes. Each rotating scheme is now an envelope: a band and, inside
+/// it, a mean that moves far less than the samples.
+#[test]
+fn compare_draws_each_rotating_scheme_as_an_envelope() {
+    use rins_explorer::gui::plots::envelope::{decimate, mean_line, runs, Decimated};
+    let mut h = open(day_long());
+    h.state_mut().design_mut().set_tab(DesignTab::Compare);
+    finish(&mut h);
+    h.get_by_label(rins_explorer::gui::plots::BAND_LEGEND);
+    let total_variation =
+        |points: &[[f64; 2]]| -> f64 { points.windows(2).map(|w| (w[1][1] - w[0][1]).abs()).sum() };
+    let job = h.state().design().compare_job().expect("a comparison");
+    for run in job.outputs() {
+        let tilt = compare_view::CompareSeries::of(run).tilt_arcsec;
+        let Some(window) = compare_view::envelope_window_h(run) else {
+            assert!(run.output.rotation_period_s.is_none());
+            continue;
+        };
+        let range = (0.0, run.scenario.run.duration_h);
+        let Decimated::Envelope(columns) = decimate(&tilt, range, window) else {
+            panic!("{:?}: a line", run.choice);
+        };
+        let mean: Vec<[f64; 2]> = runs(&columns).flat_map(mean_line).collect();
+        assert!(
+            total_variation(&mean) < 0.35 * total_variation(&tilt),
+            "{:?}: the mean moves {} against the samples' {}",
+            run.choice,
+            total_variation(&mean),
+            total_variation(&tilt)
+        );
+    }
+}

@@ -11,7 +11,7 @@ use crate::design::job::Job;
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::model::S_PER_H;
 use crate::gui::plots::{
-    self, dense_series, legend_row, Dash, LegendEntry, SeriesStyle, ENVELOPE_PERIODS,
+    self, envelope, legend_row, Dash, LegendEntry, SeriesStyle, ENVELOPE_PERIODS,
 };
 use crate::scenario::Scenario;
 use eframe::egui::{self, Color32};
@@ -167,20 +167,81 @@ impl PlotFrame<'_> {
             .include_x(self.duration_h)
     }
 
-    /// A run's line: thicker for the current scheme, its envelope over two of the run's
-    /// periods (see the main plots); a static run's lines are smooth.
+    /// A run's line: thicker for the current scheme, with its envelope's window
+    /// ([`envelope_window_h`]); a static run's lines are smooth.
     fn style(&self, run: &SchemeRun, column: &SchemeColumn) -> (SeriesStyle, Option<f64>) {
         let width = if column.is_current(self.scenario) {
             2.5
         } else {
             1.5
         };
-        let window_h = run
-            .output
-            .rotation_period_s
-            .map(|p| ENVELOPE_PERIODS * p / S_PER_H);
-        (SeriesStyle::solid(column.color, width), window_h)
+        let style = SeriesStyle {
+            band_alpha: SCHEME_BAND_ALPHA,
+            ..SeriesStyle::solid(column.color, width)
+        };
+        (style, envelope_window_h(run))
     }
+}
+
+/// Samples an envelope window of the comparison holds at least: a design run has 600 samples,
+/// a few a pixel column, and the band of a pixel column of two or three samples of different
+/// phases is a spike per column (hundreds of them overlapping, six schemes deep).
+pub const MIN_WINDOW_SAMPLES: f64 = 20.0;
+
+/// Opacity of a scheme's band: lighter than a single series' ([`plots::BAND_ALPHA`]), six
+/// schemes' bands overlap.
+const SCHEME_BAND_ALPHA: f32 = 0.12;
+
+/// The window (h) of a rotating run's envelope in the comparison's plots: two scheme periods,
+/// as in the main plots, but at least [`MIN_WINDOW_SAMPLES`] of the run's samples; `None` for
+/// a static IMU, whose series are smooth.
+pub fn envelope_window_h(run: &SchemeRun) -> Option<f64> {
+    let period_s = run.output.rotation_period_s?;
+    let n = run.output.samples.len().max(2) as f64;
+    let spacing_h = run.output.final_sample.t_s / S_PER_H / (n - 1.0);
+    Some((ENVELOPE_PERIODS * period_s / S_PER_H).max(MIN_WINDOW_SAMPLES * spacing_h))
+}
+
+/// The envelope of `points` (`[t_h, value]`) in windows `window_h` long: the least to the
+/// largest sample of each window as a light band, their mean as the line. `None`, or a
+/// series with too few samples a window, is drawn as a line. Returns whether it drew a band.
+pub fn scheme_envelope(
+    p: &mut egui_plot::PlotUi<'_>,
+    name: &str,
+    points: &[[f64; 2]],
+    style: SeriesStyle,
+    window_h: Option<f64>,
+) -> bool {
+    let range = points
+        .iter()
+        .map(|q| q[0])
+        .filter(|t| t.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), t| {
+            (lo.min(t), hi.max(t))
+        });
+    let columns = window_h.and_then(|w| match envelope::decimate(points, range, w) {
+        envelope::Decimated::Envelope(columns) => Some(columns),
+        envelope::Decimated::Line(_) => None,
+    });
+    let line = |points: egui_plot::PlotPoints<'static>| {
+        egui_plot::Line::new(name, points)
+            .color(style.color)
+            .width(style.width)
+    };
+    let Some(columns) = columns else {
+        p.line(line(points.iter().copied().collect()));
+        return false;
+    };
+    for run in envelope::runs(&columns) {
+        let (xs, lo, hi) = envelope::band(run, 0.0);
+        p.add(
+            egui_plot::FilledArea::new(format!("{name}: least to largest"), &xs, &lo, &hi)
+                .fill_color(style.color.gamma_multiply(style.band_alpha))
+                .allow_hover(false),
+        );
+        p.line(line(envelope::mean_line(run).into_iter().collect()));
+    }
+    true
 }
 
 fn plots_ui(
@@ -290,7 +351,7 @@ fn position_plot(
                 })
                 .collect();
             let (style, window) = frame.style(run, column);
-            band |= dense_series(p, &column.label, &points, style, window);
+            band |= scheme_envelope(p, &column.label, &points, style, window);
         }
     });
     band
@@ -312,7 +373,7 @@ fn angle_plot(
         .show(ui, |p| {
             for (run, column, s) in series {
                 let (style, window) = frame.style(run, column);
-                band |= dense_series(p, &column.label, pick(s), style, window);
+                band |= scheme_envelope(p, &column.label, pick(s), style, window);
             }
         });
     band
