@@ -775,3 +775,57 @@ fn compare_draws_each_rotating_scheme_as_an_envelope() {
         );
     }
 }
+
+/// The texts the last frame painted (plot axes are painted, not widgets).
+fn painted_texts(h: &Harness<'static, RinsApp>) -> Vec<String> {
+    fn walk(shape: &eframe::egui::Shape, out: &mut Vec<String>) {
+        match shape {
+            eframe::egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| walk(s, out)),
+            eframe::egui::Shape::Text(t) => out.push(t.galley.text().to_owned()),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for clipped in &h.output().shapes {
+        walk(&clipped.shape, &mut out);
+    }
+    out
+}
+
+/// Issue 16.11: at 1024 points the budget's header ran past the edge, and its position axis
+/// read raw metres (1200000) where km were meant.
+#[test]
+fn at_1024_the_budget_header_is_in_view_and_km_are_km() {
+    let size = eframe::egui::vec2(1024.0, 700.0);
+    let mut s = day_long();
+    s.gyro_bias_deg_h_sigma.z = 0.05;
+    let mut h = open_at(s, size);
+    h.state_mut().design_mut().set_tab(DesignTab::Budget);
+    h.state_mut().design_mut().set_draws(10);
+    finish(&mut h);
+    for label in [
+        "at the end: rms position error",
+        "Monte Carlo check",
+        "draws",
+    ] {
+        let nodes: Vec<_> = h.get_all_by_label_contains(label).collect();
+        assert!(!nodes.is_empty(), "{label}");
+        let window = eframe::egui::Rect::from_min_size(eframe::egui::Pos2::ZERO, size);
+        for n in nodes {
+            assert!(
+                window.expand(0.5).contains_rect(n.rect()),
+                "{label}: {:?}",
+                n.rect()
+            );
+        }
+    }
+    let texts = painted_texts(&h);
+    assert!(
+        texts.iter().any(|t| t == "position error (km)"),
+        "the budget's position axis: {:?}",
+        texts
+            .iter()
+            .filter(|t| t.starts_with("position"))
+            .collect::<Vec<_>>()
+    );
+}

@@ -485,9 +485,10 @@ fn results_ui(
     });
 }
 
-/// The angle plot's component, and the budget's numbers at the end of the run.
+/// The angle plot's component, and the budget's numbers at the end of the run (wrapped: on a
+/// narrow window the numbers go to the next line, not past the edge).
 fn angle_choice_ui(ui: &mut egui::Ui, state: &mut BudgetUi, budget: &Budget) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("angle:");
         for (c, name) in ENU.iter().enumerate() {
             ui.selectable_value(&mut state.angle_component, c, format!("φ_{name}"));
@@ -521,8 +522,40 @@ fn angle_bands_ui(ui: &mut egui::Ui, frame: &BandsFrame, budget: &Budget, c: usi
         });
 }
 
+/// The unit of a length axis whose values reach `peak_m`: kilometres from 10 km (an axis of
+/// metres would read 1200000), else metres; `(metres per unit, unit)`.
+pub fn length_unit(peak_m: f64) -> (f64, &'static str) {
+    if peak_m.is_finite() && peak_m >= 1e4 {
+        (1e3, "km")
+    } else {
+        (1.0, "m")
+    }
+}
+
+/// `bands` in `unit_m` metres per unit.
+fn scaled(bands: &Bands, unit_m: f64) -> Bands {
+    Bands {
+        t_h: bands.t_h.clone(),
+        mean: bands.mean.iter().map(|m| m / unit_m).collect(),
+        sigma: bands.sigma.iter().map(|s| s / unit_m).collect(),
+    }
+}
+
+/// The largest distance from zero the position plot reaches, m: the 95 % bands and the rms.
+fn position_peak_m(bands: &[&Bands], budget: &Budget) -> f64 {
+    let band_peak = bands
+        .iter()
+        .flat_map(|b| b.offset(SIGMA_95).into_iter().chain(b.offset(-SIGMA_95)))
+        .map(f64::abs);
+    let rms_peak = budget.series.iter().map(|s| s.position_error_m_rms);
+    band_peak
+        .chain(rms_peak)
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
+}
+
 /// The North and East position errors' means and bands over the run, and the rms position
-/// error, with their legend.
+/// error, with their legend; in km where they reach 10 km ([`length_unit`]).
 fn position_bands_ui(
     ui: &mut egui::Ui,
     frame: &BandsFrame,
@@ -531,10 +564,12 @@ fn position_bands_ui(
 ) {
     let north = position_bands(budget, earth, true);
     let east = position_bands(budget, earth, false);
+    let (unit_m, unit) = length_unit(position_peak_m(&[&north, &east], budget));
+    let (north, east) = (scaled(&north, unit_m), scaled(&east, unit_m));
     let rms: PlotPoints<'static> = budget
         .series
         .iter()
-        .map(|s| [s.t_s / S_PER_H, s.position_error_m_rms])
+        .map(|s| [s.t_s / S_PER_H, s.position_error_m_rms / unit_m])
         .collect();
     ui.set_width(frame.width);
     let mut entries = band_entries("north", ENU_COLORS[1]).to_vec();
@@ -546,7 +581,7 @@ fn position_bands_ui(
     ));
     legend_row(ui, &entries);
     frame
-        .plot("budget_position", "position error (m)")
+        .plot("budget_position", &format!("position error ({unit})"))
         .include_y(0.0)
         .show(ui, |p| {
             bands_into(p, "north", &north, ENU_COLORS[1], frame.window_h);
@@ -677,7 +712,7 @@ fn monte_carlo_ui(
         budget.final_sample().position_error_m_rms,
     );
     // Kilometres past 10 km: the axis labels of metres would not fit.
-    let unit = if max >= 1e4 { (1e3, "km") } else { (1.0, "m") };
+    let unit = length_unit(max);
     let pdf = cached_pdf(&mut state.pdf_cache, budget, min, max).map(|points| -> Vec<[f64; 2]> {
         points
             .iter()
