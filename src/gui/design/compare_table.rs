@@ -87,10 +87,15 @@ fn ranked_header(text: &str, ranked: bool) -> RichText {
 
 /// The table's rows, in rank order, with what they show.
 pub(super) struct Table<'a> {
+    /// The runs, in the columns' order.
     pub runs: &'a [SchemeRun],
+    /// The scheme of each run.
     pub columns: &'a [SchemeColumn],
+    /// The runs' indices in rank order.
     pub order: &'a [usize],
+    /// The current scenario (its scheme's row is selected).
     pub scenario: &'a Scenario,
+    /// What `order` ranks by.
     pub rank_by: RankBy,
 }
 
