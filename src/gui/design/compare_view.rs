@@ -3,17 +3,18 @@
 //! error `phi_U`, level tilt) and ranked in a table by the position error at the end of the
 //! run. A click on a row makes its scheme the current one.
 
+pub use super::compare_table::{peak_ratio, ranking, ranking_by, row_label, RankBy, PEAK_RATIO};
 use super::{format_m, heading, DesignAction, SchemeColumn};
 use crate::design::compare::CompareList;
 use crate::design::compare::SchemeRun;
 use crate::design::job::Job;
 use crate::engine::mounting::ARCSEC_PER_RAD;
-use crate::gui::model::{M_PER_NMI, S_PER_H};
+use crate::gui::model::S_PER_H;
 use crate::gui::plots::{
-    self, dense_series, legend_row, Dash, LegendEntry, SeriesStyle, ENVELOPE_PERIODS,
+    self, envelope, legend_row, Dash, LegendEntry, SeriesStyle, ENVELOPE_PERIODS,
 };
 use crate::scenario::Scenario;
-use eframe::egui::{self, Color32, RichText};
+use eframe::egui::{self, Color32};
 
 /// The smallest position error the log plot shows, m (a run starts at zero).
 pub const LOG_FLOOR_M: f64 = 1e-3;
@@ -23,11 +24,16 @@ pub const LOG_FLOOR_M: f64 = 1e-3;
 pub struct CompareUi {
     /// Position error on a log axis (the schemes differ by decades).
     pub log_position: bool,
+    /// What the table ranks by.
+    pub rank_by: RankBy,
 }
 
 impl Default for CompareUi {
     fn default() -> Self {
-        Self { log_position: true }
+        Self {
+            log_position: true,
+            rank_by: RankBy::Final,
+        }
     }
 }
 
@@ -65,25 +71,6 @@ impl CompareSeries {
     }
 }
 
-/// The label of a ranked row (also what a test clicks): `"1. reversing"`.
-pub fn row_label(rank: usize, label: &str) -> String {
-    format!("{}. {label}", rank + 1)
-}
-
-/// The indices of `runs` ranked by the run-length position error, smallest first (ties keep
-/// their order), as [`crate::design::compare::rank`] sorts the runs themselves.
-pub fn ranking(runs: &[SchemeRun]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..runs.len()).collect();
-    order.sort_by(|&a, &b| {
-        runs[a]
-            .output
-            .final_sample
-            .position_error_m
-            .total_cmp(&runs[b].output.final_sample.position_error_m)
-    });
-    order
-}
-
 /// Draws the view; a clicked row asks to make its scheme current.
 pub fn compare_ui(
     ui: &mut egui::Ui,
@@ -95,10 +82,14 @@ pub fn compare_ui(
     heading(
         ui,
         "Compare schemes",
-        "The current IMU (its errors and attitude) under every scheme, ranked by the position \
-         error at the end of the run. Click a row to make its scheme the current one.",
+        &format!(
+            "The current IMU (its errors and attitude) under every scheme, ranked by {}. Click \
+             a row to make its scheme the current one.",
+            state.rank_by.words()
+        ),
     );
     let mut action = super::schemes_bar(ui, added, scenario);
+    rank_choice(ui, state);
     let job = job?;
     if let Some(e) = job.error() {
         ui.colored_label(ui.visuals().error_fg_color, e.to_string());
@@ -108,78 +99,34 @@ pub fn compare_ui(
     // final one when all are done.
     let runs = job.outputs();
     let columns = &job.list().columns;
-    let order = ranking(runs);
-    // A narrow window scrolls the table sideways rather than squeezing its numbers.
-    let clicked = egui::ScrollArea::horizontal()
-        .id_salt("compare_table_scroll")
-        .show(ui, |ui| table_ui(ui, runs, columns, &order, scenario))
-        .inner;
-    action = action.or(clicked);
+    let order = ranking_by(runs, state.rank_by);
+    let table = super::compare_table::Table {
+        runs,
+        columns,
+        order: &order,
+        scenario,
+        rank_by: state.rank_by,
+    };
+    action = action.or(table.ui(ui));
     ui.add_space(6.0);
     plots_ui(ui, state, runs, columns, &order, scenario);
     action
 }
 
-fn table_ui(
-    ui: &mut egui::Ui,
-    runs: &[SchemeRun],
-    columns: &[SchemeColumn],
-    order: &[usize],
-    scenario: &Scenario,
-) -> Option<DesignAction> {
-    let mut action = None;
-    let a = ARCSEC_PER_RAD;
-    egui::Grid::new("compare_table")
-        .num_columns(6)
-        .striped(true)
-        .spacing([14.0, 3.0])
-        .show(ui, |ui| {
-            ui.label(RichText::new("scheme (ranked)").strong());
-            ui.label(RichText::new("period").strong());
-            ui.label(RichText::new("residual drift E N U (°/h)").strong())
-                .on_hover_text(
-                    "Mean per-period ∫ε^n dt over the run divided by the time: what the scheme \
-                     leaves of the drift on average.",
-                );
-            ui.label(RichText::new("final φ E N U (\")").strong());
-            ui.label(RichText::new("position error").strong())
-                .on_hover_text("At the end of the run: the ranking.");
-            ui.label(RichText::new("max over run").strong());
-            ui.end_row();
-            for (rank, &i) in order.iter().enumerate() {
-                let (Some(run), Some(column)) = (runs.get(i), columns.get(i)) else {
-                    continue;
-                };
-                let current = column.is_current(scenario);
-                let text = RichText::new(row_label(rank, &column.label)).color(column.color);
-                let r = ui.selectable_label(current, text).on_hover_text(format!(
-                    "{}\nClick: make this the current scheme.",
-                    column.describe(scenario)
-                ));
-                if r.clicked() && !current {
-                    action = Some(DesignAction::Load {
-                        scenario: run.scenario.clone(),
-                        notice: Some(format!("scheme {} (from the comparison)", column.label)),
-                        show_run: false,
-                    });
-                }
-                match run.output.rotation_period_s {
-                    Some(p) => ui.monospace(format!("{p:.0} s")),
-                    None => ui.weak("static"),
-                };
-                match run.residual_drift_deg_h() {
-                    Some(d) => ui.monospace(super::format_drift3(d)),
-                    None => ui.weak("no rotation"),
-                };
-                let phi = run.output.final_sample.state.phi_n * a;
-                ui.monospace(format!("{:+9.2} {:+9.2} {:+9.2}", phi.x, phi.y, phi.z));
-                let pos = run.output.final_sample.position_error_m;
-                ui.monospace(format!("{} ({:.3} nmi)", format_m(pos), pos / M_PER_NMI));
-                ui.monospace(format_m(run.max_position_error_m));
-                ui.end_row();
-            }
-        });
-    action
+/// The choice of what the table ranks by.
+fn rank_choice(ui: &mut egui::Ui, state: &mut CompareUi) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label("rank by:");
+        ui.selectable_value(&mut state.rank_by, RankBy::Final, "final position error")
+            .on_hover_text(
+                "The position error at the end of the run (as `rins-explorer compare`).",
+            );
+        ui.selectable_value(&mut state.rank_by, RankBy::Max, "max over the run")
+            .on_hover_text(
+                "The largest position error over the run: a scheme that peaks mid-run and comes \
+                 back by the end ranks by its peak.",
+            );
+    });
 }
 
 /// A log axis's tick label: the length at a whole decade, nothing between.
@@ -220,20 +167,81 @@ impl PlotFrame<'_> {
             .include_x(self.duration_h)
     }
 
-    /// A run's line: thicker for the current scheme, its envelope over two of the run's
-    /// periods (see the main plots); a static run's lines are smooth.
+    /// A run's line: thicker for the current scheme, with its envelope's window
+    /// ([`envelope_window_h`]); a static run's lines are smooth.
     fn style(&self, run: &SchemeRun, column: &SchemeColumn) -> (SeriesStyle, Option<f64>) {
         let width = if column.is_current(self.scenario) {
             2.5
         } else {
             1.5
         };
-        let window_h = run
-            .output
-            .rotation_period_s
-            .map(|p| ENVELOPE_PERIODS * p / S_PER_H);
-        (SeriesStyle::solid(column.color, width), window_h)
+        let style = SeriesStyle {
+            band_alpha: SCHEME_BAND_ALPHA,
+            ..SeriesStyle::solid(column.color, width)
+        };
+        (style, envelope_window_h(run))
     }
+}
+
+/// Samples an envelope window of the comparison holds at least: a design run has 600 samples,
+/// a few a pixel column, and the band of a pixel column of two or three samples of different
+/// phases is a spike per column (hundreds of them overlapping, six schemes deep).
+pub const MIN_WINDOW_SAMPLES: f64 = 20.0;
+
+/// Opacity of a scheme's band: lighter than a single series' ([`plots::BAND_ALPHA`]), six
+/// schemes' bands overlap.
+const SCHEME_BAND_ALPHA: f32 = 0.12;
+
+/// The window (h) of a rotating run's envelope in the comparison's plots: two scheme periods,
+/// as in the main plots, but at least [`MIN_WINDOW_SAMPLES`] of the run's samples; `None` for
+/// a static IMU, whose series are smooth.
+pub fn envelope_window_h(run: &SchemeRun) -> Option<f64> {
+    let period_s = run.output.rotation_period_s?;
+    let n = run.output.samples.len().max(2) as f64;
+    let spacing_h = run.output.final_sample.t_s / S_PER_H / (n - 1.0);
+    Some((ENVELOPE_PERIODS * period_s / S_PER_H).max(MIN_WINDOW_SAMPLES * spacing_h))
+}
+
+/// The envelope of `points` (`[t_h, value]`) in windows `window_h` long: the least to the
+/// largest sample of each window as a light band, their mean as the line. `None`, or a
+/// series with too few samples a window, is drawn as a line. Returns whether it drew a band.
+pub fn scheme_envelope(
+    p: &mut egui_plot::PlotUi<'_>,
+    name: &str,
+    points: &[[f64; 2]],
+    style: SeriesStyle,
+    window_h: Option<f64>,
+) -> bool {
+    let range = points
+        .iter()
+        .map(|q| q[0])
+        .filter(|t| t.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), t| {
+            (lo.min(t), hi.max(t))
+        });
+    let columns = window_h.and_then(|w| match envelope::decimate(points, range, w) {
+        envelope::Decimated::Envelope(columns) => Some(columns),
+        envelope::Decimated::Line(_) => None,
+    });
+    let line = |points: egui_plot::PlotPoints<'static>| {
+        egui_plot::Line::new(name, points)
+            .color(style.color)
+            .width(style.width)
+    };
+    let Some(columns) = columns else {
+        p.line(line(points.iter().copied().collect()));
+        return false;
+    };
+    for run in envelope::runs(&columns) {
+        let (xs, lo, hi) = envelope::band(run, 0.0);
+        p.add(
+            egui_plot::FilledArea::new(format!("{name}: least to largest"), &xs, &lo, &hi)
+                .fill_color(style.color.gamma_multiply(style.band_alpha))
+                .allow_hover(false),
+        );
+        p.line(line(envelope::mean_line(run).into_iter().collect()));
+    }
+    true
 }
 
 fn plots_ui(
@@ -343,7 +351,7 @@ fn position_plot(
                 })
                 .collect();
             let (style, window) = frame.style(run, column);
-            band |= dense_series(p, &column.label, &points, style, window);
+            band |= scheme_envelope(p, &column.label, &points, style, window);
         }
     });
     band
@@ -365,7 +373,7 @@ fn angle_plot(
         .show(ui, |p| {
             for (run, column, s) in series {
                 let (style, window) = frame.style(run, column);
-                band |= dense_series(p, &column.label, pick(s), style, window);
+                band |= scheme_envelope(p, &column.label, pick(s), style, window);
             }
         });
     band
