@@ -84,6 +84,41 @@ enum Command {
         #[arg(long, default_value_t = rins_explorer::design::monte_carlo::DEFAULT_SEED)]
         seed: u64,
     },
+    /// Search rotation schemes for the smallest budget (largest rms position error over the run).
+    Optimise(OptimiseArgs),
+}
+
+/// `optimise`'s flags (docs/scenario-format.md).
+#[derive(clap::Args)]
+struct OptimiseArgs {
+    /// The scenario (TOML, see docs/scenario-format.md).
+    file: PathBuf,
+    /// Print the JSON object on standard output.
+    #[arg(long)]
+    json: bool,
+    /// The largest excursion of the outer and the inner gimbal from its start, deg, or `none`
+    /// (a slip ring): e.g. `360,none`.
+    #[arg(long, value_name = "OUTER,INNER")]
+    max_excursion_deg: Option<String>,
+    /// The fastest turn, deg/s (default: the file's rate_deg_s).
+    #[arg(long, value_name = "DEG_S")]
+    max_rate_deg_s: Option<f64>,
+    /// The longest period, s.
+    #[arg(long, value_name = "S")]
+    max_period_s: Option<f64>,
+    /// The most turn steps an hour.
+    #[arg(long, value_name = "N")]
+    max_turns_per_h: Option<f64>,
+    /// Seed of the search's draws.
+    #[arg(long, default_value_t = rins_explorer::design::optimise::DEFAULT_SEED)]
+    seed: u64,
+    /// Stop the search after this much wall time, s.
+    #[arg(long, default_value_t = rins_explorer::design::optimise::DEFAULT_MAX_SECONDS)]
+    max_seconds: f64,
+    /// Stop the search after this many budget evaluations (with a time cap not reached, the
+    /// same seed and cap give the same result).
+    #[arg(long, default_value_t = rins_explorer::design::optimise::DEFAULT_MAX_EVALUATIONS)]
+    max_evaluations: usize,
 }
 
 fn main() -> ExitCode {
@@ -119,6 +154,7 @@ fn main() -> ExitCode {
             csv.as_deref(),
             monte_carlo.map(|n| (n as usize, seed)),
         ),
+        Some(Command::Optimise(args)) => run_optimise(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -403,6 +439,35 @@ fn run_budget(
                 )?;
             }
             Ok(())
+        }
+    })
+}
+
+fn run_optimise(args: &OptimiseArgs) -> Result<(), Failure> {
+    use rins_explorer::design::optimise::{optimise, parse_excursion, Options};
+    let scenario = load(&args.file)?;
+    let max_excursion_deg = match &args.max_excursion_deg {
+        Some(text) => parse_excursion(text).map_err(Failure::BadInput)?,
+        None => [None, None],
+    };
+    let options = Options {
+        max_excursion_deg,
+        max_rate_deg_s: args.max_rate_deg_s,
+        max_period_s: args.max_period_s,
+        max_turns_per_h: args.max_turns_per_h,
+        seed: args.seed,
+        max_seconds: args.max_seconds,
+        max_evaluations: args.max_evaluations,
+    };
+    let started = std::time::Instant::now();
+    let clock = move || started.elapsed().as_secs_f64();
+    let outcome = optimise(&scenario, &options, &clock).map_err(|e| invalid(&args.file, e))?;
+    write_stdout(|mut w| {
+        if args.json {
+            let v = rins_explorer::report::optimise::optimise_json(&scenario.name, &outcome);
+            write_value(&mut w, &v)
+        } else {
+            rins_explorer::report::optimise::write_optimise_summary(w, &scenario.name, &outcome)
         }
     })
 }

@@ -541,3 +541,99 @@ fn budget_json_has_the_largest_rms_over_the_run_and_its_time() {
     assert!(String::from_utf8_lossy(&text.stdout).contains("largest rms position error"));
     std::fs::remove_file(&file).ok();
 }
+
+/// Writes `steps` (the JSON of `optimise`'s `best.steps`) as a custom scheme after `head`.
+fn with_custom_steps(head: &str, steps: &Value) -> String {
+    let rows: Vec<String> = steps
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| match s.get("dwell_s") {
+            Some(d) => format!("{{ dwell_s = {:?} }}", d.as_f64().unwrap()),
+            None => format!(
+                "{{ axis = \"{}\", angle_deg = {:?}, rate_deg_s = {:?} }}",
+                s["axis"].as_str().unwrap(),
+                s["angle_deg"].as_f64().unwrap(),
+                s["rate_deg_s"].as_f64().unwrap()
+            ),
+        })
+        .collect();
+    format!(
+        "{head}\n[scheme]\npreset = \"custom\"\nsteps = [\n{}\n]\n",
+        rows.join(",\n")
+    )
+}
+
+/// `optimise --json` prints the contract's keys; its best steps, written into the file as a
+/// custom scheme, give `budget` the same figure; it is no worse than any preset; bad flags exit 2
+/// naming the flag (issue 19).
+#[test]
+fn optimise_prints_a_best_scheme_that_budget_confirms() {
+    let dir = tempdir();
+    let head = "latitude_deg = 40.0\n[gyro_bias_deg_h_sigma]\nx = 0.01\nz = 0.01\n[gyro_scale_factor_ppm_sigma]\nx = 5.0\n[run]\nduration_h = 6.0";
+    let file = dir.join("opt.toml");
+    std::fs::write(
+        &file,
+        format!("{head}\n[scheme]\npreset = \"dual-axis-8\"\nrate_deg_s = 10.0\ndwell_s = 30.0\n"),
+    )
+    .unwrap();
+    let f = file.to_str().unwrap();
+    let out = run(&["optimise", f, "--json", "--max-evaluations", "40"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["objective"], "max_position_error_m_rms");
+    let best = &v["best"];
+    let best_rms = best["max_position_error_m_rms"].as_f64().unwrap();
+    for key in ["period_s", "travel_deg", "steps"] {
+        assert!(!best[key].is_null(), "best.{key}");
+    }
+    let presets = v["presets"].as_array().unwrap();
+    assert_eq!(presets.len(), 6);
+    for p in presets {
+        let rms = p["max_position_error_m_rms"].as_f64().unwrap();
+        assert!(
+            best_rms <= rms * (1.0 + 1e-9),
+            "{} {rms} < {best_rms}",
+            p["scheme"]
+        );
+    }
+    assert!(!v["pareto"].as_array().unwrap().is_empty());
+    assert_eq!(v["search"]["evaluations"].as_u64().unwrap(), 40);
+    assert_eq!(v["search"]["stopped_by"], "evaluations");
+
+    let custom = dir.join("best.toml");
+    std::fs::write(&custom, with_custom_steps(head, &best["steps"])).unwrap();
+    let out = run(&["budget", custom.to_str().unwrap(), "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let b: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let again = b["max_position_error_m_rms"].as_f64().unwrap();
+    assert!(
+        (again - best_rms).abs() <= 1e-9 * best_rms,
+        "{again} against {best_rms}"
+    );
+
+    let bad = run(&["optimise", f, "--max-excursion-deg", "360"]);
+    assert_refused(&bad, &["--max-excursion-deg", "OUTER,INNER"]);
+    let bad = run(&["optimise", f, "--max-excursion-deg", "360,sideways"]);
+    assert_refused(&bad, &["--max-excursion-deg", "inner", "sideways"]);
+    let bad = run(&["optimise", f, "--max-rate-deg-s=-3"]);
+    assert_refused(&bad, &["--max-rate-deg-s"]);
+    let bad = run(&[
+        "optimise",
+        f,
+        "--max-period-s",
+        "50",
+        "--max-excursion-deg",
+        "0,0",
+    ]);
+    assert_refused(&bad, &["no scheme keeps to them"]);
+    std::fs::remove_dir_all(&dir).ok();
+}

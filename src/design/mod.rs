@@ -13,6 +13,7 @@ pub mod budget;
 pub mod compare;
 pub mod job;
 pub mod monte_carlo;
+pub mod optimise;
 pub mod run_list;
 pub mod sensitivity;
 

@@ -9,6 +9,7 @@ use crate::engine::units::{rad_to_arcsec, M_PER_NMI, S_PER_H};
 use nalgebra::Vector3;
 
 pub mod design;
+pub mod optimise;
 use serde::ser::{Error as _, Serialize, SerializeMap, SerializeSeq, Serializer};
 use std::cell::RefCell;
 use std::io::{self, Write};

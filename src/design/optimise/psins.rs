@@ -1,0 +1,1 @@
+//! PSINS turntable tables (task 4).
