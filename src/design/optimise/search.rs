@@ -12,6 +12,7 @@ use super::objective::{evaluate, Evaluated};
 use super::rng::Rng;
 use super::space::{Candidate, Constraints, Move, Shape};
 use crate::design::par_map;
+use crate::engine::scheme::GimbalAxis;
 use crate::scenario::{Scenario, StepSpec};
 use std::collections::{HashMap, HashSet};
 
@@ -23,8 +24,9 @@ const PATIENCE: usize = 5;
 const TRIES: usize = 40 * BATCH;
 /// Interior golden-section points for the rate and for the dwell.
 const GOLDEN_POINTS: usize = 8;
-/// Family members kept at each level to be doubled.
-const FAMILY_KEEP: usize = 3;
+/// Family members of each kind (single-axis, dual-axis) kept at each level to be doubled: four,
+/// so that every dual-axis base is doubled at least once.
+const FAMILY_KEEP: usize = 4;
 /// Starts of the local search taken from the families and presets.
 const STARTS: usize = 3;
 /// Random moves of a kick.
@@ -264,8 +266,8 @@ impl<'a> Search<'a> {
         }
     }
 
-    /// The families level by level: the bases, then the doublings of the best few of each level
-    /// until they would pass the most turns a period.
+    /// The families level by level: the bases, then the doublings of the best few of each kind
+    /// at each level until they would pass the most turns a period.
     fn families(&mut self, rate_deg_s: f64, dwell_s: f64) -> Vec<Scored> {
         let mut level: Vec<Vec<Move>> = bases();
         let mut all: Vec<Scored> = Vec::new();
@@ -282,8 +284,16 @@ impl<'a> Search<'a> {
                 .collect();
             let mut scored = self.score(candidates);
             scored.sort_by(|a, b| a.1.total_cmp(&b.1));
+            // The best of each kind go on: a budget a single axis serves best at eight turns can
+            // still be served better by a dual-axis sixteen.
+            let dual = |c: &Candidate| c.moves.iter().any(|m| m.axis == GimbalAxis::Inner);
+            let kept = scored
+                .iter()
+                .filter(|(c, _)| !dual(c))
+                .take(FAMILY_KEEP)
+                .chain(scored.iter().filter(|(c, _)| dual(c)).take(FAMILY_KEEP));
             let mut next: Vec<Vec<Move>> = Vec::new();
-            for (c, _) in scored.iter().take(FAMILY_KEEP) {
+            for (c, _) in kept {
                 for d in doublings(&c.moves) {
                     if !next.contains(&d) {
                         next.push(d);
