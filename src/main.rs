@@ -86,6 +86,16 @@ enum Command {
     },
     /// Search rotation schemes for the smallest budget (largest rms position error over the run).
     Optimise(OptimiseArgs),
+    /// Print a scenario with the custom steps of a PSINS turntable table (`rotparas` rows).
+    ImportPsins {
+        /// The table: rows `k Ubx Uby Ubz angle_deg T [T0 [T1]]`.
+        file: PathBuf,
+    },
+    /// Print the scheme of a scenario file as PSINS turntable rows.
+    ExportPsins {
+        /// The scenario (TOML, see docs/scenario-format.md).
+        file: PathBuf,
+    },
 }
 
 /// `optimise`'s flags (docs/scenario-format.md).
@@ -155,6 +165,8 @@ fn main() -> ExitCode {
             monte_carlo.map(|n| (n as usize, seed)),
         ),
         Some(Command::Optimise(args)) => run_optimise(&args),
+        Some(Command::ImportPsins { file }) => run_import_psins(&file),
+        Some(Command::ExportPsins { file }) => run_export_psins(&file),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -470,4 +482,26 @@ fn run_optimise(args: &OptimiseArgs) -> Result<(), Failure> {
             rins_explorer::report::optimise::write_optimise_summary(w, &scenario.name, &outcome)
         }
     })
+}
+
+fn run_import_psins(file: &Path) -> Result<(), Failure> {
+    // Size first, as for a scenario: a path to a device must not fill memory.
+    let bytes = rins_explorer::scenario::read_scenario_bytes(file)
+        .map_err(|e| Failure::BadInput(e.to_string()))?;
+    let text = String::from_utf8(bytes)
+        .map_err(|_| Failure::BadInput(format!("{}: not a text file", file.display())))?;
+    let name = file.file_stem().map_or_else(
+        || "PSINS table".to_owned(),
+        |s| s.to_string_lossy().into_owned(),
+    );
+    let scenario = rins_explorer::design::optimise::psins::import(&text, &name)
+        .map_err(|e| Failure::BadInput(format!("{}: {e}", file.display())))?;
+    write_stdout(|w| write!(w, "{}", scenario.to_toml_string()))
+}
+
+fn run_export_psins(file: &Path) -> Result<(), Failure> {
+    let scenario = load(file)?;
+    let table = rins_explorer::design::optimise::psins::export(&scenario)
+        .map_err(|e| Failure::BadInput(format!("{}: {e}", file.display())))?;
+    write_stdout(|w| write!(w, "{table}"))
 }

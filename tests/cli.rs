@@ -637,3 +637,61 @@ fn optimise_prints_a_best_scheme_that_budget_confirms() {
     assert_refused(&bad, &["no scheme keeps to them"]);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `import-psins` prints a scenario `simulate` runs; `export-psins` writes its scheme back as the
+/// table's 16 rows; a row the gimbals cannot make exits 2 naming it (issue 19).
+#[test]
+fn psins_tables_import_and_export() {
+    let dir = tempdir();
+    let table = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/psins_improved_16_yz.txt");
+    let out = run(&["import-psins", table.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let toml = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        toml.contains("preset = \"custom\"") && toml.contains("heading_deg = -90.0"),
+        "{toml}"
+    );
+    let file = dir.join("imported.toml");
+    std::fs::write(&file, &toml).unwrap();
+    let sim = run(&["simulate", file.to_str().unwrap(), "--json"]);
+    assert!(
+        sim.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sim.stderr)
+    );
+    let v: Value = serde_json::from_slice(&sim.stdout).unwrap();
+    let period = v["period_s"].as_f64().unwrap();
+    assert!(
+        (period - 16.0 * (315.6 + 2.0 * 157.8)).abs() < 1e-9,
+        "{period}"
+    );
+
+    let out = run(&["export-psins", file.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let rows: Vec<&str> = text.lines().filter(|l| !l.starts_with('%')).collect();
+    assert_eq!(rows.len(), 16, "{text}");
+    assert_eq!(rows[1], "2 0 1 0 -180 315.6 157.8 157.8", "{text}");
+
+    let bad = dir.join("bad.txt");
+    std::fs::write(&bad, "1 1 0 0 90 10\n2 0 0 1 180 10\n").unwrap();
+    assert_refused(
+        &run(&["import-psins", bad.to_str().unwrap()]),
+        &["row 2 (line 2)", "bad.txt"],
+    );
+    let static_file = dir.join("static.toml");
+    std::fs::write(&static_file, "[scheme]\npreset = \"static\"\n").unwrap();
+    assert_refused(
+        &run(&["export-psins", static_file.to_str().unwrap()]),
+        &["never turns"],
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -313,3 +313,197 @@ fn every_scheme_reported_keeps_to_the_constraints() {
             <= preset_figure(&out, SchemePreset::Static) * (1.0 + 1e-9)
     );
 }
+
+mod psins {
+    use super::*;
+    use rins_explorer::design::optimise::psins::{export, import, rows_of};
+    use rins_explorer::design::optimise::psins_table::parse;
+    use rins_explorer::engine::scheme::GimbalAxis;
+
+    fn table(name: &str) -> String {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data")
+            .join(name);
+        std::fs::read_to_string(path).unwrap()
+    }
+
+    /// The gimbal turns of a step list, deg.
+    fn turns(steps: &[StepSpec]) -> Vec<(GimbalAxis, f64)> {
+        steps
+            .iter()
+            .filter_map(|s| match *s {
+                StepSpec::Rotate {
+                    axis, angle_deg, ..
+                } => Some((axis, angle_deg)),
+                StepSpec::Dwell { .. } => None,
+            })
+            .collect()
+    }
+
+    /// The same scheme: the same steps, a turn's rate to rounding (it comes back as `a / (a / T)`).
+    fn assert_same_steps(a: &[StepSpec], b: &[StepSpec]) {
+        assert_eq!(a.len(), b.len());
+        for (x, y) in a.iter().zip(b) {
+            match (*x, *y) {
+                (
+                    StepSpec::Rotate {
+                        axis: ax,
+                        angle_deg: aa,
+                        rate_deg_s: ar,
+                    },
+                    StepSpec::Rotate {
+                        axis: bx,
+                        angle_deg: ba,
+                        rate_deg_s: br,
+                    },
+                ) => {
+                    assert_eq!((ax, aa), (bx, ba));
+                    assert!((ar - br).abs() <= 1e-12 * ar, "{ar} against {br}");
+                }
+                _ => assert_eq!(x, y),
+            }
+        }
+    }
+
+    use GimbalAxis::{Inner as I, Outer as O};
+
+    #[test]
+    fn the_two_axis_demo_imports_as_gimbal_turns_and_runs() {
+        let s = import(&table("psins_two_axis_16.txt"), "demo").unwrap();
+        assert_eq!(s.imu.heading_deg, 0.0);
+        assert_eq!(s.scheme.preset, SchemePreset::Custom);
+        // 16 turns, each between a dwell of T0 and one of T1.
+        assert_eq!(s.scheme.steps.len(), 48);
+        assert_eq!(s.scheme.steps[0], StepSpec::Dwell { dwell_s: 157.8 });
+        // A turn about body z with the inner gimbal at 180 deg is the outer gimbal the other way.
+        let first_eight = [
+            (O, 180.0),
+            (I, -180.0),
+            (O, -180.0),
+            (I, -180.0),
+            (I, -180.0),
+            (O, -180.0),
+            (I, -180.0),
+            (O, 180.0),
+        ];
+        assert_eq!(turns(&s.scheme.steps)[..8], first_eight);
+        let input = s.to_input().unwrap();
+        assert!(input.scheme.returns_to_start());
+        assert!((input.scheme.period_s() - 16.0 * (315.6 + 2.0 * 157.8)).abs() < 1e-9);
+        let run = rins_explorer::design::run(&s).unwrap();
+        assert_eq!(run.final_sample.t_s, 24.0 * 3600.0);
+    }
+
+    #[test]
+    fn import_export_import_gives_the_same_scheme() {
+        for name in [
+            "psins_two_axis_16.txt",
+            "psins_improved_16.txt",
+            "psins_improved_16_yz.txt",
+        ] {
+            let text = table(name);
+            let first = import(&text, name).unwrap();
+            let exported = export(&first).unwrap();
+            let again = import(&exported, name).unwrap();
+            assert_eq!(again.imu.heading_deg, first.imu.heading_deg, "{name}");
+            assert_same_steps(&first.scheme.steps, &again.scheme.steps);
+            // The rows come back as written (the k column is an index: not read).
+            let original = parse(&text).unwrap();
+            let rows = rows_of(&first).unwrap();
+            assert_eq!(rows.len(), original.len());
+            for (r, (_, o)) in rows.iter().zip(&original) {
+                assert!(
+                    (r.axis - o.axis).norm() < 1e-12,
+                    "{name}: {r:?} against {o:?}"
+                );
+                assert_eq!((r.angle_deg, r.t0_s, r.t1_s), (o.angle_deg, o.t0_s, o.t1_s));
+                assert!((r.t_s - o.t_s).abs() < 1e-12 * o.t_s);
+            }
+        }
+    }
+
+    #[test]
+    fn the_y_z_table_is_the_x_z_table_at_heading_minus_90() {
+        let xz = import(&table("psins_improved_16.txt"), "xz").unwrap();
+        let yz = import(&table("psins_improved_16_yz.txt"), "yz").unwrap();
+        assert_eq!(yz.imu.heading_deg, -90.0);
+        assert_eq!(xz.scheme.steps, yz.scheme.steps);
+    }
+
+    /// The demo's reordering is what the search's families call pair-swapped: under gyro mounting
+    /// sigmas it beats the plain 16.
+    #[test]
+    fn the_improved_16_beats_the_demo_16_under_mounting_sigmas() {
+        let s = scenario(
+            "latitude_deg = 34.0\n[gyro_mounting_arcsec_sigma]\nxy = 5.0\nxz = 5.0\nyx = 5.0\nyz = 5.0\nzx = 5.0\nzy = 5.0\n[run]\nduration_h = 24.0\n",
+        );
+        let fig = |name: &str| {
+            let t = import(&table(name), name).unwrap();
+            evaluate(&s, &t.scheme.steps)
+                .unwrap()
+                .max_position_error_m_rms
+        };
+        let plain = fig("psins_two_axis_16.txt");
+        let improved = fig("psins_improved_16.txt");
+        assert!(improved < 0.6 * plain, "{improved} against {plain}");
+    }
+
+    #[test]
+    fn a_preset_exports_and_comes_back() {
+        let mut s = Scenario::default();
+        s.scheme.preset = SchemePreset::DualAxis8;
+        s.scheme.rate_deg_s = 9.0;
+        s.scheme.dwell_s = 60.0;
+        let back = import(&export(&s).unwrap(), "d8").unwrap();
+        assert_same_steps(
+            &back.scheme.steps,
+            &preset_steps(&s, SchemePreset::DualAxis8).unwrap(),
+        );
+        s.scheme.preset = SchemePreset::Static;
+        assert!(export(&s).unwrap_err().contains("never turns"));
+    }
+
+    #[test]
+    fn rows_the_gimbals_cannot_make_are_refused_naming_the_row() {
+        let refused = |text: &str, words: &[&str]| {
+            let e = import(text, "t").unwrap_err();
+            for w in words {
+                assert!(e.contains(w), "{e:?} should mention {w:?}");
+            }
+        };
+        // About body z with the inner gimbal at 90 deg: body z is horizontal then.
+        refused(
+            "1 1 0 0 90 10\n% a comment\n2 0 0 1 180 10\n",
+            &[
+                "row 2 (line 3)",
+                "body z only with the inner gimbal at 0 or 180",
+            ],
+        );
+        // About body y with the inner gimbal at 180 deg (heading 0: body x is the inner axis).
+        refused(
+            "1 1 0 0 180 10\n2 0 1 0 90 10\n",
+            &["row 2 (line 2)", "no gimbal"],
+        );
+        // Neither vertical nor horizontal.
+        refused("1 1 0 1 90 10\n", &["row 1 (line 1)", "neither body z"]);
+        refused("1 0 0 1 90 0\n", &["row 1", "T > 0"]);
+        // 1800 deg/s: the scenario's limit, said of the row.
+        refused(
+            "1 0 0 1 180 20\n2 1 0 0 180 0.1\n",
+            &["row 2 (line 2)", "rate"],
+        );
+        refused("1 0 0 1 180 RT\n", &["row 1", "\"RT\""]);
+        refused("% only a comment\n", &["no rows"]);
+        // About body y with the inner gimbal at 90 deg: the outer axis is body y then.
+        let s = import(
+            "1 1 0 0 90 10 0 0\n2 0 1 0 180 20 0 0\n3 1 0 0 -90 10 0 0\n",
+            "t",
+        )
+        .unwrap();
+        assert_eq!(turns(&s.scheme.steps), [(I, 90.0), (O, 180.0), (I, -90.0)]);
+        // Columns 7 and 8 left out: T0 = 10 s, T1 = T0.
+        let s = import("1 0 0 1 180 20\n", "t").unwrap();
+        assert_eq!(s.scheme.steps[0], StepSpec::Dwell { dwell_s: 10.0 });
+        assert_eq!(s.scheme.steps[2], StepSpec::Dwell { dwell_s: 10.0 });
+    }
+}

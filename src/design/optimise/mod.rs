@@ -18,6 +18,7 @@ pub mod objective;
 pub mod pareto;
 pub mod presets;
 pub mod psins;
+pub mod psins_table;
 pub mod rng;
 pub mod search;
 pub mod space;
