@@ -19,7 +19,7 @@ use std::collections::{HashMap, HashSet};
 /// Candidates evaluated together (in parallel natively).
 const BATCH: usize = 8;
 /// Batches without improvement before a descent stops.
-const PATIENCE: usize = 5;
+const PATIENCE: usize = 12;
 /// Draws tried for one batch of new neighbours.
 const TRIES: usize = 40 * BATCH;
 /// Interior golden-section points for the rate and for the dwell.
