@@ -410,59 +410,70 @@ fn run_budget(
             }
             write_value(&mut w, &v)
         } else {
-            let last = result.final_sample();
-            writeln!(w, "scenario: {}", scenario.name)?;
-            writeln!(
-                w,
-                "rms position error at {:.1} h: {:.1} m (nominal {:.1} m)",
-                last.t_s / 3600.0,
-                last.position_error_m_rms,
-                result.nominal.final_sample.position_error_m
-            )?;
-            let max = result.max_sample();
-            writeln!(
-                w,
-                "largest rms position error: {:.1} m at {:.1} h",
-                max.position_error_m_rms,
-                max.t_s / 3600.0
-            )?;
-            if result.terms.is_empty() && result.noise.is_empty() {
-                writeln!(
-                    w,
-                    "no term has a sigma: add <table>_sigma tables (or random-error tables) to the file"
-                )?;
-            }
-            if let Some(mc) = &draws {
-                writeln!(
-                    w,
-                    "Monte Carlo, {} draws: rms position error {:.1} m",
-                    mc.position_errors_m.len(),
-                    mc.rms_position_error_m()
-                )?;
-            }
-            for t in &result.terms {
-                writeln!(
-                    w,
-                    "  {:<34} sigma {:>10} {:<6} {:>6.1} % of the position variance",
-                    t.term.name(),
-                    t.sigma,
-                    t.term.table.unit(),
-                    100.0 * t.position_variance_share
-                )?;
-            }
-            for n in &result.noise {
-                writeln!(
-                    w,
-                    "  {:<34} noise {:>10} {:<11} {:>6.1} % of the position variance (no calibration removes it)",
-                    n.name(),
-                    n.value,
-                    n.table.unit(),
-                    100.0 * n.position_variance_share
-                )?;
-            }
-            Ok(())
+            write_budget_summary(&mut w, &scenario.name, &result, draws.as_ref())
         }
     })
+}
+
+/// The budget as text: the rms at the end and at its largest, the Monte Carlo's rms, and each
+/// term's share (constant terms, then the noise, which no calibration removes).
+fn write_budget_summary(
+    w: &mut dyn Write,
+    name: &str,
+    result: &rins_explorer::design::budget::Budget,
+    draws: Option<&rins_explorer::design::monte_carlo::MonteCarlo>,
+) -> std::io::Result<()> {
+    let last = result.final_sample();
+    writeln!(w, "scenario: {name}")?;
+    writeln!(
+        w,
+        "rms position error at {:.1} h: {:.1} m (nominal {:.1} m)",
+        last.t_s / 3600.0,
+        last.position_error_m_rms,
+        result.nominal.final_sample.position_error_m
+    )?;
+    let max = result.max_sample();
+    writeln!(
+        w,
+        "largest rms position error: {:.1} m at {:.1} h",
+        max.position_error_m_rms,
+        max.t_s / 3600.0
+    )?;
+    if result.terms.is_empty() && result.noise.is_empty() {
+        writeln!(
+            w,
+            "no term has a sigma: add <table>_sigma tables (or random-error tables) to the file"
+        )?;
+    }
+    if let Some(mc) = draws {
+        writeln!(
+            w,
+            "Monte Carlo, {} draws: rms position error {:.1} m",
+            mc.position_errors_m.len(),
+            mc.rms_position_error_m()
+        )?;
+    }
+    for t in &result.terms {
+        writeln!(
+            w,
+            "  {:<34} sigma {:>10} {:<6} {:>6.1} % of the position variance",
+            t.term.name(),
+            t.sigma,
+            t.term.table.unit(),
+            100.0 * t.position_variance_share
+        )?;
+    }
+    for n in &result.noise {
+        writeln!(
+            w,
+            "  {:<34} noise {:>10} {:<11} {:>6.1} % of the position variance (no calibration removes it)",
+            n.name(),
+            n.value,
+            n.table.unit(),
+            100.0 * n.position_variance_share
+        )?;
+    }
+    Ok(())
 }
 
 fn run_optimise(args: &OptimiseArgs) -> Result<(), Failure> {
