@@ -176,10 +176,7 @@ pub fn budget_run(scenario: &Scenario) -> Result<SimulationOutput, FieldError> {
 
 /// `[north, east]` position error of a state, m.
 pub fn position_ne_m(state: &NavErrorState, earth: &EarthAtLatitude) -> Vector2<f64> {
-    Vector2::new(
-        earth.r_m_m * state.dlat_rad,
-        earth.r_n_m * earth.latitude_rad.cos() * state.dlon_rad,
-    )
+    state.position_ne_m(earth)
 }
 
 /// The spec of one term's run.

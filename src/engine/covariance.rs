@@ -170,13 +170,13 @@ pub fn propagate_covariance_with(
 
 /// The `[north, east]` rows of a source's state: `R_M dL` and `R_N cos L dlambda`.
 fn position_rows(disc: &NoiseDiscretisation) -> PositionRows {
-    let earth = disc.input().earth();
+    let scale = disc.input().earth().metres_per_rad_north_east();
     let north = NavErrorState {
-        dlat_rad: earth.r_m_m,
+        dlat_rad: scale.x,
         ..NavErrorState::default()
     };
     let east = NavErrorState {
-        dlon_rad: earth.r_n_m * earth.latitude_rad.cos(),
+        dlon_rad: scale.y,
         ..NavErrorState::default()
     };
     let mut rows = PositionRows::zeros();

@@ -70,6 +70,13 @@ impl EarthAtLatitude {
         Vector3::new(0.0, EARTH_RATE_RAD_S * c, EARTH_RATE_RAD_S * s)
     }
 
+    /// Metres of horizontal position per radian of latitude and of longitude error,
+    /// `[R_M, R_N cos L]`: the one home of the north and east scales
+    /// (`north = R_M dL`, `east = R_N cos L dlambda`).
+    pub fn metres_per_rad_north_east(&self) -> nalgebra::Vector2<f64> {
+        nalgebra::Vector2::new(self.r_m_m, self.r_n_m * self.latitude_rad.cos())
+    }
+
     /// The specific force the level, stationary accelerometers sense, `f^n = [0, 0, g]`.
     pub fn f_n(&self) -> Vector3<f64> {
         Vector3::new(0.0, 0.0, self.g_mps2)

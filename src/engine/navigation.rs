@@ -61,11 +61,16 @@ impl NavErrorState {
         x
     }
 
+    /// The `[north, east]` position error `[R_M dL, R_N cos L dlambda]`, m.
+    pub fn position_ne_m(&self, earth: &EarthAtLatitude) -> Vector2<f64> {
+        let scale = earth.metres_per_rad_north_east();
+        Vector2::new(scale.x * self.dlat_rad, scale.y * self.dlon_rad)
+    }
+
     /// Horizontal position error `sqrt((R_M dL)^2 + (R_N cos L dlambda)^2)`, m.
     pub fn position_error_m(&self, earth: &EarthAtLatitude) -> f64 {
-        let north_m = earth.r_m_m * self.dlat_rad;
-        let east_m = earth.r_n_m * earth.latitude_rad.cos() * self.dlon_rad;
-        north_m.hypot(east_m)
+        let ne = self.position_ne_m(earth);
+        ne.x.hypot(ne.y)
     }
 }
 

@@ -157,11 +157,8 @@ pub fn angle_bands(budget: &Budget, c: usize) -> Bands {
 
 /// The North (`north = true`) or East position error (m) of the budget's series.
 pub fn position_bands(budget: &Budget, earth: &EarthAtLatitude, north: bool) -> Bands {
-    let scale = if north {
-        earth.r_m_m
-    } else {
-        earth.r_n_m * earth.latitude_rad.cos()
-    };
+    let scales = earth.metres_per_rad_north_east();
+    let scale = if north { scales.x } else { scales.y };
     let pick = |x: &crate::engine::navigation::NavErrorState| {
         if north {
             x.dlat_rad
