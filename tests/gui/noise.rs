@@ -73,5 +73,18 @@ fn the_error_budget_lists_the_noise_and_says_so() {
     assert_eq!(shown.noise.len(), 1);
     assert!(shown.noise[0].position_variance_share > 0.5);
     // The share chart names the noise term as noise.
-    h.get_by_label_contains("gyro_arw_deg_rt_h.y (noise)");
+    h.get_by_label_contains("N_g y (noise)");
+    // And the Monte Carlo draws it (the noise alone is something to check).
+    for _ in 0..2000 {
+        h.step();
+        if h.state()
+            .design()
+            .monte_carlo_job()
+            .is_some_and(Job::is_finished)
+        {
+            break;
+        }
+    }
+    let mc = h.state().design().monte_carlo_job().unwrap();
+    assert_eq!(mc.outputs().len(), 20);
 }

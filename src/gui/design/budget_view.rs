@@ -639,13 +639,27 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
     }
 }
 
+/// The controls' symbol of a random error's table.
+fn noise_symbol(table: crate::scenario::NoiseTable) -> &'static str {
+    use crate::scenario::NoiseTable as T;
+    match table {
+        T::GyroArw => "N_g",
+        T::GyroBiasInstability => "s_g",
+        T::AccelVrw => "N_a",
+        T::AccelBiasInstability => "s_a",
+        T::GyroBiasCorrelation => "tau_g",
+        T::AccelBiasCorrelation => "tau_a",
+    }
+}
+
 /// The share chart's rows, `(label, hover, share)`: the first [`SHARE_ROWS`] terms (constant
 /// and noise together, largest share first; a noise term says it is noise), then the rest
 /// together.
 fn share_rows(budget: &Budget) -> Vec<(String, String, f64)> {
     let noise = budget.noise.iter().map(|n| {
         (
-            format!("{} (noise)", n.name()),
+            // Short, so that "(noise)" is never cut off; the hover names the table.
+            format!("{} {} (noise)", noise_symbol(n.table), n.axis.key()),
             format!(
                 "{} = {} {}: random noise, which no calibration removes and no rotation \
                  cancels; only a better sensor lowers it",
@@ -697,7 +711,7 @@ fn monte_carlo_ui(
     };
     let values: Vec<f64> = job.outputs().iter().map(|(_, r)| *r).collect();
     if values.is_empty() {
-        ui.weak("no draws (no term has a sigma)");
+        ui.weak("no draws (no term has a sigma and there is no random error)");
         return;
     }
     // Five sigma (the whole spread, sqrt of the covariance's trace) either side of the mean

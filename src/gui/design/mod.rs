@@ -453,10 +453,11 @@ impl DesignViews {
         ) {
             self.restarts += 1;
         }
-        // Without a sigma every draw is the nominal run: nothing to check.
+        // Without a sigma or a random error every draw is the nominal run: nothing to check.
         let has_sigma = ErrorTerm::all()
             .into_iter()
-            .any(|t| scenario.sigma(t) > 0.0);
+            .any(|t| scenario.sigma(t) > 0.0)
+            || !scenario.noise_terms().is_empty();
         let draws = if has_sigma { self.draws.draws } else { 0 };
         let seed = self.draws.seed;
         if ensure(
