@@ -211,6 +211,18 @@ impl NoiseTable {
         }
     }
 
+    /// The symbol the apps show for this table (`N_g`, `s_g`, `tau_g`, ...).
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            NoiseTable::GyroArw => "N_g",
+            NoiseTable::GyroBiasInstability => "s_g",
+            NoiseTable::GyroBiasCorrelation => "tau_g",
+            NoiseTable::AccelVrw => "N_a",
+            NoiseTable::AccelBiasInstability => "s_a",
+            NoiseTable::AccelBiasCorrelation => "tau_a",
+        }
+    }
+
     /// The table's unit as the file writes it.
     pub const fn unit(self) -> &'static str {
         self.limit().unit

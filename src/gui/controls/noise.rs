@@ -9,9 +9,9 @@ use crate::scenario::{Axis, NoiseTable, Scenario};
 use eframe::egui;
 use std::borrow::Cow;
 
-/// A table as the panel shows it: the table, its symbol, and what its tooltip says (`{k}` the
-/// axis); the unit and range come from the table's limit.
-type NoiseEntry = (NoiseTable, &'static str, &'static str);
+/// A table as the panel shows it: the table and what its tooltip says (`{k}` the axis); the
+/// symbol, unit and range are the table's.
+type NoiseEntry = (NoiseTable, &'static str);
 
 /// Each group: its title and its tables.
 const NOISE_GROUPS: [(&str, &[NoiseEntry]); 4] = [
@@ -19,7 +19,6 @@ const NOISE_GROUPS: [(&str, &[NoiseEntry]); 4] = [
         "Gyro angle random walk  N_g (noise)",
         &[(
             NoiseTable::GyroArw,
-            "N_g",
             "gyro angle random walk on body axis {k}: white rate noise of PSD N_g², an angle \
              variance N_g²·t (1 °/sqrt(h) = (π/180)/60 rad/sqrt(s) = 0.0167 °/h/sqrt(Hz)). No rotation \
              changes it: C·Q·C^T = Q",
@@ -30,14 +29,12 @@ const NOISE_GROUPS: [(&str, &[NoiseEntry]); 4] = [
         &[
             (
                 NoiseTable::GyroBiasInstability,
-                "s_g",
                 "gyro bias instability on body axis {k}: a first-order Gauss-Markov bias \
                  b' = −b/τ + w of steady-state 1-sigma s. Rotation modulates it like a constant \
                  bias when τ is long against the scheme's period, not when it is short",
             ),
             (
                 NoiseTable::GyroBiasCorrelation,
-                "tau_g",
                 "the correlation time τ of that bias on body axis {k} (default 3600 s)",
             ),
         ],
@@ -46,7 +43,6 @@ const NOISE_GROUPS: [(&str, &[NoiseEntry]); 4] = [
         "Accelerometer velocity random walk  N_a (noise)",
         &[(
             NoiseTable::AccelVrw,
-            "N_a",
             "accelerometer velocity random walk on body axis {k}: white force noise of PSD \
              N_a², a velocity variance N_a²·t (1 µg/sqrt(Hz) = 9.80665e-6 m/s²/sqrt(Hz))",
         )],
@@ -56,13 +52,11 @@ const NOISE_GROUPS: [(&str, &[NoiseEntry]); 4] = [
         &[
             (
                 NoiseTable::AccelBiasInstability,
-                "s_a",
                 "accelerometer bias instability on body axis {k}: a Gauss-Markov bias of \
                  steady-state 1-sigma s (µg)",
             ),
             (
                 NoiseTable::AccelBiasCorrelation,
-                "tau_a",
                 "the correlation time τ of that bias on body axis {k} (default 3600 s)",
             ),
         ],
@@ -74,12 +68,12 @@ fn noise_row(
     ui: &mut egui::Ui,
     scenario: &mut Scenario,
     errors: &mut FieldErrors,
-    (table, symbol, meaning): NoiseEntry,
+    (table, meaning): NoiseEntry,
     axis: Axis,
 ) -> bool {
     let limit = table.limit();
     let k = axis.key();
-    let symbol = format!("{symbol}_{k}");
+    let symbol = format!("{}_{k}", table.symbol());
     let tooltip = format!(
         "{symbol}: {}, {} ({} to {} {}).",
         meaning.replace("{k}", k),
@@ -110,7 +104,7 @@ pub(super) fn noise_groups(
 ) -> bool {
     let mut changed = false;
     for (title, tables) in NOISE_GROUPS {
-        let on = tables.iter().any(|&(t, _, _)| {
+        let on = tables.iter().any(|&(t, _)| {
             !t.is_correlation() && Axis::ALL.iter().any(|&a| scenario.noise_value(t, a) != 0.0)
         });
         let header = if on {

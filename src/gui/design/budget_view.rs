@@ -639,19 +639,6 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
     }
 }
 
-/// The controls' symbol of a random error's table.
-fn noise_symbol(table: crate::scenario::NoiseTable) -> &'static str {
-    use crate::scenario::NoiseTable as T;
-    match table {
-        T::GyroArw => "N_g",
-        T::GyroBiasInstability => "s_g",
-        T::AccelVrw => "N_a",
-        T::AccelBiasInstability => "s_a",
-        T::GyroBiasCorrelation => "tau_g",
-        T::AccelBiasCorrelation => "tau_a",
-    }
-}
-
 /// The share chart's rows, `(label, hover, share)`: the first [`SHARE_ROWS`] terms (constant
 /// and noise together, largest share first; a noise term says it is noise), then the rest
 /// together.
@@ -659,7 +646,7 @@ fn share_rows(budget: &Budget) -> Vec<(String, String, f64)> {
     let noise = budget.noise.iter().map(|n| {
         (
             // Short, so that "(noise)" is never cut off; the hover names the table.
-            format!("{} {} (noise)", noise_symbol(n.table), n.axis.key()),
+            format!("{} {} (noise)", n.table.symbol(), n.axis.key()),
             format!(
                 "{} = {} {}: random noise, which no calibration removes and no rotation \
                  cancels; only a better sensor lowers it",
