@@ -14,6 +14,16 @@ fn run(args: &[&str]) -> Output {
         .expect("the binary runs")
 }
 
+/// `text` written as `name` in a folder of its own under the temp dir (tagged `tag`): the folder
+/// (to remove when done) and the file.
+fn scenario_in_temp(tag: &str, name: &str, text: &str) -> (PathBuf, PathBuf) {
+    let dir = std::env::temp_dir().join(format!("rins-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join(name);
+    std::fs::write(&file, text).unwrap();
+    (dir, file)
+}
+
 fn scenarios() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> =
         std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios"))
@@ -66,10 +76,7 @@ fn the_readmes_simulate_example_is_what_the_command_prints() {
         .split_once("$ rins-explorer simulate tilted.toml --json\n")
         .unwrap();
     let json = rest.split("\n```").next().unwrap();
-    let dir = std::env::temp_dir().join(format!("rins-readme-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("tilted.toml");
-    std::fs::write(&file, toml).unwrap();
+    let (dir, file) = scenario_in_temp("readme", "tilted.toml", toml);
     let out = run(&["simulate", file.to_str().unwrap(), "--json"]);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(
@@ -85,15 +92,12 @@ fn the_readmes_simulate_example_is_what_the_command_prints() {
 
 #[test]
 fn budget_json_lists_random_errors_as_noise_terms_beside_the_constant_ones() {
-    let dir = std::env::temp_dir().join(format!("rins-noise-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("noise.toml");
-    std::fs::write(
-        &file,
+    let (dir, file) = scenario_in_temp(
+        "noise",
+        "noise.toml",
         "[gyro_bias_deg_h_sigma]\nz = 0.01\n[gyro_arw_deg_rt_h]\nx = 0.002\n\
          [gyro_bias_instability_deg_h]\ny = 0.005\n[run]\nduration_h = 6.0\n",
-    )
-    .unwrap();
+    );
     let out = run(&["budget", file.to_str().unwrap(), "--json"]);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(
@@ -441,14 +445,11 @@ fn csv_times_fall_on_an_even_grid() {
 
 #[test]
 fn compare_and_budget_print_their_json_and_refuse_bad_input() {
-    let dir = std::env::temp_dir().join(format!("rins-design-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("budget.toml");
-    std::fs::write(
-        &file,
+    let (dir, file) = scenario_in_temp(
+        "design",
+        "budget.toml",
         "[gyro_bias_deg_h]\nx = 0.01\n[gyro_bias_deg_h_sigma]\nz = 0.01\n[accel_bias_ug_sigma]\nx = 20\n[run]\nduration_h = 6\n",
-    )
-    .unwrap();
+    );
     let f = file.to_str().unwrap();
     let out = run(&[
         "compare",
@@ -523,14 +524,11 @@ fn compare_and_budget_print_their_json_and_refuse_bad_input() {
 /// `monte_carlo` key, drawn with the app's seed unless `--seed` names another.
 #[test]
 fn budget_monte_carlo_draws_with_the_documented_seed() {
-    let dir = std::env::temp_dir().join(format!("rins-mc-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("mc.toml");
-    std::fs::write(
-        &file,
+    let (dir, file) = scenario_in_temp(
+        "mc",
+        "mc.toml",
         "[gyro_bias_deg_h_sigma]\nz = 0.01\n[accel_bias_ug_sigma]\nx = 20\n[run]\nduration_h = 2\n",
-    )
-    .unwrap();
+    );
     let f = file.to_str().unwrap();
     let json = |args: &[&str]| -> Value {
         let out = run(args);
