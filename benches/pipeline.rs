@@ -105,6 +105,26 @@ fn pipeline(c: &mut Criterion) {
     group.finish();
     ship_at_sea(c);
     slow_corner(c);
+    exact_strapdown(c);
+}
+
+/// Issue 17's exact strapdown: 72 h of dual-axis-16 at rest at 100 Hz (26 million updates),
+/// gyro bias, mounting and an accelerometer bias as in `docs/performance.md`'s run, 2000
+/// samples: at most 2 s natively.
+fn exact_strapdown(c: &mut Criterion) {
+    use rins_explorer::engine::strapdown::{simulate_exact, DEFAULT_UPDATE_RATE_HZ};
+    let Ok(scheme) = Scheme::dual_axis_16(9f64.to_radians(), 30.0) else {
+        return;
+    };
+    let mut input = input(scheme);
+    input.gyro.bias_rad_s = Vector3::new(3e-8, -2e-8, 5e-8);
+    input.accel.bias_mps2 = Vector3::new(5e-4, -3e-4, 2e-4);
+    let mut group = c.benchmark_group("exact_strapdown_72h");
+    group.sample_size(10);
+    group.bench_function("dual_axis_16_at_rest_100hz", |b| {
+        b.iter(|| simulate_exact(black_box(&input), DEFAULT_UPDATE_RATE_HZ, 2000))
+    });
+    group.finish();
 }
 
 /// Issue 19's slow corner: 720 h at 1000 deg/s of schemes that never return to their start,

@@ -176,10 +176,43 @@ impl ErrorSources {
         )
     }
 
+    /// [`Self::eps_and_nabla_n`] taken apart where the asymmetry's `|w|` has its kinks: the
+    /// smooth part of `eps^n` (bias, scale factor, mounting), `nabla^n`, the body rate, and for
+    /// each axis `i` the smooth `C_b^n e_i dKa_i w_i`, which the asymmetry adds with the sign of
+    /// `w_i`: `eps^n = smooth + sum_i sign(w_i) asymmetry_n[i]`.
+    pub fn split_at_rate_zeros(&self, motion: &ImuMotion) -> SplitForcing {
+        let c_b_n = &motion.c_b_n;
+        let c_n_b = c_b_n.transpose();
+        let w_ib_b = c_n_b * (self.w_ie_n + motion.w_nb_n);
+        let f_b = c_n_b * self.f_n;
+        let smooth_dw_b = self.gyro.bias_rad_s + self.gyro_linear * w_ib_b;
+        let asymmetry = self.gyro.scale_asymmetry;
+        SplitForcing {
+            w_ib_b,
+            smooth_eps_n: c_b_n * smooth_dw_b,
+            nabla_n: c_b_n * self.accel.force_error_b_with(&self.accel_linear, &f_b),
+            asymmetry_n: std::array::from_fn(|i| c_b_n.column(i) * (asymmetry[i] * w_ib_b[i])),
+        }
+    }
+
     /// The true body rate `w_ib^b`, rad/s: what the asymmetry's `|w|` is taken of.
     pub fn w_ib_b(&self, motion: &ImuMotion) -> Vector3<f64> {
         motion.c_b_n.transpose() * (self.w_ie_n + motion.w_nb_n)
     }
+}
+
+/// The forcing at one instant with the asymmetry's `|w|` taken apart
+/// ([`ErrorSources::split_at_rate_zeros`]).
+#[derive(Clone, Copy, Debug)]
+pub struct SplitForcing {
+    /// The true body rate `w_ib^b`, rad/s.
+    pub w_ib_b: Vector3<f64>,
+    /// `eps^n` without the asymmetry, rad/s.
+    pub smooth_eps_n: Vector3<f64>,
+    /// `nabla^n`, m/s^2.
+    pub nabla_n: Vector3<f64>,
+    /// `C_b^n e_i dKa_i w_i` for each axis `i`, rad/s.
+    pub asymmetry_n: [Vector3<f64>; 3],
 }
 
 #[cfg(test)]

@@ -213,6 +213,55 @@ pub fn exp_times(a: &StateMatrix, tau_s: f64, v: &StateVector) -> StateVector {
 /// Most terms [`exp_times`] sums (it stops earlier as soon as a term adds nothing).
 const MAX_TAYLOR_TERMS: usize = 40;
 
+/// The powers `A^n` of the error model's matrix, for sums `sum_j e^{A tau_j} v_j` over many
+/// nodes at once: `sum_n A^n (sum_j tau_j^n / n! v_j)`, one matrix-vector product a term for
+/// all the nodes where [`exp_times`] takes one a term for each node.
+#[derive(Clone, Debug)]
+pub struct TaylorPowers {
+    powers: Vec<StateMatrix>,
+}
+
+impl TaylorPowers {
+    /// `A^0 .. A^(MAX_TAYLOR_TERMS - 1)`.
+    pub fn of(a: &StateMatrix) -> Self {
+        let mut powers = Vec::with_capacity(MAX_TAYLOR_TERMS);
+        let mut p = StateMatrix::identity();
+        for _ in 0..MAX_TAYLOR_TERMS {
+            powers.push(p);
+            p = a * p;
+        }
+        Self { powers }
+    }
+
+    /// `sum_j e^{A tau_j} v_j` for the `(tau_j, v_j)` of `nodes`, the series summed until a
+    /// term no longer changes the sum (as [`exp_times`] does, whose terms fall as fast).
+    pub fn sum_exp_times(&self, nodes: &[(f64, StateVector)]) -> StateVector {
+        let mut coefficients: Vec<f64> = vec![1.0; nodes.len()];
+        let mut sum = StateVector::zeros();
+        for (n, power) in self.powers.iter().enumerate() {
+            let mut moment = StateVector::zeros();
+            for ((tau_s, v), c) in nodes.iter().zip(&mut coefficients) {
+                if n > 0 {
+                    *c *= tau_s / n as f64;
+                }
+                moment += v * *c;
+            }
+            let before = sum;
+            sum += power * moment;
+            if n > 0 && sum == before {
+                break;
+            }
+        }
+        sum
+    }
+}
+
+/// The 8-point Gauss-Legendre rule on `(start_s, end_s)`: each node's time and weight, s.
+pub fn gauss_legendre_on(start_s: f64, end_s: f64) -> [(f64, f64); NODES_PER_INTERVAL] {
+    let half = 0.5 * (end_s - start_s);
+    std::array::from_fn(|k| (start_s + half * (1.0 + GL_NODES[k]), GL_WEIGHTS[k] * half))
+}
+
 /// The forced response `int_0^h e^{A (h - s)} b(s) ds` of an interval whose forcing `b` has
 /// kinks at `cuts` (offsets, sorted, strictly inside): 8-point Gauss-Legendre on each part
 /// between kinks, `e^{A (h - s_k)}` applied by [`exp_times`], so no interval map is built.

@@ -257,12 +257,7 @@ fn offset_quadrature(quadrature: &Quadrature, offsets_rad: [f64; 2]) -> Quadratu
     vehicle.heading_rad += offsets_rad[0];
     let mut sources = quadrature.sources;
     sources.m = rot_x(offsets_rad[1]) * sources.m;
-    Quadrature {
-        scheme: quadrature.scheme.clone(),
-        vehicle,
-        sources,
-        a: quadrature.a,
-    }
+    Quadrature::new(quadrature.scheme.clone(), vehicle, sources, quadrature.a)
 }
 
 /// The forced response of period 0 of `quadrature`'s run, its pieces `cycle`'s.

@@ -29,7 +29,7 @@ use super::navigation::{
 };
 use super::scheme::{is_whole_turns, Scheme, Step};
 use super::sensor_errors::{AccelErrors, GyroErrors};
-use super::vehicle::{ImuMotion, VehicleMotion};
+use super::vehicle::{ImuMotion, Side, VehicleMotion};
 use nalgebra::Vector3;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -39,6 +39,7 @@ mod output;
 mod pieces;
 mod propagation;
 mod quadrature;
+mod rate_zeros;
 mod sampler;
 
 pub use harmonic::{HarmonicOrder, PeriodSeries};
@@ -57,6 +58,7 @@ use harmonic::*;
 use pieces::*;
 use propagation::*;
 use quadrature::*;
+use rate_zeros::*;
 use sampler::*;
 
 pub use super::scheme::{cycle_periods, MAX_CYCLE_PERIODS};

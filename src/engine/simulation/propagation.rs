@@ -49,12 +49,12 @@ impl Propagation {
     /// cycle once): the cost of a few periods.
     pub fn new(input: &SimulationInput, max_samples: usize, options: PropagationOptions) -> Self {
         let earth = input.earth();
-        let quadrature = Quadrature {
-            scheme: input.scheme.clone(),
-            vehicle: input.vehicle.clone(),
-            sources: input.sources(),
-            a: error_dynamics_matrix(&earth),
-        };
+        let quadrature = Quadrature::new(
+            input.scheme.clone(),
+            input.vehicle.clone(),
+            input.sources(),
+            error_dynamics_matrix(&earth),
+        );
         let period_s = input.scheme.period_s();
         let duration_s = input.duration_s.max(0.0);
         let tolerance_s = time_tolerance_s(period_s, duration_s);
@@ -92,8 +92,12 @@ impl Propagation {
             closed_form_period_rad: input.closed_form_period_integral(),
             closed,
             done: false,
-            piece_work: if input.gyro.has_asymmetry() {
+            // A piece under the asymmetry is scanned for its kinks: at rest, cut parts build
+            // their own maps; on a moving deck, two samples more and the interpolant's scan.
+            piece_work: if input.gyro.has_asymmetry() && !input.vehicle.is_moving() {
                 1 + RATE_SCAN_POINTS
+            } else if input.gyro.has_asymmetry() {
+                2
             } else {
                 1
             },

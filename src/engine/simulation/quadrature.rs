@@ -37,9 +37,29 @@ pub(super) struct Quadrature {
     pub(super) sources: ErrorSources,
     /// The system matrix `A` of the error model.
     pub(super) a: StateMatrix,
+    /// How the asymmetry's kinks are taken on a moving deck (`None` elsewhere).
+    pub(super) rate_zeros: Option<RateZeroRule>,
 }
 
 impl Quadrature {
+    /// The forcing of `sources` on `scheme` and `vehicle`, under the error model `a`.
+    pub(super) fn new(
+        scheme: Scheme,
+        vehicle: VehicleMotion,
+        sources: ErrorSources,
+        a: StateMatrix,
+    ) -> Self {
+        let rate_zeros =
+            (vehicle.is_moving() && sources.gyro.has_asymmetry()).then(|| RateZeroRule::new(&a));
+        Self {
+            scheme,
+            vehicle,
+            sources,
+            a,
+            rate_zeros,
+        }
+    }
+
     /// The run time of `at`, s (the vehicle's motion is a function of it).
     pub(super) fn run_time_s(&self, at: StepTime) -> f64 {
         run_time_in_step_s(
@@ -48,6 +68,19 @@ impl Quadrature {
             at.step_index,
             at.offset_in_step_s,
         )
+    }
+
+    /// The IMU's attitude at `at` and its rate there as the limit from earlier times (where a
+    /// course change starts or ends at `at`, the rate of the piece that ends there).
+    pub(super) fn motion_before(&self, at: StepTime) -> ImuMotion {
+        let gimbals = self
+            .scheme
+            .state_in_step(at.period_k, at.step_index, at.offset_in_step_s);
+        if self.vehicle.is_paper_case() {
+            return ImuMotion::on_level_ground(&gimbals, &self.sources.m);
+        }
+        self.vehicle
+            .imu_motion_from(&gimbals, self.run_time_s(at), &self.sources.m, Side::Before)
     }
 
     /// The IMU's attitude and rate at `at`.
@@ -69,12 +102,18 @@ impl Quadrature {
     /// chained: `g = T_2 g_1 + g_2`.
     pub(super) fn forced(&self, map: &IntervalMap, period_k: f64, piece: &Piece) -> StateVector {
         let at = StepTime::of(period_k, piece);
+        if let Some(rule) = &self.rate_zeros {
+            if !self.has_turn_cut(at, map.h_s) {
+                return rule.forced(self, map, at);
+            }
+        }
         let cuts = self.kinks(at, map.h_s);
         if cuts.is_empty() {
             return self.smooth_forced(map, at);
         }
         if self.vehicle.is_moving() {
-            // Kinks are frequent on a moving deck: no interval maps for the parts.
+            // Kinks are frequent on a moving deck (here: a piece a course change cuts): no
+            // interval maps for the parts.
             return forced_response_in_parts(&self.a, map.h_s, &cuts, |s| {
                 let (eps, nabla) = self.sources.eps_and_nabla_n(&self.motion(at.later(s)));
                 forcing_vector(&eps, &nabla)
@@ -88,6 +127,20 @@ impl Quadrature {
             start_s = end_s;
         }
         g
+    }
+
+    /// Whether a course change starts or ends, or passes one of its cuts, within `length_s`
+    /// of `at` (the forcing's rate jumps there, so a piece's samples cannot be interpolated
+    /// across it).
+    pub(super) fn has_turn_cut(&self, at: StepTime, length_s: f64) -> bool {
+        if self.vehicle.turns.is_empty() {
+            return false;
+        }
+        let t0_s = self.run_time_s(at);
+        let mut cuts = Vec::new();
+        self.vehicle
+            .turn_cuts_inside(t0_s, t0_s + length_s, &mut cuts);
+        !cuts.is_empty()
     }
 
     /// Where the forcing has a kink within `length_s` of `at`, as offsets from `at`, sorted,
