@@ -119,6 +119,44 @@ impl Palette {
     }
 }
 
+/// `text` as SVG text content: XML's special characters escaped, and the plots' ASCII
+/// superscripts (`^n`, a caret and the letters and digits after it, as in `ε^n`) raised and
+/// set smaller, as a slide would print them.
+pub fn rich(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 16);
+    let mut rest = text;
+    while let Some(at) = rest.find('^') {
+        out.push_str(&escape(&rest[..at]));
+        let after = &rest[at + 1..];
+        let len = after
+            .find(|c: char| !c.is_ascii_alphanumeric())
+            .unwrap_or(after.len());
+        if len == 0 {
+            out.push('^');
+        } else {
+            out.push_str("<tspan baseline-shift=\"super\" font-size=\"70%\">");
+            out.push_str(&escape(&after[..len]));
+            out.push_str("</tspan>");
+        }
+        rest = &after[len..];
+    }
+    out.push_str(&escape(rest));
+    out
+}
+
+/// `text` as [`rich`] reads: its superscripts' carets gone.
+pub fn plain(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        let script = c == '^' && chars.peek().is_some_and(char::is_ascii_alphanumeric);
+        if !script {
+            out.push(c);
+        }
+    }
+    out
+}
+
 /// `text` with XML's special characters escaped.
 pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
@@ -225,7 +263,7 @@ pub fn to_svg(figure: &Figure, size: FigureSize, background: Background) -> Stri
         "<text x=\"{margin:.1}\" y=\"{title_base:.1}\" font-size=\"{:.1}\" font-weight=\"bold\" fill=\"{}\">{}</text>",
         t.title,
         pal.ink,
-        escape(&figure.title)
+        rich(&figure.title)
     );
     for (item, &(x, y)) in figure.legend.iter().zip(&places) {
         legend_entry(&mut svg, item, x, y, &t, &pal);
@@ -286,7 +324,7 @@ fn legend_entry(svg: &mut String, item: &LegendItem, x: f64, y: f64, t: &Type, p
         x + sample_width(item, t) + 8.0 * t.scale,
         t.legend,
         pal.ink,
-        escape(&item.text)
+        rich(&item.text)
     );
 }
 
@@ -349,7 +387,7 @@ fn axes(
         f.bottom + tick_len + t.tick * 1.3 + t.label,
         t.label,
         pal.ink,
-        escape(&figure.x_label)
+        rich(&figure.x_label)
     );
     let (yx, yy) = (16.0 * t.scale + t.label * 0.9, 0.5 * (f.top + f.bottom));
     let _ = writeln!(
@@ -357,7 +395,7 @@ fn axes(
         "<text class=\"y-label\" x=\"{yx:.1}\" y=\"{yy:.1}\" text-anchor=\"middle\" font-size=\"{:.1}\" fill=\"{}\" transform=\"rotate(-90 {yx:.1} {yy:.1})\">{}</text>\n</g>",
         t.label,
         pal.ink,
-        escape(&figure.y_label)
+        rich(&figure.y_label)
     );
 }
 
@@ -603,6 +641,7 @@ pub fn figure_band(
     let out = envelope::runs(&columns)
         .map(|run| {
             let (xs, lo, hi) = envelope::band(run, window_columns);
+            let (xs, lo, hi) = through_middles(&xs, &lo, &hi);
             let mut band: Vec<[f64; 2]> = xs.iter().zip(&hi).map(|(&x, &y)| to_px(x, y)).collect();
             band.extend(xs.iter().zip(&lo).rev().map(|(&x, &y)| to_px(x, y)));
             let trend = envelope::trend(run, window_columns)
@@ -613,4 +652,34 @@ pub fn figure_band(
         })
         .collect();
     Some(out)
+}
+
+/// A band of [`envelope::band`] (each column's extremes at both its edges: steps, which cover
+/// the screen's pixels exactly) as a slide draws it: a vertex at each column's middle, and the
+/// first and last columns' outer edges, so the edges run smooth between columns.
+fn through_middles(xs: &[f64], lo: &[f64], hi: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let columns = xs.len() / 2;
+    let mut out = (
+        Vec::with_capacity(columns + 2),
+        Vec::with_capacity(columns + 2),
+        Vec::with_capacity(columns + 2),
+    );
+    let mut push = |x: f64, l: f64, h: f64| {
+        out.0.push(x);
+        out.1.push(l);
+        out.2.push(h);
+    };
+    for c in 0..columns {
+        let (a, b) = (2 * c, 2 * c + 1);
+        if c == 0 {
+            push(xs[a], lo[a], hi[a]);
+        }
+        if xs[b] > xs[a] {
+            push(0.5 * (xs[a] + xs[b]), lo[a], hi[a]);
+        }
+        if c + 1 == columns {
+            push(xs[b], lo[b], hi[b]);
+        }
+    }
+    out
 }

@@ -1,7 +1,7 @@
 // A failed unwrap is the test's report.
 #![allow(clippy::unwrap_used)]
 
-use super::svg::{mapping, to_svg};
+use super::svg::{mapping, plain, to_svg};
 use super::*;
 use crate::gui::lessons::LESSONS;
 use crate::gui::model::{Plotted, Run};
@@ -21,8 +21,10 @@ impl Parsed {
         self.elements.iter().filter(|e| e.0 == name).count()
     }
 
+    /// Whether a text reads `text` (its superscripts' carets gone, as the figure sets them).
     fn has_text(&self, text: &str) -> bool {
-        self.texts.iter().any(|t| t.contains(text))
+        let text = plain(text);
+        self.texts.iter().any(|t| t.contains(&text))
     }
 }
 
@@ -34,7 +36,14 @@ fn parse(svg: &str) -> Parsed {
     let mut depth = 0i32;
     loop {
         let event = reader.read_event().unwrap();
-        if !matches!(event, Event::Text(_) | Event::GeneralRef(_)) && !text.trim().is_empty() {
+        // A text's superscripts are tspans inside it: they do not end the text.
+        let in_text = match &event {
+            Event::Text(_) | Event::GeneralRef(_) => true,
+            Event::Start(e) => e.name().as_ref() == b"tspan",
+            Event::End(e) => e.name().as_ref() == b"tspan",
+            _ => false,
+        };
+        if !in_text && !text.trim().is_empty() {
             out.texts.push(std::mem::take(&mut text));
         }
         match event {
@@ -256,4 +265,60 @@ fn a_dense_rotating_series_is_its_band_with_the_trend_inside() {
     // phi's three bands; a trend per series.
     assert!(p.count("polygon") >= 3, "{}", p.count("polygon"));
     assert!(p.count("polyline") >= 6);
+}
+
+#[test]
+fn superscripts_are_raised_and_the_text_reads_without_the_caret() {
+    let (plotted, name) = lesson_plotted("sec3_1_one_direction");
+    let fig = figure(FigurePlot::Eps, &plotted, &name);
+    assert!(fig.y_label.contains("^n"), "{}", fig.y_label);
+    let svg = to_svg(&fig, FigureSize::DEFAULT, Background::Light);
+    assert!(!svg.contains("^n"), "a caret left in the SVG");
+    let p = parse(&svg);
+    let raised = p
+        .elements
+        .iter()
+        .filter(|(name, attrs)| {
+            name == "tspan"
+                && attrs
+                    .iter()
+                    .any(|a| a.0 == "baseline-shift" && a.1 == "super")
+        })
+        .count();
+    assert!(raised >= 1, "no superscript raised");
+    assert!(p.has_text(&fig.y_label), "{}", fig.y_label);
+    assert_eq!(plain("ε^n (°/h) and x^2, a ^ b"), "εn (°/h) and x2, a ^ b");
+}
+
+#[test]
+fn a_band_is_drawn_through_its_columns_middles_not_as_steps() {
+    let (plotted, name) = lesson_plotted("sec3_3_skew_dual_axis");
+    let fig = figure(FigurePlot::Angles, &plotted, &name);
+    let map = mapping(&fig, FigureSize::DEFAULT);
+    let bands = fig
+        .series
+        .iter()
+        .filter_map(|s| match &s.shape {
+            Shape::Line(points) => svg::figure_band(points, &map, fig.trend_window),
+            _ => None,
+        })
+        .flatten()
+        .collect::<Vec<_>>();
+    assert!(!bands.is_empty());
+    for (band, _) in &bands {
+        // The upper edge runs left to right, then the lower edge back: a staircase would have
+        // vertical steps, two vertices at one x with different heights.
+        let upper = &band[..band.len() / 2];
+        let steps = upper
+            .windows(2)
+            .filter(|w| (w[0][0] - w[1][0]).abs() < 1e-9 && (w[0][1] - w[1][1]).abs() > 1e-9)
+            .count();
+        assert_eq!(
+            steps,
+            0,
+            "{steps} vertical steps in a band of {}",
+            upper.len()
+        );
+        assert!(upper.windows(2).all(|w| w[1][0] > w[0][0]), "x increases");
+    }
 }
