@@ -267,6 +267,12 @@ impl ExactRun {
         (self.t_s / self.duration_s).clamp(0.0, 1.0)
     }
 
+    /// The navigation samples taken so far, in time order: what a caller can draw of a run part
+    /// way through.
+    pub fn samples_so_far(&self) -> &[NavSample] {
+        &self.samples
+    }
+
     /// Walks about `work` Runge-Kutta steps (or to the run's end); returns [`Self::is_done`].
     pub fn advance(&mut self, work: usize) -> bool {
         let mut left = work;

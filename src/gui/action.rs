@@ -48,6 +48,10 @@ pub enum Action {
     PreviousLesson,
     /// Play or pause the gimbal motion.
     TogglePlay,
+    /// Stop the computing run (the time bar's Cancel; the scenario stays as it is).
+    CancelRun,
+    /// Start the cancelled run again (the time bar's Run).
+    Rerun,
 }
 
 /// The actions of one frame, in the order they were asked.

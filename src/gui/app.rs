@@ -12,12 +12,13 @@ use super::figure::{self, Background, FigurePlot, FigureSize};
 use super::files::{FileEvent, Files};
 use super::keys;
 use super::lessons::LESSONS;
-use super::model::Plotted;
+use super::model::{Plotted, RunOptions};
 use super::notice::{Notice, NoticeKind};
 use super::panels::{self, Layout, PanelsState, Pieces};
 use super::persistence::{self, ViewState};
+use super::progress::RunProgress;
 use super::render;
-use super::state::{CameraState, LessonState, Playback, Presenting, Session};
+use super::state::{CameraState, Cancelled, LessonState, Playback, Presenting, Session};
 use crate::engine::simulation::SimulationOutput;
 use crate::scenario::Scenario;
 use eframe::egui;
@@ -180,6 +181,33 @@ impl RinsApp {
         self.session.set_synchronous(synchronous);
     }
 
+    /// Sends every run to a worker thread from now on, however quick (native; the web walks
+    /// a slow run over its frames anyway): tests of what a computing run shows.
+    pub fn set_runs_in_background(&mut self, background: bool) {
+        self.session.set_background(background);
+    }
+
+    /// How far the computing run is and how long it has taken, while one computes.
+    pub fn run_progress(&self) -> Option<RunProgress> {
+        self.session.run_progress()
+    }
+
+    /// The run the user cancelled, until the next one starts.
+    pub fn run_cancelled(&self) -> Option<Cancelled> {
+        self.session.cancelled()
+    }
+
+    /// How the runs are computed (the "whole cycles" and "exact" boxes).
+    pub fn run_options(&self) -> RunOptions {
+        self.session.options()
+    }
+
+    /// How far in time the shown series reach, s: the run's end, but while a run computes or
+    /// after it was cancelled (the time never goes past it).
+    pub fn computed_s(&self) -> f64 {
+        self.session.computed_s()
+    }
+
     /// Engine runs on worker threads still going: a superseded one is stopped after the slice
     /// it is in (about a millisecond), so this stays at one or two however fast the user changes things.
     pub fn workers_running(&self) -> usize {
@@ -196,7 +224,7 @@ impl RinsApp {
     /// `status()` of the web module) to time a slow run and the design views.
     pub fn status(&self) -> AppStatus {
         AppStatus {
-            run_progress: self.session.run_progress(),
+            run_progress: self.session.run_progress().map(|p| p.fraction),
             has_run: self.session.run().is_some(),
             design_tab: self.design.tab().label(),
             design_progress: self.design.progress_text(),
@@ -212,9 +240,9 @@ impl RinsApp {
         self.playback.t_s()
     }
 
-    /// Moves the current time (clamped to the run).
+    /// Moves the current time (clamped to the run, and to what is computed of it).
     pub fn set_time_s(&mut self, t_s: f64) {
-        self.playback.set_t_s(t_s, self.session.duration_s());
+        self.playback.set_t_s(t_s, self.session.computed_s());
         self.session.follow_time(self.playback.t_s());
     }
 
@@ -338,7 +366,7 @@ impl RinsApp {
             }
             Action::DismissNotice => self.notice = None,
             Action::ResetView => self.reset_view(),
-            Action::SetTime(t_s) => self.playback.set_t_s(t_s, self.session.duration_s()),
+            Action::SetTime(t_s) => self.playback.set_t_s(t_s, self.session.computed_s()),
             Action::SetRunOptions(options) => self.session.set_options(options),
             Action::Design(action) => self.apply_design(ctx, action),
             Action::Present(on) => self.apply_present(ctx, on),
@@ -355,6 +383,8 @@ impl RinsApp {
                 }
             }
             Action::TogglePlay => self.playback.set_playing(!self.playback.is_playing()),
+            Action::CancelRun => self.session.cancel(),
+            Action::Rerun => self.session.rerun(),
         }
     }
 
@@ -461,7 +491,8 @@ impl RinsApp {
             persistence::remember_in_url(self.session.scenario(), self.lesson.id());
             self.frame_times.time_engine(|| self.session.recompute(ctx));
         }
-        self.playback.clamp_to(self.session.duration_s());
+        // Not past what is computed: a computing run's clock waits at its front.
+        self.playback.clamp_to(self.session.computed_s());
         self.session.follow_time(self.playback.t_s());
     }
 

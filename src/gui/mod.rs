@@ -4,14 +4,17 @@
 //! The engine runs synchronously when the scenario changes (a 72 h run takes milliseconds); on
 //! native, once a run has taken longer than [`SLOW_RUN_MS`], the next ones go to a worker thread,
 //! and on the web a slow run is walked in slices over the frames: either way the UI shows its
-//! progress instead of freezing.
+//! progress, the time left and what is computed so far instead of freezing, and the user can
+//! cancel it.
 //!
 //! - `app.rs`: the app ([`RinsApp`], [`Startup`]): its pieces of state, and the one place
 //!   that carries out what the user asks across them (`action.rs`);
 //! - `state/`: the pieces of state by owner (the scenario and its run, the playback, the
 //!   camera, the lesson), each with private fields;
 //! - `runner.rs`: where the engine runs (the frame of the change, a worker thread, or slices
-//!   over the web's frames); `clock.rs`: wall time for the frames' time boxes;
+//!   over the web's frames); `run_walk.rs`: a slow run's stages and what each hands on (the
+//!   plots draw the series so far); `progress.rs`: its progress and the time left, in words;
+//!   `clock.rs`: wall time for the frames' time boxes;
 //! - `panels/`: how the window is laid out and drawn, a file per panel (`present.rs`: the
 //!   presenting mode's); `keys.rs`: the keys, read once a frame into actions;
 //! - `persistence.rs`: what outlives a session, checked when it comes back;
@@ -37,7 +40,9 @@ pub mod notice;
 mod panels;
 mod persistence;
 pub mod plots;
+pub mod progress;
 pub mod render;
+mod run_walk;
 mod runner;
 pub mod scene;
 pub mod state;

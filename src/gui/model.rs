@@ -8,7 +8,6 @@ use crate::engine::simulation::{
 use crate::engine::strapdown::ExactRun;
 pub use crate::engine::units::{M_PER_NMI, S_PER_H};
 use crate::scenario::{FieldError, Scenario};
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// Navigation samples per run: plenty for a plot, cheap to draw.
 pub const NAV_SAMPLES: usize = 2000;
@@ -66,25 +65,6 @@ impl Run {
     /// [`Run::compute`] with every option.
     pub fn compute_with(scenario: &Scenario, options: RunOptions) -> Result<Self, FieldError> {
         Ok(PendingRun::start_with(scenario, options)?.finish())
-    }
-
-    /// [`Run::compute`], unless `stop` is set while it runs (the user changed the scenario
-    /// again): then `Ok(None)`, within about a millisecond. `fraction_done` follows the walk
-    /// (the bits of an `f64` from 0 to 1), for a progress bar.
-    pub fn compute_unless_stopped(
-        scenario: &Scenario,
-        options: RunOptions,
-        stop: &AtomicBool,
-        fraction_done: &AtomicU64,
-    ) -> Result<Option<Self>, FieldError> {
-        let mut pending = PendingRun::start_with(scenario, options)?;
-        while !pending.advance(PendingRun::SLICE_WORK) {
-            if stop.load(Ordering::Relaxed) {
-                return Ok(None);
-            }
-            fraction_done.store(pending.fraction_done().to_bits(), Ordering::Relaxed);
-        }
-        Ok(Some(pending.finish()))
     }
 }
 
@@ -163,6 +143,25 @@ impl PendingRun {
         0.1 * linear + 0.9 * exact
     }
 
+    /// The linear run's series so far, as the plots draw them while the rest computes
+    /// ([`Coverage::Computing`] up to the last sample taken).
+    pub fn partial_plotted(&self) -> Plotted {
+        let samples = self.propagation.samples_so_far();
+        let input = &self.input;
+        let mut plotted = Plotted::from_parts(&SeriesParts {
+            period_s: input.scheme.period_s(),
+            rotates: input.scheme.turns(),
+            cycle: self.cycle_periods.unwrap_or(1),
+            closed_form_period_rad: input.closed_form_period_integral(),
+            periods: &self.periods,
+            samples,
+        });
+        plotted.coverage = Coverage::Computing {
+            computed_s: samples.last().map_or(0.0, |s| s.t_s),
+        };
+        plotted
+    }
+
     /// Walks what is left and gives the run.
     pub fn finish(mut self) -> Run {
         let exact = self.exact_asked.then(|| {
@@ -221,63 +220,138 @@ pub struct Plotted {
     pub exact_phi_arcsec: Vec<[f64; 4]>,
     /// The exact strapdown's position error (m) as `[t_h, m]`; empty without it.
     pub exact_position_error_m: Vec<[f64; 2]>,
+    /// How much of the run the series hold (all of it, but while a run computes or after it
+    /// was cancelled).
+    pub coverage: Coverage,
+}
+
+/// How much of the run the plotted series hold.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Coverage {
+    /// All of it.
+    #[default]
+    Whole,
+    /// Up to `computed_s` (s); the rest is still computing.
+    Computing {
+        /// The time the series reach, s.
+        computed_s: f64,
+    },
+    /// Up to `computed_s` (s): the run was cancelled there.
+    Cancelled {
+        /// The time the series reach, s.
+        computed_s: f64,
+    },
+}
+
+impl Coverage {
+    /// The time the series reach, s, when they stop before the end of the run.
+    pub fn computed_s(self) -> Option<f64> {
+        match self {
+            Coverage::Whole => None,
+            Coverage::Computing { computed_s } | Coverage::Cancelled { computed_s } => {
+                Some(computed_s)
+            }
+        }
+    }
+}
+
+/// What the plotted series are made of: a complete run's parts, or those of a run part way
+/// through ([`PendingRun::partial_plotted`]).
+pub struct SeriesParts<'a> {
+    /// The scheme period, s.
+    pub period_s: f64,
+    /// Whether the scheme turns.
+    pub rotates: bool,
+    /// Periods the scheme takes to come back to its start (1 when never).
+    pub cycle: usize,
+    /// Eq. (17), rad, where it applies.
+    pub closed_form_period_rad: Option<nalgebra::Vector3<f64>>,
+    /// `int eps^n dt` over each whole period so far, rad.
+    pub periods: &'a PeriodAccumulations,
+    /// The navigation samples so far.
+    pub samples: &'a [NavSample],
 }
 
 impl Plotted {
     /// The run-wide series (everything but the `eps^n` window).
     pub fn from_run(run: &Run) -> Self {
         let out = &run.output;
-        let count = out.periods.len();
-        let cycle = run.cycle_periods.unwrap_or(1);
-        let stride = period_stride(count, cycle);
-        let period_accumulation_arcsec = (0..count)
-            .step_by(stride)
-            .filter_map(|k| out.periods.get(k).map(|v| (k, v * ARCSEC_PER_RAD)))
-            .map(|(k, v)| [k as f64 + 1.0, v.x, v.y, v.z])
-            .collect();
-        let xyz = |t: f64, v: nalgebra::Vector3<f64>| [t / S_PER_H, v.x, v.y, v.z];
-        Self {
+        let mut plotted = Self::from_parts(&SeriesParts {
             period_s: out.period_s,
             rotates: out.rotation_period_s.is_some(),
+            cycle: run.cycle_periods.unwrap_or(1),
+            closed_form_period_rad: out.closed_form_period_rad,
+            periods: &out.periods,
+            samples: &out.samples,
+        });
+        plotted.set_exact(run.exact.as_deref().unwrap_or_default());
+        plotted
+    }
+
+    /// The run-wide series of `parts` (no exact strapdown, the whole run covered).
+    pub fn from_parts(parts: &SeriesParts<'_>) -> Self {
+        let count = parts.periods.len();
+        let stride = period_stride(count, parts.cycle);
+        let period_accumulation_arcsec = (0..count)
+            .step_by(stride)
+            .filter_map(|k| parts.periods.get(k).map(|v| (k, v * ARCSEC_PER_RAD)))
+            .map(|(k, v)| [k as f64 + 1.0, v.x, v.y, v.z])
+            .collect();
+        let samples = parts.samples;
+        Self {
+            period_s: parts.period_s,
+            rotates: parts.rotates,
             eps_n_deg_h: Vec::new(),
             period_accumulation_arcsec,
             period_stride: stride,
-            cycle_periods: cycle,
-            closed_form_arcsec: out.closed_form_period_rad.map(|v| {
-                [
-                    v.x * ARCSEC_PER_RAD,
-                    v.y * ARCSEC_PER_RAD,
-                    v.z * ARCSEC_PER_RAD,
-                ]
-            }),
-            phi_arcsec: out
-                .samples
+            cycle_periods: parts.cycle,
+            closed_form_arcsec: parts
+                .closed_form_period_rad
+                .map(|v| (v * ARCSEC_PER_RAD).into()),
+            phi_arcsec: samples
                 .iter()
-                .map(|s| xyz(s.t_s, s.state.phi_n * ARCSEC_PER_RAD))
+                .map(|s| enu_row(s.t_s, s.state.phi_n * ARCSEC_PER_RAD))
                 .collect(),
-            accumulated_arcsec: out
-                .samples
+            accumulated_arcsec: samples
                 .iter()
-                .map(|s| xyz(s.t_s, s.state.eps_integral_n * ARCSEC_PER_RAD))
+                .map(|s| enu_row(s.t_s, s.state.eps_integral_n * ARCSEC_PER_RAD))
                 .collect(),
-            position_error_m: out
-                .samples
+            position_error_m: samples
                 .iter()
                 .map(|s| [s.t_s / S_PER_H, s.position_error_m])
                 .collect(),
-            exact_phi_arcsec: run
-                .exact
-                .iter()
-                .flatten()
-                .map(|s| xyz(s.t_s, s.state.phi_n * ARCSEC_PER_RAD))
-                .collect(),
-            exact_position_error_m: run
-                .exact
-                .iter()
-                .flatten()
-                .map(|s| [s.t_s / S_PER_H, s.position_error_m])
-                .collect(),
+            exact_phi_arcsec: Vec::new(),
+            exact_position_error_m: Vec::new(),
+            coverage: Coverage::Whole,
         }
+    }
+
+    /// The exact strapdown's series from its `samples` (none: no overlay).
+    pub fn set_exact(&mut self, samples: &[NavSample]) {
+        self.exact_phi_arcsec = samples
+            .iter()
+            .map(|s| enu_row(s.t_s, s.state.phi_n * ARCSEC_PER_RAD))
+            .collect();
+        self.exact_position_error_m = samples
+            .iter()
+            .map(|s| [s.t_s / S_PER_H, s.position_error_m])
+            .collect();
+    }
+
+    /// The series of a run that has just started computing: none yet, but what the scheme
+    /// says (its period, whether it turns, eq. 17), so that no plot says "static IMU" about
+    /// a scheme that turns.
+    pub fn computing(input: &SimulationInput) -> Self {
+        let mut plotted = Self::from_parts(&SeriesParts {
+            period_s: input.scheme.period_s(),
+            rotates: input.scheme.turns(),
+            cycle: cycle_periods(&input.scheme).unwrap_or(1),
+            closed_form_period_rad: input.closed_form_period_integral(),
+            periods: &PeriodAccumulations::default(),
+            samples: &[],
+        });
+        plotted.coverage = Coverage::Computing { computed_s: 0.0 };
+        plotted
     }
 
     /// Fills the `eps^n` window starting at `t0_s`.
@@ -290,6 +364,11 @@ impl Plotted {
             .map(|(t, e)| [t, e.x * deg_h, e.y * deg_h, e.z * deg_h])
             .collect();
     }
+}
+
+/// A time (s) and an E N U vector as a plotted row `[t_h, E, N, U]`.
+fn enu_row(t_s: f64, v: nalgebra::Vector3<f64>) -> [f64; 4] {
+    [t_s / S_PER_H, v.x, v.y, v.z]
 }
 
 /// Periods between two drawn period bars: enough to keep [`MAX_PERIOD_BARS`], and coprime

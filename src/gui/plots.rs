@@ -14,12 +14,14 @@
 //! in view: zoomed in, the same series is the real curve again.
 //!
 //! One idea per file under `plots/`: the axes and their ticks, where a plot went (its cell),
+//! what a plot says where a computing run has no data yet,
 //! the lesson's numbers marked on the plots, the legends, the dense series,
 //! their envelopes, the period plot, and the panel of the four plots; their public items are
 //! re-exported here.
 
 mod axes;
 mod cell;
+mod computing;
 mod cursor;
 mod dense;
 pub mod envelope;

@@ -14,6 +14,7 @@ mod extremes;
 mod harness;
 mod lesson_figures;
 mod lessons;
+mod long_run;
 mod noise;
 mod period_plot;
 mod present;

@@ -113,6 +113,12 @@ impl Propagation {
         (self.next_cycle as f64 * self.cycle.length_s / self.duration_s).clamp(0.0, 1.0)
     }
 
+    /// The navigation samples taken so far, in time order (the run's end state comes only with
+    /// [`Propagation::finish`]): what a caller can draw of a run part way through.
+    pub fn samples_so_far(&self) -> &[NavSample] {
+        &self.sampler.samples
+    }
+
     /// Walks on by whole cycles until about `work` units are done (a unit is one quadrature
     /// piece walked or one cycle jumped, each about a microsecond natively) or the run ends;
     /// returns [`Propagation::is_done`]. A slice never ends inside a cycle, so

@@ -7,6 +7,7 @@ mod figures_menu;
 mod lesson_panel;
 mod present;
 mod readout;
+mod run_status;
 mod time_bar;
 mod top_bar;
 mod view3d;

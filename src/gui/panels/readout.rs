@@ -17,17 +17,25 @@ pub(super) fn readout(ui: &mut egui::Ui, session: &Session, inline: bool) {
         ui.colored_label(ui.visuals().error_fg_color, e);
     }
     // Above the numbers, so that it shows for the first run too (before there are any).
-    if let Some(fraction) = session.run_progress() {
+    if let Some(progress) = session.run_progress() {
+        let fraction = progress.fraction;
         ui.horizontal(|ui| {
             ui.spinner();
             ui.add(
                 egui::ProgressBar::new(fraction as f32)
                     .desired_width(120.0)
-                    .text(format!("computing… {:.0} %", 100.0 * fraction)),
+                    .text(format!("{:.0} %", 100.0 * fraction)),
             );
         });
+        // The time left and Cancel are in the time bar, which every layout shows.
+        if session.run().is_none() {
+            ui.weak("computing: the numbers come with the whole run (Cancel in the time bar)");
+        }
     }
     let Some(run) = session.run() else {
+        if session.cancelled().is_some() {
+            ui.weak("run cancelled: the numbers come with a whole run (Run again in the time bar)");
+        }
         return;
     };
     // A name line above each value, not a grid: a grid's columns widen the panel when a

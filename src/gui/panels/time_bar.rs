@@ -1,9 +1,10 @@
-//! The time bar: play, pause and speed, the "whole cycles" sampling, the gimbal angles and the
-//! time slider shared by the 3D view and the plots.
+//! The time bar: play, pause and speed, a long run's progress (and Cancel), the "whole
+//! cycles" sampling, the gimbal angles and the time slider shared by the 3D view and the plots.
 
 use super::super::action::Action;
 use super::super::model::{RunOptions, S_PER_H};
 use super::super::state::{Playback, SPEEDS};
+use super::run_status::run_status;
 use super::Pieces;
 use eframe::egui;
 
@@ -15,6 +16,7 @@ pub(super) fn time_bar(ui: &mut egui::Ui, p: &mut Pieces<'_>, narrow: bool) {
         // A phone: the buttons on one (wrapped) row, the slider on its own.
         ui.horizontal_wrapped(|ui| {
             time_buttons(ui, p.playback, duration_s);
+            run_status(ui, p.session, p.actions);
             time_extras(ui, p, &mut options);
         });
         ui.horizontal(|ui| {
@@ -24,6 +26,7 @@ pub(super) fn time_bar(ui: &mut egui::Ui, p: &mut Pieces<'_>, narrow: bool) {
     } else {
         ui.horizontal(|ui| {
             time_buttons(ui, p.playback, duration_s);
+            run_status(ui, p.session, p.actions);
             let time_label = ui.label("time t");
             // The slider takes the width the other items leave: the trailing items are
             // laid out first, right to left, and the slider fills the rest (issue 10.6).
@@ -108,8 +111,8 @@ fn time_extras(ui: &mut egui::Ui, p: &Pieces<'_>, options: &mut RunOptions) {
              linear error model stops being true (large errors). A slow run, with progress.",
             crate::gui::model::APP_EXACT_RATE_HZ
         ));
-    if let Some(run) = p.session.run() {
-        let st = run.input.scheme.state_at(p.playback.t_s());
+    if let Some(input) = p.session.input() {
+        let st = input.scheme.state_at(p.playback.t_s());
         ui.monospace(format!(
             "α {:5.1}° β {:5.1}°",
             st.angles.outer_rad.to_degrees().rem_euclid(360.0),
@@ -139,6 +142,7 @@ fn time_slider(ui: &mut egui::Ui, p: &mut Pieces<'_>, label: egui::Id) {
         .on_hover_text("The time shown by the 3D view and the plot cursors (shared).");
     p.panels.layout.time_slider_width = slider.rect.width();
     if slider.changed() {
-        p.playback.set_t_s(t_h * S_PER_H, duration_s);
+        // Not past what is computed of a run still computing.
+        p.playback.set_t_s(t_h * S_PER_H, p.session.computed_s());
     }
 }

@@ -31,13 +31,14 @@ pub(super) fn view3d(ui: &mut egui::Ui, p: &mut Pieces<'_>, height: f32) {
         no_gpu_notice(ui, &painter, rect);
         return;
     }
-    let Some(run) = p.session.run() else {
+    // The input, not the run: a run still computing has the scheme's motion already.
+    let Some(input) = p.session.input() else {
         return;
     };
     let t_s = p.playback.t_s();
     let exaggeration = p.camera.exaggeration();
     let aspect = rect.width() / rect.height().max(1.0);
-    let snapshot = scene::build_scene(&run.input, t_s, exaggeration, p.camera.camera(), aspect);
+    let snapshot = scene::build_scene(input, t_s, exaggeration, p.camera.camera(), aspect);
     let ppp = ui.ctx().pixels_per_point();
     let size_px = [
         (rect.width() * ppp).round().max(1.0) as u32,

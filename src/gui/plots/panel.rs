@@ -3,6 +3,7 @@
 //! draws a cursor at the current time, and a click on a plot moves the time there.
 
 use super::cell::PlotCell;
+use super::computing::{front, pending_text, put_text};
 use super::cursor::{time_cursor, CURSOR};
 use super::marks::{draw_marks, position_scale, room_for_marks, MarkedPlot, PlotMark};
 use super::{
@@ -265,6 +266,9 @@ fn eps_plot(
     });
     let eps_detached = resp.inner.1;
     cell.set_plot(ui, resp.response.rect);
+    if plotted.eps_n_deg_h.is_empty() {
+        put_text(ui, Some(resp.response.rect), pending_text(plotted.coverage));
+    }
     PlotsOutcome {
         clicked_s: resp.inner.0,
         eps_detached,
@@ -317,6 +321,7 @@ fn phi_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>, cell: &mut PlotCell) -> Op
     cell.legend = legend_row(ui, &entries);
     let (y_label, y_name) = y_label_for(ui, "angle (arcsec)", "arcsec", ui.available_height());
     cell.y_name = y_name;
+    let mut pending = None;
     let resp = frame
         .run_plot(
             ui,
@@ -346,8 +351,10 @@ fn phi_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>, cell: &mut PlotCell) -> Op
                 band |= dense_series(p, &name, &component(points, c), style, frame.cycle_h);
             }
             exact_phi_series(p, frame);
+            pending = front(p, plotted.coverage, frame.duration_s);
             (marks_and_cursor(p, frame, MarkedPlot::Angles), band)
         });
+    put_text(ui, pending, pending_text(plotted.coverage));
     run_plot_done(ui, band_id, cell, resp)
 }
 
@@ -438,6 +445,7 @@ fn position_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>, cell: &mut PlotCell) 
     let (y_label, y_name) = y_label_for(ui, &label, unit, ui.available_height());
     cell.y_name = y_name;
     let y = y_axis(&y_label).placement(HPlacement::Left);
+    let mut pending = None;
     let resp = frame
         .run_plot(ui, "plot_position", MarkedPlot::Position, band_id, y)
         .label_formatter(|hover| position_hover(hover, m_per_unit))
@@ -451,8 +459,10 @@ fn position_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>, cell: &mut PlotCell) 
             let style = SeriesStyle::solid(POSITION, 1.5);
             let band = dense_series(p, &label, &points, style, frame.cycle_h);
             exact_position_series(p, frame, m_per_unit);
+            pending = front(p, plotted.coverage, frame.duration_s);
             (marks_and_cursor(p, frame, MarkedPlot::Position), band)
         });
+    put_text(ui, pending, pending_text(plotted.coverage));
     run_plot_done(ui, band_id, cell, resp)
 }
 

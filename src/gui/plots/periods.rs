@@ -5,6 +5,7 @@
 //! each period of its cycle as a series of its own: periods that alternate read as two levels,
 //! not as one block between them with the other components hidden behind it.
 
+use super::computing::{pending_text, put_text};
 use super::{
     legend_row, plot, time_cursor, x_axis, y_axis, y_label_for, Dash, LegendEntry, PlotCell,
     BAND_ALPHA,
@@ -214,7 +215,20 @@ pub(super) fn periods_plot(
         time_cursor(p, cursor, |k| (k - 0.5).max(0.0) * plotted.period_s)
     });
     cell.set_plot(ui, resp.response.rect);
+    pending_periods_text(ui, plotted, resp.response.rect);
     resp.inner
+}
+
+/// While the periods are still computing (or after a cancel): says so over the plot while it
+/// has no bars, in its top right corner once it has some.
+fn pending_periods_text(ui: &mut egui::Ui, plotted: &Plotted, plot_rect: egui::Rect) {
+    let area = if plotted.period_accumulation_arcsec.is_empty() {
+        plot_rect
+    } else {
+        let size = egui::vec2(180.0f32.min(plot_rect.width() - 8.0), 20.0);
+        egui::Rect::from_min_size(plot_rect.right_top() + egui::vec2(-size.x - 4.0, 4.0), size)
+    };
+    put_text(ui, Some(area), pending_text(plotted.coverage));
 }
 
 /// The period axis's name: which periods are drawn (every k-th when there are too many), or

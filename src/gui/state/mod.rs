@@ -23,4 +23,4 @@ pub use camera::{exaggeration_range, CameraState};
 pub use lesson::LessonState;
 pub use playback::{Playback, SPEEDS};
 pub use presenting::{Presenting, PRESENT_HEIGHT_PT};
-pub use session::Session;
+pub use session::{Cancelled, Session};
