@@ -16,8 +16,10 @@ use std::time::{Duration, Instant};
 /// (no closed form then): millions of pieces, walked piece by piece, minutes of work (720 h:
 /// the run).
 fn slow_scenario_of(hours: f64) -> Scenario {
-    let mut s = Scenario::default();
-    s.name = "slow".into();
+    let mut s = Scenario {
+        name: "slow".into(),
+        ..Default::default()
+    };
     s.run.duration_h = hours;
     s.gyro_mounting_arcsec.zy = 20.0;
     s.gyro_scale_asymmetry_ppm.x = 10.0;

@@ -56,6 +56,12 @@ pub fn put_text(ui: &mut egui::Ui, area: Option<egui::Rect>, text: Option<&str>)
     let at = egui::Rect::from_center_size(area.center(), size);
     ui.put(
         at,
-        egui::Label::new(RichText::new(text).color(PENDING)).selectable(false),
+        // On a dark ground: the period plot's corner text lies over its bars.
+        egui::Label::new(
+            RichText::new(text)
+                .color(PENDING)
+                .background_color(Color32::from_black_alpha(200)),
+        )
+        .selectable(false),
     );
 }
