@@ -183,6 +183,12 @@ impl Runner {
         None
     }
 
+    /// What a run sent to a worker handed on in the frame it started: nothing (the worker's
+    /// updates come through [`Runner::poll`]).
+    pub(super) fn take_started(&mut self) -> Vec<RunUpdate> {
+        Vec::new()
+    }
+
     /// What the worker handed on since the last call, in order.
     pub(super) fn poll(&mut self) -> Vec<RunUpdate> {
         use std::sync::mpsc::TryRecvError;
@@ -245,7 +251,7 @@ const WEB_SLICE_MS: f64 = 4.0;
 pub(super) struct Runner {
     /// The run being walked, if one is not finished yet.
     pending: Option<RunWalk>,
-    /// What the walk handed on in the frame of the change, for the next [`Runner::poll`].
+    /// What the walk handed on in the frame of the change, for [`Runner::take_started`].
     ready: Vec<RunUpdate>,
     /// Work units ([`crate::engine::simulation::Propagation::advance`]) per ms, as last
     /// measured: slices are sized from it, so a slow machine (or code the browser has not
@@ -306,6 +312,11 @@ impl Runner {
             }
             Err(e) => Some(Err(e.to_string())),
         }
+    }
+
+    /// What the run handed on in the frame it started (its first slices), once.
+    pub(super) fn take_started(&mut self) -> Vec<RunUpdate> {
+        std::mem::take(&mut self.ready)
     }
 
     /// Walks the pending run for this frame's budget: what it handed on, in order.

@@ -127,8 +127,10 @@ impl Session {
                 }
                 self.plotted.eps_n_deg_h = eps;
                 self.eps_window_start_s = f64::NAN;
-                // What the walk handed on in the frame of the change (the web's first slices).
-                self.poll();
+                // What the walk handed on in the frame of the change (the web's first slices;
+                // not walked further in this frame, whose budget they took).
+                let updates = self.runner.take_started();
+                self.take_in(updates);
             }
         }
     }
@@ -138,6 +140,12 @@ impl Session {
     pub fn poll(&mut self) -> bool {
         let updates = self.runner.poll();
         let came = !updates.is_empty();
+        self.take_in(updates);
+        came
+    }
+
+    /// Shows what a computing run handed on, in order.
+    fn take_in(&mut self, updates: Vec<RunUpdate>) {
         for update in updates {
             match update {
                 RunUpdate::Partial(plotted) => {
@@ -156,7 +164,6 @@ impl Session {
                 }
             }
         }
-        came
     }
 
     /// Stops the computing run (nothing of the scenario changes). Cancelled while the exact
