@@ -285,3 +285,36 @@ fn screenshots_of_a_long_run() {
         .save(dir.join("long-run-cancelled.png"))
         .unwrap();
 }
+
+/// Renders the exact strapdown mid-run at 1280x720 (the linear run whole, the exact overlay
+/// part way) into `$RINS_SHOTS_DIR` as `long-run-exact.png`:
+/// `cargo test --test gui long_run::screenshot_of_the_exact -- --ignored`.
+#[test]
+#[ignore = "writes a screenshot for review; run with --ignored"]
+fn screenshot_of_the_exact_strapdown_mid_run() {
+    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
+        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
+        std::path::PathBuf::from,
+    );
+    std::fs::create_dir_all(&dir).unwrap();
+    let builder = Harness::builder()
+        .with_size(Vec2::new(1280.0, 720.0))
+        .with_pixels_per_point(1.0)
+        .wgpu();
+    let mut scenario = lesson_scenario("vehicle_2_roll_and_pitch.toml");
+    scenario.run.duration_h = 72.0;
+    let mut h = computing_at(&scenario, builder);
+    wait_until(&mut h, 60, "the linear run", |h| {
+        h.state().output().is_some()
+    });
+    h.get_by_label("exact").click();
+    h.step();
+    wait_until(&mut h, 60, "part of the exact run", |h| {
+        h.state().plotted().exact_phi_arcsec.len() > 100
+    });
+    h.step();
+    h.render()
+        .unwrap()
+        .save(dir.join("long-run-exact.png"))
+        .unwrap();
+}
