@@ -223,6 +223,9 @@ pub struct Plotted {
     /// How much of the run the series hold (all of it, but while a run computes or after it
     /// was cancelled).
     pub coverage: Coverage,
+    /// How much of the run the exact strapdown's series hold while they compute (after the
+    /// linear run's); [`Coverage::Whole`] when they are complete or not asked for.
+    pub exact_coverage: Coverage,
 }
 
 /// How much of the run the plotted series hold.
@@ -323,6 +326,7 @@ impl Plotted {
             exact_phi_arcsec: Vec::new(),
             exact_position_error_m: Vec::new(),
             coverage: Coverage::Whole,
+            exact_coverage: Coverage::Whole,
         }
     }
 

@@ -179,6 +179,12 @@ fn cancelling_the_exact_strapdown_drops_only_its_overlay() {
         h.state().is_computing_in_background(),
         "the exact run is too quick for the test"
     );
+    // Past the overlay's front, the run-wide plots say it is still coming.
+    h.step();
+    let coming = h
+        .query_all_by_label("exact strapdown: computing...")
+        .count();
+    assert_eq!(coming, 2, "the angle and position plots");
     h.get_by_label("Cancel").click();
     h.step();
     h.step();
@@ -195,6 +201,7 @@ fn cancelling_the_exact_strapdown_drops_only_its_overlay() {
     assert!(h
         .query_by_label_contains("exact strapdown cancelled at ")
         .is_some());
+    assert!(h.query_by_label("exact strapdown: computing...").is_none());
 }
 
 #[test]

@@ -1,8 +1,8 @@
 //! What a plot says where its data are not there yet: "computing..." over the part of the run
-//! a computing run has not reached, or that a cancelled run stopped there; a line at the front
-//! of what is computed.
+//! a computing run has not reached (or its exact strapdown), or that a cancelled run stopped
+//! there; a line at the front of what is computed.
 
-use crate::gui::model::{Coverage, S_PER_H};
+use crate::gui::model::{Coverage, Plotted, S_PER_H};
 use eframe::egui::{self, Color32, RichText};
 use egui_plot::{LineStyle, PlotPoint, PlotUi, VLine};
 
@@ -18,6 +18,17 @@ pub fn pending_text(coverage: Coverage) -> Option<&'static str> {
         Coverage::Whole => None,
         Coverage::Computing { .. } => Some("computing..."),
         Coverage::Cancelled { .. } => Some("not computed: run cancelled"),
+    }
+}
+
+/// What a run-wide plot (`phi`, the position error) says past the front of its data: the
+/// series' own coverage, or else the exact strapdown's while it computes after the linear run.
+pub fn run_pending(plotted: &Plotted) -> (Coverage, Option<&'static str>) {
+    match (plotted.coverage, plotted.exact_coverage) {
+        (Coverage::Whole, exact @ Coverage::Computing { .. }) => {
+            (exact, Some("exact strapdown: computing..."))
+        }
+        (coverage, _) => (coverage, pending_text(coverage)),
     }
 }
 

@@ -3,7 +3,7 @@
 //! draws a cursor at the current time, and a click on a plot moves the time there.
 
 use super::cell::PlotCell;
-use super::computing::{front, pending_text, put_text};
+use super::computing::{front, pending_text, put_text, run_pending};
 use super::cursor::{time_cursor, CURSOR};
 use super::marks::{draw_marks, position_scale, room_for_marks, MarkedPlot, PlotMark};
 use super::{
@@ -351,10 +351,10 @@ fn phi_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>, cell: &mut PlotCell) -> Op
                 band |= dense_series(p, &name, &component(points, c), style, frame.cycle_h);
             }
             exact_phi_series(p, frame);
-            pending = front(p, plotted.coverage, frame.duration_s);
+            pending = front(p, run_pending(plotted).0, frame.duration_s);
             (marks_and_cursor(p, frame, MarkedPlot::Angles), band)
         });
-    put_text(ui, pending, pending_text(plotted.coverage));
+    put_text(ui, pending, run_pending(plotted).1);
     run_plot_done(ui, band_id, cell, resp)
 }
 
@@ -459,10 +459,10 @@ fn position_plot(ui: &mut egui::Ui, frame: &PlotFrame<'_>, cell: &mut PlotCell) 
             let style = SeriesStyle::solid(POSITION, 1.5);
             let band = dense_series(p, &label, &points, style, frame.cycle_h);
             exact_position_series(p, frame, m_per_unit);
-            pending = front(p, plotted.coverage, frame.duration_s);
+            pending = front(p, run_pending(plotted).0, frame.duration_s);
             (marks_and_cursor(p, frame, MarkedPlot::Position), band)
         });
-    put_text(ui, pending, pending_text(plotted.coverage));
+    put_text(ui, pending, run_pending(plotted).1);
     run_plot_done(ui, band_id, cell, resp)
 }
 

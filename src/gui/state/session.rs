@@ -154,10 +154,22 @@ impl Session {
                     self.plotted = *plotted;
                     self.plotted.eps_n_deg_h = eps;
                 }
-                RunUpdate::Run(run) => self.apply(Ok(*run)),
-                RunUpdate::ExactPartial(samples) => self.plotted.set_exact(&samples),
+                RunUpdate::Run(run) => {
+                    self.apply(Ok(*run));
+                    if self.options.exact {
+                        // The exact strapdown walks on after the linear run.
+                        self.plotted.exact_coverage = Coverage::Computing { computed_s: 0.0 };
+                    }
+                }
+                RunUpdate::ExactPartial(samples) => {
+                    self.plotted.set_exact(&samples);
+                    self.plotted.exact_coverage = Coverage::Computing {
+                        computed_s: samples.last().map_or(0.0, |s| s.t_s),
+                    };
+                }
                 RunUpdate::Exact(samples) => {
                     self.plotted.set_exact(&samples);
+                    self.plotted.exact_coverage = Coverage::Whole;
                     if let Some(run) = &mut self.run {
                         run.exact = Some(samples);
                     }
@@ -178,6 +190,7 @@ impl Session {
         if exact {
             self.options.exact = false;
             self.plotted.set_exact(&[]);
+            self.plotted.exact_coverage = Coverage::Whole;
         } else if let Coverage::Computing { computed_s } = self.plotted.coverage {
             self.plotted.coverage = Coverage::Cancelled { computed_s };
         }
