@@ -6,7 +6,7 @@ use nalgebra::Vector3;
 use rins_explorer::engine::mounting::MountingAngles;
 use rins_explorer::engine::scheme::Scheme;
 use rins_explorer::engine::simulation::{simulate, NavSample, SimulationInput};
-use rins_explorer::engine::strapdown::simulate_exact;
+use rins_explorer::engine::strapdown::{simulate_exact, ExactRun, BATCH_STEPS};
 use rins_explorer::engine::units::deg_h_to_rad_s;
 use rins_explorer::engine::vehicle::VehicleMotion;
 
@@ -129,4 +129,21 @@ fn agreement_table() {
             println!("| {label} | {name} | {p:.1e} | {phi:.1e} | {dv:.1e} |");
         }
     }
+}
+
+#[test]
+fn a_walk_planned_on_another_core_gives_the_same_numbers_as_one_walked_in_slices() {
+    // A swaying, turning ship over 0.6 h at 10 Hz: 21,600 steps, more than two batches, so
+    // `finish` plans on another core, while slices of a tenth of a batch never do.
+    let run = ship_at_sea(0.6);
+    let threaded = simulate_exact(&run, 10.0, 50);
+    let mut sliced = ExactRun::new(&run, 10.0, 50);
+    while !sliced.advance(BATCH_STEPS / 10) {}
+    let sliced = sliced.finish();
+    assert_eq!(threaded.len(), sliced.len());
+    for (a, b) in threaded.iter().zip(&sliced) {
+        assert_eq!(a.t_s, b.t_s);
+        assert_eq!(a.state, b.state, "at {} s", a.t_s);
+    }
+    assert!(threaded.last().unwrap().position_error_m > 0.0);
 }

@@ -15,18 +15,19 @@ pub(super) const LAT: usize = 6;
 pub(super) const LON: usize = 7;
 pub(super) const ACC: usize = 8;
 
-/// The Earth about one step's first latitude `L0`: what the navigation computer needs at a
-/// stage's latitude `L0 + d`, from a Taylor series in `d` (a step moves the latitude by
-/// `v_N h / R_M`, about 1e-9 rad at a metre a second and 100 Hz, 1e-7 at hundreds of m/s), so
-/// a step takes one sine and cosine, one square root and three divisions where each of its
-/// four stages took two, one and five. The series' first left-out terms are `d^3 / 6` of the
-/// sine and cosine and `d^2` ones of the reciprocal radii and secant: below 1e-20, 1e-16 and
-/// (at 80 deg latitude) 1e-12 of themselves. (Holding the step's first latitude, the series'
-/// first term alone, is a first-order error: it moved the 72 h position error by 1e-5 of
-/// itself.) The gravity is not needed: the height is held, so the up component of the
-/// specific force is never integrated.
+/// The Earth about a base latitude `L0`: what the navigation computer needs at a stage's
+/// latitude `L0 + d`, from a Taylor series in `d`, re-based ([`LocalEarth`]) whenever `|d|`
+/// passes [`REBASE_RAD`]. So the latitude's sine and cosine, a square root and three divisions
+/// are taken about once in 64 m of latitude error, where each of a step's four stages took two,
+/// one and five. The series' first left-out terms at `|d| = 1e-5`: `d^4 / 24` of the sine and
+/// cosine (4e-22), about `3 e^2 d^2` of the reciprocal radii (2e-12 of them) and
+/// `sec L (tan^2 L + sec^2 L) d^2 / 2` of the secant (2e-10 of it at 45 deg): the transport
+/// rates `v / R` they scale are 1.6e-7 rad/s per m/s, so at most 1e-17 rad/s per m/s is left
+/// out. (Holding the base latitude, the series' first term alone, is a first-order error: it
+/// moved the 72 h position error by 1e-5 of itself.) The gravity is not needed: the height is
+/// held, so the up component of the specific force is never integrated.
 #[derive(Clone, Copy, Debug)]
-struct StepEarth {
+pub(super) struct StepEarth {
     latitude_rad: f64,
     sin_l: f64,
     cos_l: f64,
@@ -86,9 +87,10 @@ impl StepEarth {
     fn near(&self, lat: f64) -> StageEarth {
         let d = lat - self.latitude_rad;
         let half_d2 = 0.5 * d * d;
+        let d_less = d * (1.0 - half_d2 / 3.0);
         StageEarth {
-            sin_l: self.sin_l * (1.0 - half_d2) + self.cos_l * d,
-            cos_l: self.cos_l * (1.0 - half_d2) - self.sin_l * d,
+            sin_l: self.sin_l * (1.0 - half_d2) + self.cos_l * d_less,
+            cos_l: self.cos_l * (1.0 - half_d2) - self.sin_l * d_less,
             inv_r_m: self.inv_r_m + self.d_inv_r_m * d,
             inv_r_n: self.inv_r_n + self.d_inv_r_n * d,
             sec_l: self.sec_l + self.d_sec_l * d,
@@ -163,11 +165,40 @@ pub(super) fn quaternion_of(x: &State) -> UnitQuaternion<f64> {
     UnitQuaternion::new_normalize(Quaternion::new(x[Q], x[Q + 1], x[Q + 2], x[Q + 3]))
 }
 
+/// How far the computed latitude may move from [`StepEarth`]'s base before it is re-based, rad
+/// (64 m).
+pub(super) const REBASE_RAD: f64 = 1e-5;
+
+/// The Earth the navigation computer takes its latitude's terms from: [`StepEarth`] about a
+/// base latitude, re-based when the computed latitude has moved [`REBASE_RAD`] from it.
+pub(super) struct LocalEarth {
+    model: EarthModel,
+    base: StepEarth,
+}
+
+impl LocalEarth {
+    /// The Earth of `model` about `latitude_rad`.
+    pub(super) fn new(model: EarthModel, latitude_rad: f64) -> Self {
+        Self {
+            model,
+            base: StepEarth::at(model, latitude_rad),
+        }
+    }
+
+    /// The series for a step starting at `latitude_rad` (a step moves it by about 1e-9 rad).
+    fn around(&mut self, latitude_rad: f64) -> &StepEarth {
+        if (latitude_rad - self.base.latitude_rad).abs() > REBASE_RAD {
+            self.base = StepEarth::at(self.model, latitude_rad);
+        }
+        &self.base
+    }
+}
+
 /// One classical Runge-Kutta step of the navigation computer over `step`, the quaternion
 /// normalised after it.
-pub(super) fn rk4_step(x: &mut State, step: &PlannedStep, model: EarthModel) {
+pub(super) fn rk4_step(x: &mut State, step: &PlannedStep, local_earth: &mut LocalEarth) {
     let h = step.h_s;
-    let earth = &StepEarth::at(model, x[LAT]);
+    let earth = local_earth.around(x[LAT]);
     let k1 = derivative(x, &step.start, earth);
     let k2 = derivative(&(*x + k1 * (0.5 * h)), &step.middle, earth);
     let k3 = derivative(&(*x + k2 * (0.5 * h)), &step.middle, earth);

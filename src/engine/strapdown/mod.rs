@@ -30,16 +30,16 @@
 //! middle and end) do not depend on what is integrated, so natively one core plans them
 //! ([`plan`]) while the other integrates ([`mechanisation`]), a batch of [`BATCH_STEPS`] ahead;
 //! on the web, which has no threads, one follows the other. The numbers are the same either
-//! way, to the bit. A step takes one sine and cosine of the latitude and one square root
-//! ([`mechanisation`]'s `StepEarth`).
+//! way, to the bit. The latitude's sine and cosine and the radii are taken about once in 64 m
+//! of latitude error, a Taylor series about them in between ([`mechanisation`]'s `StepEarth`).
 
 mod mechanisation;
 mod plan;
 
-use super::earth::{EarthAtLatitude, EarthModel};
+use super::earth::EarthAtLatitude;
 use super::navigation::NavErrorState;
 use super::simulation::{NavSample, SimulationInput};
-use mechanisation::{quaternion_of, rk4_step, State, WxyzOrder, ACC, LAT, LON, Q, V};
+use mechanisation::{quaternion_of, rk4_step, LocalEarth, State, WxyzOrder, ACC, LAT, LON, Q, V};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector2};
 use plan::{PlannedStep, Planner};
 
@@ -59,7 +59,7 @@ pub struct ExactRun {
 
 /// The navigation computer's state, and the errors it is sampled for.
 struct Navigator {
-    model: EarthModel,
+    local_earth: LocalEarth,
     earth: EarthAtLatitude,
     duration_s: f64,
     x: State,
@@ -96,7 +96,7 @@ impl ExactRun {
         x.fixed_rows_mut::<3>(ACC).copy_from(&init.eps_integral_n);
         let max_samples = max_samples.max(2);
         let mut navigator = Navigator {
-            model: input.earth_model,
+            local_earth: LocalEarth::new(input.earth_model, x[LAT]),
             earth: input.earth(),
             duration_s,
             x,
@@ -209,7 +209,7 @@ impl Navigator {
     /// Integrates the planned steps, sampling the errors on the grid.
     fn walk(&mut self, steps: &[PlannedStep]) {
         for step in steps {
-            rk4_step(&mut self.x, step, self.model);
+            rk4_step(&mut self.x, step, &mut self.local_earth);
             self.c_true = step.c_b_n_end;
             self.t_s = step.t_end_s;
             self.offer_sample();
