@@ -225,12 +225,14 @@ pub fn flick_scroll<R>(
 
 /// The speed of the offset as the finger lifted at `now`, points per second: over the
 /// samples of the last [`FLICK_WINDOW_S`] before the last one (at least the one before it);
-/// 0 if the finger lay still that long before lifting.
+/// 0 if the finger lay still that long before lifting, or longer than one and a half of the
+/// last frames took (a software renderer draws a frame every quarter or half second, so a
+/// quick flick's lift comes a frame after its last move, longer than the window).
 fn lift_speed(samples: &[(f64, f32)], now: f64) -> f32 {
-    let Some(&(t1, y1)) = samples.last() else {
+    let [.., (t_before, _), (t1, y1)] = *samples else {
         return 0.0;
     };
-    if now - t1 > FLICK_WINDOW_S || samples.len() < 2 {
+    if now - t1 > FLICK_WINDOW_S.max(1.5 * (t1 - t_before)) {
         return 0.0;
     }
     let (t0, y0) = samples[..samples.len() - 1]

@@ -47,6 +47,12 @@ fn phone_at(frame_s: f32) -> Harness<'static, RinsApp> {
 /// One finger's event at `pos`, in `phase`, with the pointer events eframe's web runner sends
 /// with it; the frame runs.
 fn finger(h: &mut Harness<'static, RinsApp>, phase: egui::TouchPhase, pos: Pos2) {
+    push_finger(h, phase, pos);
+    h.step();
+}
+
+/// The events of one finger event (as [`finger`]) for the next frame, without running it.
+fn push_finger(h: &mut Harness<'static, RinsApp>, phase: egui::TouchPhase, pos: Pos2) {
     let input = h.input_mut();
     let pointer = match phase {
         egui::TouchPhase::Start => egui::Event::PointerButton {
@@ -76,7 +82,6 @@ fn finger(h: &mut Harness<'static, RinsApp>, phase: egui::TouchPhase, pos: Pos2)
     if phase == egui::TouchPhase::End {
         input.events.push(egui::Event::PointerGone);
     }
-    h.step();
 }
 
 /// A swipe from `from` by `by` in `moves` frames, the finger then lifted.
@@ -155,6 +160,29 @@ fn a_flick_keeps_the_column_scrolling_after_the_finger_lifts() {
     // egui's own momentum has too few frames to measure).
     let from = in_view(&h);
     swipe(&mut h, from, Vec2::new(0.0, -240.0), 4);
+    let at_release = h.state().status().column_scroll;
+    idle(&mut h, 12);
+    let later = h.state().status().column_scroll;
+    assert!(
+        later > at_release + 50.0,
+        "no momentum: {at_release} -> {later}"
+    );
+}
+
+#[test]
+fn a_flick_at_two_frames_a_second_still_glides() {
+    // A software renderer draws a frame every half second: a quick flick's last moves and its
+    // lift reach the app in one frame, half a second after the last frame the finger was down
+    // in (as in the headless browser test).
+    let mut h = phone_at(0.5);
+    let from = in_view(&h);
+    let by = Vec2::new(0.0, -240.0);
+    finger(&mut h, egui::TouchPhase::Start, from);
+    finger(&mut h, egui::TouchPhase::Move, from + by / 3.0);
+    push_finger(&mut h, egui::TouchPhase::Move, from + by * (2.0 / 3.0));
+    push_finger(&mut h, egui::TouchPhase::Move, from + by);
+    push_finger(&mut h, egui::TouchPhase::End, from + by);
+    h.step();
     let at_release = h.state().status().column_scroll;
     idle(&mut h, 12);
     let later = h.state().status().column_scroll;
