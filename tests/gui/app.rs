@@ -1,7 +1,9 @@
 //! The app, driven through its controls as a user would (egui_kittest, no GPU): the plots must
 //! show what the engine computes, and bad input must be refused visibly.
 
-use crate::harness::{accept_file, lesson_scenario, open, open_at, open_with, WINDOW};
+use crate::harness::{
+    accept_file, lesson_scenario, open, open_at, open_side_tab, open_with, WINDOW,
+};
 use eframe::egui::Key;
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
@@ -473,8 +475,9 @@ fn at_1024x700_every_control_and_plot_is_on_screen() {
     // time field and "whole cycles".
     let size = eframe::egui::vec2(1024.0, 700.0);
     let mut h = open_at(lesson_scenario("sec3_1_one_direction.toml"), size);
+    assert_eq!(h.state().layout().mode, LayoutMode::Medium);
+    open_side_tab(&mut h, "Scenario");
     let layout = h.state().layout();
-    assert_eq!(layout.mode, LayoutMode::Medium);
     for label in [
         "Play",
         "Restart",
@@ -501,9 +504,7 @@ fn at_1024x700_every_control_and_plot_is_on_screen() {
     assert!(h.state().layout().time_slider_width > 300.0);
 
     // The lessons and the readout are one click away, beside the same view and plots.
-    h.get_by_label("Lessons").click();
-    h.run();
-    h.run();
+    open_side_tab(&mut h, "Lessons");
     assert!(on_screen(&h, LESSONS[1].title, size));
     assert!(on_screen(&h, "Readout", size));
     assert!(on_screen(&h, "Reset view", size));
@@ -514,6 +515,28 @@ fn at_1024x700_every_control_and_plot_is_on_screen() {
         h.run();
         assert_eq!(h.state().layout().lessons_width, width, "{}", lesson.title);
     }
+}
+
+/// Issue 16: a teacher projects at 1280x720, where the one side panel's first start showed
+/// the Scenario tab and hid the lesson's text.
+#[test]
+fn a_first_start_at_1280x720_shows_the_lessons_text() {
+    use rins_explorer::gui::lessons::LESSONS;
+    use rins_explorer::gui::LayoutMode;
+    let size = eframe::egui::vec2(1280.0, 720.0);
+    let h = open_with(Startup::default(), size);
+    assert_eq!(h.state().layout().mode, LayoutMode::Medium);
+    let lesson = &LESSONS[0];
+    assert_eq!(h.state().lesson_id(), Some(lesson.id()));
+    // The whole text on screen, above the time bar.
+    let text = h.get_by_label(&lesson.text()).rect();
+    let time_bar = h.get_by_label("Play").rect().top();
+    assert!(
+        text.top() >= 0.0 && text.bottom() <= time_bar && text.height() > 40.0,
+        "the lesson's text is at {text:?}, the time bar at {time_bar}"
+    );
+    // The scenario's controls wait behind their tab.
+    assert!(h.query_by_label("eta_xy").is_none(), "the controls show");
 }
 
 #[test]
@@ -648,22 +671,19 @@ fn the_lessons_tab_opens_at_the_top_after_the_scenario_was_scrolled() {
     // as the scenario had been scrolled, lessons A-D above the panel.
     let size = eframe::egui::vec2(1024.0, 700.0);
     let mut h = open_at(lesson_scenario("dual_axis_bad_order.toml"), size);
+    open_side_tab(&mut h, "Scenario");
     h.get_by_label("Earth model").scroll_to_me();
     h.run();
     assert!(
         !in_side_panel(&h, "eta_xy", size),
         "the scenario is scrolled down"
     );
-    h.get_by_label("Lessons").click();
-    h.run();
-    h.run();
+    open_side_tab(&mut h, "Lessons");
     for lesson in &LESSONS[..5] {
         let title = lesson.title;
         assert!(in_side_panel(&h, title, size), "{title} is scrolled away");
     }
     // Back on the scenario, it is where the user left it.
-    h.get_by_label("Scenario").click();
-    h.run();
-    h.run();
+    open_side_tab(&mut h, "Scenario");
     assert!(in_side_panel(&h, "Earth model", size));
 }

@@ -1,7 +1,7 @@
 //! The scenario controls' small defects of issue 16: a refusal that no longer holds is cleared,
 //! and no row of the side panel widens it or wraps at the panel's default width.
 
-use crate::harness::open_at;
+use crate::harness::{open_at, open_side_tab};
 use eframe::egui::{vec2, Vec2};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
@@ -12,6 +12,13 @@ use rins_explorer::scenario::{Scenario, SchemePreset, StepSpec, TurnSpec};
 /// A 1280 x 720 window: one side panel at its default width, the size where both defects
 /// showed.
 const MEDIUM: Vec2 = Vec2::new(1280.0, 720.0);
+
+/// The app on `s` in a `size` window of the medium layout, its Scenario tab open.
+fn open_controls(s: Scenario, size: Vec2) -> Harness<'static, RinsApp> {
+    let mut h = open_at(s, size);
+    open_side_tab(&mut h, "Scenario");
+    h
+}
 
 /// Sets the field labelled `label` to `v`, as a drag or an assistive "set value" does.
 fn set(h: &mut Harness<'static, RinsApp>, label: &str, v: f64) {
@@ -35,7 +42,7 @@ fn a_refusal_goes_once_the_field_that_caused_it_moves_away() {
             ..first
         },
     ];
-    let mut h = open_at(s, MEDIUM);
+    let mut h = open_controls(s, MEDIUM);
     h.get_by_label("course change 2 start").scroll_to_me();
     h.run();
 
@@ -61,7 +68,7 @@ fn a_refusal_goes_once_the_field_that_caused_it_moves_away() {
 fn a_turning_scheme_s_direction_row_does_not_widen_the_panel() {
     let mut s = Scenario::default();
     s.scheme.preset = SchemePreset::Static;
-    let mut h = open_at(s, MEDIUM);
+    let mut h = open_controls(s, MEDIUM);
     assert_eq!(h.state().layout().mode, LayoutMode::Medium);
     let width = h.state().layout().controls_width;
 
@@ -91,7 +98,7 @@ fn a_custom_step_s_remove_button_stays_on_its_row() {
             accel_deg_s2: None,
         },
     ];
-    let h = open_at(s, vec2(MEDIUM.x, 900.0));
+    let h = open_controls(s, vec2(MEDIUM.x, 900.0));
     let width = h.state().layout().controls_width;
     let angle = h.get_by_value("180 °").rect();
     let removes: Vec<_> = h.get_all_by_label("x").map(|n| n.rect()).collect();

@@ -108,3 +108,18 @@ pub fn open_designer(h: &mut Harness<'static, RinsApp>, max_evaluations: usize, 
     design.designer_mut().settings_mut().max_evaluations = max_evaluations;
     h.step();
 }
+
+/// Opens the tab `tab` ("Scenario" or "Lessons") of the one side panel of the medium layout
+/// (a window of 760 to 1360 points): a start shows the lessons (issue 16), so a test of the
+/// scenario's controls there opens them first.
+pub fn open_side_tab(h: &mut Harness<'static, RinsApp>, tab: &str) {
+    use egui_kittest::kittest::Queryable;
+    assert_eq!(
+        h.state().layout().mode,
+        rins_explorer::gui::LayoutMode::Medium,
+        "only the medium layout has side tabs"
+    );
+    h.get_by_label(tab).click();
+    h.run();
+    h.run();
+}

@@ -39,6 +39,12 @@ fn screenshots_of_the_presenting_mode() {
         std::path::PathBuf::from,
     );
     std::fs::create_dir_all(&dir).expect("shots folder");
+    // The first start, not presenting: what a projector at 1280x720 shows first.
+    let mut h = rendered(Startup::default(), vec2(1280.0, 720.0), 0.0);
+    let image = h.render().expect("render");
+    image
+        .save(dir.join("present-first-start-1280x720.png"))
+        .expect("write png");
     let shots: [(&str, &str, Vec2); 6] = [
         ("1280x720", "intro_3_scale_factor", vec2(1280.0, 720.0)),
         ("1920x1080", "intro_3_scale_factor", vec2(1920.0, 1080.0)),

@@ -54,11 +54,13 @@ impl LayoutMode {
     }
 }
 
-/// Which side panel [`LayoutMode::Medium`] shows.
+/// Which side panel [`LayoutMode::Medium`] shows. A start shows the lessons: a teacher
+/// projecting at 1280x720 (issue 16) starts on the lesson's text and readout, not on the
+/// scenario's controls that hid them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 enum SideTab {
-    #[default]
     Scenario,
+    #[default]
     Lessons,
 }
 
