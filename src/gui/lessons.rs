@@ -72,8 +72,22 @@ pub enum Mark {
     },
 }
 
+/// A figure read in a view the presenting mode hides (the Error budget): what it is, so that
+/// presenting lists it beside the text (`panels/present.rs`) rather than leave the teacher to
+/// quote a number nobody sees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Quote {
+    /// Where the number is read and what it is, the list's heading: "Error budget: rms
+    /// position error after 24 h".
+    pub source: &'static str,
+    /// Which case of the text it is, the row's name: "tau = 10 h, turning".
+    pub case: &'static str,
+    /// The figure's unit: "m".
+    pub unit: &'static str,
+}
+
 /// One number of a lesson's text, as the text shows it, and where it sits on the plots when
-/// it quotes a plotted value of the lesson's own run.
+/// it quotes a plotted value of the lesson's own run (or where else it is read).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Figure {
     /// The placeholder's name in the template: `{name}`.
@@ -83,6 +97,8 @@ pub struct Figure {
     pub shown: &'static str,
     /// The point of the plots the figure quotes, if it quotes one.
     pub mark: Option<Mark>,
+    /// The view presenting hides that the figure is read in, if it is one's.
+    pub quote: Option<Quote>,
 }
 
 impl Figure {
@@ -92,6 +108,7 @@ impl Figure {
             name,
             shown,
             mark: None,
+            quote: None,
         }
     }
 
@@ -99,6 +116,14 @@ impl Figure {
     pub const fn at(self, mark: Mark) -> Self {
         Self {
             mark: Some(mark),
+            ..self
+        }
+    }
+
+    /// The figure read in a hidden view, as `quote` says.
+    pub const fn quoted(self, quote: Quote) -> Self {
+        Self {
+            quote: Some(quote),
             ..self
         }
     }
@@ -258,6 +283,15 @@ const fn acc(component: usize, t_h: f64) -> Mark {
 /// On the position plot at `t_h` hours, in `unit`.
 const fn pos(t_h: f64, unit: Length) -> Mark {
     Mark::Position { t_h, unit }
+}
+
+/// Read in the Error budget: its rms position error at the end of a 24 h run, in `case`.
+const fn budget(case: &'static str, unit: &'static str) -> Quote {
+    Quote {
+        source: "Error budget: rms position error after 24 h",
+        case,
+        unit,
+    }
 }
 
 const E: usize = 0;
@@ -592,11 +626,11 @@ lesson(
          (C Q C^T = Q): {arw_m} m static and turning. The budget marks such terms (noise): no \
          calibration removes them, only a better sensor.",
         &[
-            fig("rot_long_m", "21"),
-            fig("static_long_km", "10.0"),
-            fig("rot_short_m", "307"),
-            fig("static_short_m", "353"),
-            fig("arw_m", "1896"),
+            fig("rot_long_m", "21").quoted(budget("tau = 10 h, turning", "m")),
+            fig("static_long_km", "10.0").quoted(budget("tau = 10 h, static", "km")),
+            fig("rot_short_m", "307").quoted(budget("tau = 10 s, turning", "m")),
+            fig("static_short_m", "353").quoted(budget("tau = 10 s, static", "m")),
+            fig("arw_m", "1896").quoted(budget("ARW alone, either", "m")),
         ],
     ),
 ];

@@ -150,6 +150,38 @@ fn presenting_shows_the_lesson_beside_the_view_and_plots_in_large_type_that_fits
     }
 }
 
+/// Issue 16: the noise lesson quotes the Error budget's numbers, a view presenting hides; they
+/// are listed beside its text, on screen without scrolling.
+#[test]
+fn presenting_the_noise_lesson_lists_the_budgets_numbers_it_quotes() {
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.id() == "noise_1_what_rotation_cannot_cancel")
+        .expect("lesson");
+    let quoted: Vec<_> = lesson
+        .figures
+        .iter()
+        .filter_map(|f| f.quote.map(|q| (f, q)))
+        .collect();
+    assert_eq!(quoted.len(), 5, "each number of the text is the budget's");
+    for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {
+        let h = presenting(lesson.id(), size);
+        let layout = h.state().layout();
+        h.get_by_label(quoted[0].1.source);
+        for (f, q) in &quoted {
+            for label in [format!("{} {}", f.shown, q.unit), q.case.to_owned()] {
+                let rect = h.get_by_label(&label).rect();
+                assert!(
+                    layout.lesson_clip.contains_rect(rect),
+                    "{size:?}: {label:?} at {rect:?} is out of {:?}",
+                    layout.lesson_clip
+                );
+                assert!(rect.right() <= layout.view3d.left(), "{label:?}");
+            }
+        }
+    }
+}
+
 #[test]
 fn the_slide_keys_step_the_lessons_and_play_and_a_typed_key_stays_in_its_field() {
     for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {

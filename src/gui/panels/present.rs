@@ -5,7 +5,7 @@
 //! (`state::Presenting`); legends are as large as the tick labels.
 
 use super::super::action::Action;
-use super::super::lessons::LESSONS;
+use super::super::lessons::{Lesson, LESSONS};
 use super::{center, controls_ui, lesson_panel, readout, time_bar, Pieces};
 use eframe::egui::{self, RichText};
 
@@ -122,6 +122,7 @@ fn lesson_column(ui: &mut egui::Ui, p: &mut Pieces<'_>) {
         p.actions.push(Action::OpenLesson(i));
     }
     lesson_panel::lesson_text(ui, lesson);
+    quoted_figures(ui, lesson);
     let text = egui::Rect::from_min_max(
         egui::pos2(ui.min_rect().left(), top),
         ui.min_rect().right_bottom(),
@@ -129,6 +130,35 @@ fn lesson_column(ui: &mut egui::Ui, p: &mut Pieces<'_>) {
     p.panels.layout.lesson_text = text;
     ui.separator();
     readout::readout(ui, p.session, true);
+}
+
+/// The text's numbers read in a view presenting hides (the noise lesson's, in the Error
+/// budget), under their source: without them the teacher quotes numbers nobody sees.
+fn quoted_figures(ui: &mut egui::Ui, lesson: &Lesson) {
+    let quoted: Vec<_> = lesson
+        .figures
+        .iter()
+        .filter_map(|f| f.quote.map(|q| (f, q)))
+        .collect();
+    for group in quoted.chunk_by(|a, b| a.1.source == b.1.source) {
+        let Some((_, first)) = group.first() else {
+            continue;
+        };
+        ui.add_space(4.0);
+        ui.add(egui::Label::new(RichText::new(first.source).strong()).wrap());
+        // A grid: the values in a column of their own, read down like the budget's table.
+        egui::Grid::new(("quoted_figures", first.source))
+            .num_columns(2)
+            .spacing([12.0, 1.0])
+            .show(ui, |ui| {
+                for (f, q) in group {
+                    ui.label(q.case);
+                    let value = format!("{} {}", f.shown, q.unit);
+                    ui.label(RichText::new(value).monospace().strong());
+                    ui.end_row();
+                }
+            });
+    }
 }
 
 /// The scenario controls in a window of their own, while the top bar's *Scenario…* has it
