@@ -45,12 +45,17 @@ fn screenshots_of_the_presenting_mode() {
     image
         .save(dir.join("present-first-start-1280x720.png"))
         .expect("write png");
-    let shots: [(&str, &str, Vec2); 6] = [
+    let shots: [(&str, &str, Vec2); 7] = [
         ("1280x720", "intro_3_scale_factor", vec2(1280.0, 720.0)),
         ("1920x1080", "intro_3_scale_factor", vec2(1920.0, 1080.0)),
         (
             "1280x720-skew",
             "sec3_3_skew_dual_axis",
+            vec2(1280.0, 720.0),
+        ),
+        (
+            "1280x720-bad-order",
+            "dual_axis_bad_order",
             vec2(1280.0, 720.0),
         ),
         (
@@ -178,6 +183,27 @@ fn presenting_the_noise_lesson_lists_the_budgets_numbers_it_quotes() {
                 );
                 assert!(rect.right() <= layout.view3d.left(), "{label:?}");
             }
+        }
+    }
+}
+
+/// Issue 16: the wrong-order lesson's readout (its periods, the cycle, the end) ran under the
+/// window at 1280x720 and its column scrolled; the text and the whole readout fit.
+#[test]
+fn presenting_the_wrong_order_lesson_fits_its_text_and_readout_without_scrolling() {
+    for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {
+        let h = presenting("dual_axis_bad_order", size);
+        let layout = h.state().layout();
+        let (column, clip) = (layout.lesson_column, layout.lesson_clip);
+        assert!(column.is_positive(), "{size:?}: no lesson column");
+        assert!(
+            column.bottom() <= clip.bottom() + 0.5 && column.right() <= clip.right() + 0.5,
+            "{size:?}: the column {column:?} runs out of {clip:?}"
+        );
+        // Its last row, on screen.
+        for label in ["∫ε^n dt, period 2", "position error"] {
+            let rect = h.get_by_label(label).rect();
+            assert!(clip.contains_rect(rect), "{size:?}: {label} at {rect:?}");
         }
     }
 }

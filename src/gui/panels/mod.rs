@@ -86,6 +86,9 @@ pub struct Layout {
     pub lesson_text: egui::Rect,
     /// While presenting: the part of the lesson column on screen (its scroll area's clip).
     pub lesson_clip: egui::Rect,
+    /// While presenting: all the lesson column holds, the text and the readout (it fits when
+    /// [`Self::lesson_clip`] contains it).
+    pub lesson_column: egui::Rect,
     /// The 3D view.
     pub view3d: egui::Rect,
     /// The central panel (the 3D view and the plots, or a design view).
@@ -109,6 +112,7 @@ impl Default for Layout {
             time_slider_width: 0.0,
             lesson_text: egui::Rect::NOTHING,
             lesson_clip: egui::Rect::NOTHING,
+            lesson_column: egui::Rect::NOTHING,
             view3d: egui::Rect::NOTHING,
             center: egui::Rect::NOTHING,
             plot_cells: [PlotCell::default(); 4],

@@ -47,6 +47,7 @@ pub(super) fn present(ui: &mut egui::Ui, p: &mut Pieces<'_>) {
                     p.panels.layout.lesson_clip = ui.clip_rect();
                     ui.add_space(4.0);
                     lesson_column(ui, p);
+                    p.panels.layout.lesson_column = ui.min_rect();
                 });
         });
     p.panels.layout.lessons_width = column.response.rect.width();

@@ -9,7 +9,7 @@ use eframe::egui::{self, RichText};
 use nalgebra::Vector3;
 
 /// The readout of the current run (or why there is none); `inline` puts each value on its
-/// name's line where it fits (the presenting mode: no scrolling for the numbers).
+/// name's row of a grid (the presenting mode: no scrolling for the numbers).
 pub(super) fn readout(ui: &mut egui::Ui, session: &Session, inline: bool) {
     ui.label(RichText::new("Readout").strong());
     ui.weak("vectors are E N U; \" = arcsec");
@@ -30,13 +30,25 @@ pub(super) fn readout(ui: &mut egui::Ui, session: &Session, inline: bool) {
     let Some(run) = session.run() else {
         return;
     };
-    // A name line above each value, not a grid: a grid's columns widen the panel when a
-    // scheme adds rows with longer names or values.
-    ui.vertical(|ui| {
+    let rows = |ui: &mut egui::Ui| {
         period_rows(ui, run, inline);
         whole_cycles_row(ui, run, inline);
         end_rows(ui, &run.output.final_sample, inline);
-    });
+    };
+    if inline {
+        // Presenting: a name and its value on one row, rows close together, so that the
+        // wrong-order lesson's eleven rows fit beside its text at 1280x720 (issue 16; each
+        // wrapped onto two lines and the column scrolled). The column's width is the
+        // window's share there, so the grid does not widen it.
+        egui::Grid::new("readout_rows")
+            .num_columns(2)
+            .spacing([10.0, 1.0])
+            .show(ui, rows);
+    } else {
+        // A name line above each value, not a grid: a grid's columns widen the panel when a
+        // scheme adds rows with longer names or values.
+        ui.vertical(rows);
+    }
 }
 
 /// The period, the accumulation over each period of a cycle (the first period for most
@@ -86,8 +98,19 @@ fn period_rows(ui: &mut egui::Ui, run: &Run, inline: bool) {
         );
     } else if let Some((line, why)) = no_closed_form(run) {
         // Said, not left out: lesson D's text points here to say there is none.
-        ui.label(line).on_hover_text(why);
-        ui.add_space(3.0);
+        if inline {
+            let (name, value) = line.split_once(": ").unwrap_or((line, ""));
+            named_value(
+                ui,
+                inline,
+                format!("{name}:"),
+                Some(why.into()),
+                value.into(),
+            );
+        } else {
+            ui.label(line).on_hover_text(why);
+            ui.add_space(3.0);
+        }
     }
 }
 
@@ -172,8 +195,8 @@ fn vector_row(
     named_value(ui, inline, name, Some(hover.into()), value);
 }
 
-/// A `name` (with what it is on hover) and its `value`: on two lines, or on one while it fits
-/// when `inline`.
+/// A `name` (with what it is on hover) and its `value`: on two lines, or on one row of the
+/// readout's grid when `inline`.
 fn named_value(
     ui: &mut egui::Ui,
     inline: bool,
@@ -190,10 +213,10 @@ fn named_value(
         let value = RichText::new(value).monospace();
         ui.label(if inline { value.strong() } else { value });
     };
+    add(ui);
     if inline {
-        ui.horizontal_wrapped(add);
+        ui.end_row();
     } else {
-        add(ui);
+        ui.add_space(3.0);
     }
-    ui.add_space(3.0);
 }
