@@ -204,6 +204,7 @@ impl RinsApp {
             frame_times: self.frame_times,
             column_scroll: self.panels.layout().column_scroll,
             camera_moved: self.camera.camera() != &crate::gui::scene::OrbitCamera::default(),
+            presenting: self.presenting.is_on(),
         }
     }
 
@@ -546,6 +547,8 @@ pub struct AppStatus {
     pub column_scroll: f32,
     /// Whether the 3D view's camera is off its default (orbited or zoomed).
     pub camera_moved: bool,
+    /// Whether the app presents (the browser test presses F5).
+    pub presenting: bool,
 }
 
 /// The scenario to open and its lesson: the entry point's (a link's scenario and the id of its

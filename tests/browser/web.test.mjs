@@ -900,6 +900,39 @@ async function main() {
       }
     }
 
+    // 4h. F5 presents, as it does natively (issue 16): the page takes a bare F5 from the
+    // browser's reload and leaves it Ctrl+R, Ctrl+Shift+R, Ctrl+F5 and Shift+F5.
+    {
+      const app = await openApp(browser, 'f5');
+      if (app) {
+        const page = app.page;
+        // Synthetic keydowns on the window: the page's own listener sees them (eframe's, on
+        // the document, does not), and a synthetic event never reloads whatever it says.
+        const prevented = await page.evaluate(() => Object.fromEntries(
+          [['F5', {}], ['Ctrl+R', { key: 'r', ctrlKey: true }],
+            ['Ctrl+Shift+R', { key: 'R', ctrlKey: true, shiftKey: true }],
+            ['Ctrl+F5', { key: 'F5', ctrlKey: true }], ['Shift+F5', { key: 'F5', shiftKey: true }]]
+            .map(([name, init]) => [name, !window.dispatchEvent(new KeyboardEvent('keydown',
+              { key: 'F5', bubbles: true, cancelable: true, ...init }))])));
+        check('f5: a bare F5 is kept from the browser, the reload keys are not',
+          prevented.F5 && !prevented['Ctrl+R'] && !prevented['Ctrl+Shift+R'] &&
+            !prevented['Ctrl+F5'] && !prevented['Shift+F5'], JSON.stringify(prevented));
+        // A real F5 on the app: it presents, and the page is the same page.
+        await page.evaluate(() => { window.__rinsSamePage = true; });
+        await page.mouse.click(LAYOUT.rest.x, LAYOUT.rest.y);
+        await page.keyboard.press('F5');
+        const on = await watchStatus(page, (s) => s && s.presenting, 5000);
+        const same = await page.evaluate(() => window.__rinsSamePage === true).catch(() => false);
+        check('f5: F5 starts presenting without reloading the page', on.done && same,
+          `presenting: ${on.done}, same page: ${same}`);
+        await save(page, 'f5-presenting');
+        await page.keyboard.press('F5');
+        const off = await watchStatus(page, (s) => s && !s.presenting, 5000);
+        check('f5: F5 again stops presenting', off.done);
+        await app.context.close();
+      }
+    }
+
     // 5. A browser with neither WebGPU nor WebGL2 gets a message, not a blank page.
     const nographics = await open(browser, 'no-graphics', '', {
       initScript: () => {
