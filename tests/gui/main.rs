@@ -16,6 +16,7 @@ mod lesson_figures;
 mod lessons;
 mod noise;
 mod period_plot;
+mod phone_design;
 mod present;
 mod psins;
 mod scene;

@@ -5,7 +5,7 @@
 //! the full engine as a check: the histogram of the final position error with the budget's
 //! density over it.
 
-use super::widgets::heading;
+use super::widgets::{heading, is_one_column, side_by_side};
 use super::DesignAction;
 use crate::design::budget::Budget;
 use crate::design::budget::BudgetList;
@@ -27,6 +27,8 @@ pub const MAX_DRAWS: usize = 100_000;
 
 /// 95 % of a normal variable lies within this many sigma.
 pub const SIGMA_95: f64 = 1.96;
+/// The height of each plot in one column (a phone), points.
+const ONE_COLUMN_PLOT_HEIGHT: f32 = 220.0;
 /// Bins of the Monte Carlo histogram.
 pub const HISTOGRAM_BINS: usize = 40;
 /// Terms listed by name in the share chart; the rest are summed.
@@ -235,6 +237,14 @@ pub fn budget_ui(
          the mean and covariance of the whole error exactly; the Monte Carlo draws every term at \
          random and runs the full engine, as a check.",
     );
+    if is_one_column(ui) {
+        // A phone: the sigmas above the results, all in the page's scroll (issue 16: the
+        // sigmas were an inner scroll area 60 points tall, the results right of the screen).
+        let action = sigma_editor(ui, state, scenario);
+        ui.separator();
+        results_ui(ui, state, budget, monte_carlo, draws, true);
+        return action;
+    }
     let mut action = None;
     let height = ui.available_height();
     ui.horizontal_top(|ui| {
@@ -255,7 +265,7 @@ pub fn budget_ui(
         });
         ui.separator();
         ui.vertical(|ui| {
-            results_ui(ui, state, budget, monte_carlo, draws);
+            results_ui(ui, state, budget, monte_carlo, draws, false);
         });
     });
     action
@@ -434,6 +444,7 @@ fn results_ui(
     budget_job: Option<&Job<BudgetList>>,
     mc_job: Option<&Job<MonteCarloList>>,
     draws: &mut DrawSettings,
+    one_column: bool,
 ) {
     let Some(job) = budget_job else {
         return;
@@ -460,9 +471,18 @@ fn results_ui(
         return;
     };
     let spacing = ui.spacing().item_spacing;
+    let (width, height) = if one_column {
+        // The page scrolls: the window's width, a height to read a plot on a phone.
+        (ui.available_width(), ONE_COLUMN_PLOT_HEIGHT)
+    } else {
+        (
+            ((ui.available_width() - spacing.x) / 2.0).max(200.0),
+            ((ui.available_height() - spacing.y - 30.0) / 2.0).max(160.0),
+        )
+    };
     let frame = BandsFrame {
-        width: ((ui.available_width() - spacing.x) / 2.0).max(200.0),
-        height: ((ui.available_height() - spacing.y - 30.0) / 2.0).max(160.0),
+        width,
+        height,
         duration_h: job.list().scenario.run.duration_h,
         link: egui::Id::unique("budget_time_axis"),
         window_h: budget
@@ -471,20 +491,22 @@ fn results_ui(
             .map(|p| plots::ENVELOPE_PERIODS * p / S_PER_H),
     };
     angle_choice_ui(ui, state, budget);
-    ui.horizontal_top(|ui| {
-        let c = state.angle_component.min(2);
-        ui.vertical(|ui| angle_bands_ui(ui, &frame, budget, c));
-        ui.vertical(|ui| position_bands_ui(ui, &frame, budget, &earth));
-    });
-    ui.horizontal_top(|ui| {
-        ui.vertical(|ui| {
+    let c = state.angle_component.min(2);
+    side_by_side(
+        ui,
+        one_column,
+        |ui| angle_bands_ui(ui, &frame, budget, c),
+        |ui| position_bands_ui(ui, &frame, budget, &earth),
+    );
+    side_by_side(
+        ui,
+        one_column,
+        |ui| {
             ui.set_width(frame.width);
             shares_ui(ui, budget);
-        });
-        ui.vertical(|ui| {
-            monte_carlo_ui(ui, state, budget, mc_job, draws, frame.width, frame.height);
-        });
-    });
+        },
+        |ui| monte_carlo_ui(ui, state, budget, mc_job, draws, frame.width, frame.height),
+    );
 }
 
 /// The angle plot's component, and the budget's numbers at the end of the run (wrapped: on a

@@ -2,8 +2,9 @@
 //! by its maximum over the run, as the user picks ([`RankBy`]); a scheme whose error peaks far
 //! above its final value is marked. The scheme names and both position errors stay in view; the
 //! other columns (period, residual drift, final attitude error) scroll sideways on a narrow
-//! window.
+//! window, and on a phone each scheme is a block of its own, its name above its numbers.
 
+use super::widgets::is_one_column;
 use super::{DesignAction, SchemeColumn};
 use crate::design::compare::SchemeRun;
 use crate::engine::mounting::ARCSEC_PER_RAD;
@@ -112,6 +113,9 @@ impl Table<'_> {
     /// Draws the table: the names and the position errors fixed at the left, the rest scrolled
     /// sideways. A click on a name asks to make its scheme current.
     pub(super) fn ui(&self, ui: &mut egui::Ui) -> Option<DesignAction> {
+        if is_one_column(ui) {
+            return self.stacked(ui);
+        }
         // One row height in both halves, so that their rows (and stripes) line up: a name is a
         // selectable label, as tall as a button.
         let text_h = ui.text_style_height(&egui::TextStyle::Body);
@@ -129,6 +133,45 @@ impl Table<'_> {
             action
         })
         .inner
+    }
+
+    /// One column (a phone): a block a scheme, its name above its numbers, nothing scrolled
+    /// sideways (issue 16: the sideways scroll took the names away, its bar covered a row).
+    fn stacked(&self, ui: &mut egui::Ui) -> Option<DesignAction> {
+        let mut action = None;
+        ui.label(RichText::new(format!("ranked by {}", self.rank_by.words())).strong());
+        let a = ARCSEC_PER_RAD;
+        for (rank, run, column) in self.rows() {
+            ui.separator();
+            if let Some(clicked) = self.name_cell(ui, rank, run, column) {
+                action = Some(clicked);
+            }
+            ui.horizontal_wrapped(|ui| {
+                let pos = run.output.final_sample.position_error_m;
+                let final_m = format!("{} ({:.3} nmi)", format_m(pos), pos / M_PER_NMI);
+                ui.weak("final");
+                ui.label(ranked_value(final_m, self.rank_by == RankBy::Final));
+                ui.weak("max");
+                max_cell(ui, run);
+            });
+            // A line each, so that no three numbers wrap apart.
+            ui.horizontal_wrapped(|ui| {
+                match run.output.rotation_period_s {
+                    Some(p) => ui.monospace(format!("period {p:.0} s")),
+                    None => ui.weak("static"),
+                };
+                let phi = run.output.final_sample.state.phi_n * a;
+                ui.weak("final φ (\")");
+                ui.monospace(format!("{:+.2} {:+.2} {:+.2}", phi.x, phi.y, phi.z));
+            });
+            if let Some(d) = run.residual_drift_deg_h() {
+                ui.horizontal_wrapped(|ui| {
+                    ui.weak("residual drift (°/h)");
+                    ui.monospace(format_drift3(d).trim());
+                });
+            }
+        }
+        action
     }
 
     /// The scheme names (ranked) and the final and largest position errors.
@@ -222,6 +265,16 @@ impl Table<'_> {
                     ui.end_row();
                 }
             });
+    }
+}
+
+/// A value of the stacked table, strong when it is the one ranked by.
+fn ranked_value(text: String, ranked: bool) -> RichText {
+    let value = RichText::new(text).monospace();
+    if ranked {
+        value.strong()
+    } else {
+        value
     }
 }
 

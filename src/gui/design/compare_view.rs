@@ -4,7 +4,7 @@
 //! run. A click on a row makes its scheme the current one.
 
 pub use super::compare_table::{peak_ratio, ranking, ranking_by, row_label, RankBy, PEAK_RATIO};
-use super::widgets::{heading, schemes_bar};
+use super::widgets::{heading, is_one_column, schemes_bar};
 use super::{DesignAction, SchemeColumn};
 use crate::design::compare::CompareList;
 use crate::design::compare::SchemeRun;
@@ -254,7 +254,7 @@ fn plots_ui(
     order: &[usize],
     scenario: &Scenario,
 ) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut state.log_position, "position error on a log axis")
             .on_hover_text(
                 "The schemes differ by decades: on a linear axis the best ones sit on zero.",
@@ -269,16 +269,31 @@ fn plots_ui(
         .map(|(r, c)| (r, c, CompareSeries::of(r)))
         .collect();
     let spacing = ui.spacing().item_spacing.x;
+    let one_column = is_one_column(ui);
+    let (width, height) = if one_column {
+        // A phone: one plot under another, as wide as the page, which scrolls.
+        (ui.available_width(), 220.0)
+    } else {
+        (
+            ((ui.available_width() - 2.0 * spacing) / 3.0).max(160.0),
+            (ui.available_height() - 4.0).max(180.0),
+        )
+    };
     let frame = PlotFrame {
-        width: ((ui.available_width() - 2.0 * spacing) / 3.0).max(160.0),
-        height: (ui.available_height() - 4.0).max(180.0),
+        width,
+        height,
         duration_h: scenario.run.duration_h,
         link: egui::Id::unique("compare_time_axis"),
         scenario,
     };
     let log = state.log_position;
+    let layout = if one_column {
+        egui::Layout::top_down(egui::Align::Min)
+    } else {
+        egui::Layout::left_to_right(egui::Align::Center)
+    };
     let band = ui
-        .horizontal(|ui| {
+        .with_layout(layout, |ui| {
             let position = position_plot(ui, &frame, &series, log);
             let phi_u = angle_plot(
                 ui,

@@ -7,7 +7,7 @@
 
 use super::designer_plots::pareto_ui;
 use super::designer_results::{presets_ui, steps_ui, summary_ui, why_ui, BASELINE};
-use super::widgets::heading;
+use super::widgets::{heading, is_one_column};
 use super::DesignAction;
 use crate::design::budget::{Budget, BudgetList};
 use crate::design::job::{Job, StepLimit};
@@ -304,31 +304,37 @@ pub fn designer_ui(
     ui.separator();
     let why = state.why_budgets();
     let mut action = None;
-    egui::ScrollArea::vertical()
-        .auto_shrink([false, false])
-        .show(ui, |ui| {
-            action = summary_ui(ui, search);
-            ui.add_space(4.0);
-            // Which wins, by how much and why first; the steps beside them; the trade-offs
-            // below.
-            let wide = ui.available_width() > 900.0;
-            if wide {
-                ui.columns(2, |cols| {
-                    presets_ui(&mut cols[0], search);
-                    cols[0].add_space(6.0);
-                    why_ui(&mut cols[0], search, why);
-                    steps_ui(&mut cols[1], search);
-                });
-            } else {
-                presets_ui(ui, search);
-                ui.add_space(6.0);
-                why_ui(ui, search, why);
-                ui.add_space(6.0);
-                steps_ui(ui, search);
-            }
+    let body = |ui: &mut egui::Ui| {
+        action = summary_ui(ui, search);
+        ui.add_space(4.0);
+        // Which wins, by how much and why first; the steps beside them; the trade-offs
+        // below.
+        let wide = ui.available_width() > 900.0;
+        if wide {
+            ui.columns(2, |cols| {
+                presets_ui(&mut cols[0], search);
+                cols[0].add_space(6.0);
+                why_ui(&mut cols[0], search, why);
+                steps_ui(&mut cols[1], search);
+            });
+        } else {
+            presets_ui(ui, search);
             ui.add_space(6.0);
-            pareto_ui(ui, search);
-        });
+            why_ui(ui, search, why);
+            ui.add_space(6.0);
+            steps_ui(ui, search);
+        }
+        ui.add_space(6.0);
+        pareto_ui(ui, search);
+    };
+    if is_one_column(ui) {
+        // A phone: in the page's scroll (an inner one had what was left of the screen).
+        ui.vertical(body);
+    } else {
+        egui::ScrollArea::vertical()
+            .auto_shrink([false, false])
+            .show(ui, body);
+    }
     action
 }
 

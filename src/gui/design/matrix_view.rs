@@ -8,7 +8,7 @@
 //! The colours come from [`LogColorScale`], plain data a test checks without a GPU; the cells are
 //! rects of egui's painter.
 
-use super::widgets::{heading, schemes_bar};
+use super::widgets::{heading, is_one_column, schemes_bar};
 use super::{DesignAction, SchemeColumn};
 use crate::design::job::Job;
 use crate::design::sensitivity::{Cell, SensitivityList, UnitSizes};
@@ -169,13 +169,18 @@ pub fn matrix_ui(
     let cells = job.outputs();
     let scale = LogColorScale::from_values(cells.iter().map(|c| c.position_error_m));
     let mut action = None;
-    egui::ScrollArea::both()
-        .auto_shrink([false, false])
-        .show(ui, |ui| {
-            legend_ui(ui, scale);
-            ui.add_space(4.0);
-            action = heatmap_ui(ui, job, scale, scenario);
-        });
+    // On a phone the page scrolls down: the heatmap only sideways, as tall as its rows (a
+    // scroll area of what was left of the screen was a few rows tall, issue 16).
+    let area = if is_one_column(ui) {
+        egui::ScrollArea::horizontal().auto_shrink([false, true])
+    } else {
+        egui::ScrollArea::both().auto_shrink([false, false])
+    };
+    area.show(ui, |ui| {
+        legend_ui(ui, scale);
+        ui.add_space(4.0);
+        action = heatmap_ui(ui, job, scale, scenario);
+    });
     added.or(action)
 }
 

@@ -6,6 +6,36 @@ use crate::gui::lessons;
 use crate::scenario::Scenario;
 use eframe::egui::{self, RichText};
 
+/// Below this width, points, a design view lays out in one column (a phone, issue 16): its
+/// parts one under another, each as wide as the window, all reached by the page's scroll (no
+/// inner scroll area, nothing right of the screen's edge).
+pub const ONE_COLUMN_BELOW: f32 = 600.0;
+
+/// Whether what is left of `ui`'s width calls for one column ([`ONE_COLUMN_BELOW`]).
+pub(super) fn is_one_column(ui: &egui::Ui) -> bool {
+    ui.available_width() < ONE_COLUMN_BELOW
+}
+
+/// `left` and `right` side by side, their tops level; or, in `one_column`, `left` above
+/// `right`.
+pub(super) fn side_by_side(
+    ui: &mut egui::Ui,
+    one_column: bool,
+    left: impl FnOnce(&mut egui::Ui),
+    right: impl FnOnce(&mut egui::Ui),
+) {
+    if one_column {
+        ui.vertical(left);
+        ui.add_space(6.0);
+        ui.vertical(right);
+    } else {
+        ui.horizontal_top(|ui| {
+            ui.vertical(left);
+            ui.vertical(right);
+        });
+    }
+}
+
 /// The name a file's scheme goes by: its file name without folders and `.toml`.
 pub fn file_label(name: &str) -> String {
     let base = name.rsplit(['/', '\\']).next().unwrap_or(name);

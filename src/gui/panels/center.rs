@@ -10,22 +10,38 @@ use eframe::egui;
 /// `one_column` for a phone (fixed heights, scrolled).
 pub(super) fn center(ui: &mut egui::Ui, p: &mut Pieces<'_>, one_column: bool) {
     p.panels.layout.center = ui.max_rect();
+    let strip_top = ui.cursor().top();
     p.design.tab_strip(ui);
     if p.design.tab() != DesignTab::Run {
         ui.separator();
         if let Some(action) = p.design.view_ui(ui, p.session.scenario()) {
             p.actions.push(Action::Design(action));
         }
-        return;
-    }
-    let height = if one_column {
-        260.0
     } else {
-        (ui.available_height() * 0.42).max(160.0)
-    };
-    view3d::view3d(ui, p, height);
-    ui.add_space(4.0);
-    plots_ui(ui, p, one_column);
+        let height = if one_column {
+            260.0
+        } else {
+            (ui.available_height() * 0.42).max(160.0)
+        };
+        view3d::view3d(ui, p, height);
+        ui.add_space(4.0);
+        plots_ui(ui, p, one_column);
+    }
+    if one_column {
+        room_below_the_tabs(ui, strip_top);
+    }
+}
+
+/// In the phone's scrolled column, at least a screen's height from the tab strip's top (at
+/// `strip_top`) to the end: a tab whose view is shorter (a job that has just started) would
+/// otherwise end the column above where it was scrolled to, the scroll would jump back, and
+/// the next tap would land on something else (issue 16).
+fn room_below_the_tabs(ui: &mut egui::Ui, strip_top: f32) {
+    let screen = ui.clip_rect().height();
+    let used = ui.min_rect().bottom() - strip_top;
+    if used < screen {
+        ui.add_space(screen - used);
+    }
 }
 
 /// The presenting mode's centre: the 3D view, `view_share` of the height, above the plots
