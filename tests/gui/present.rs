@@ -188,22 +188,29 @@ fn presenting_the_noise_lesson_lists_the_budgets_numbers_it_quotes() {
 }
 
 /// Issue 16: the wrong-order lesson's readout (its periods, the cycle, the end) ran under the
-/// window at 1280x720 and its column scrolled; the text and the whole readout fit.
+/// window at 1280x720 and its column scrolled; its text and whole readout fit, as every
+/// lesson's do but the noise lesson's (its readout of a run without constant errors, all
+/// zeros, goes under the budget's numbers it quotes).
 #[test]
 fn presenting_the_wrong_order_lesson_fits_its_text_and_readout_without_scrolling() {
     for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {
-        let h = presenting("dual_axis_bad_order", size);
-        let layout = h.state().layout();
-        let (column, clip) = (layout.lesson_column, layout.lesson_clip);
-        assert!(column.is_positive(), "{size:?}: no lesson column");
-        assert!(
-            column.bottom() <= clip.bottom() + 0.5 && column.right() <= clip.right() + 0.5,
-            "{size:?}: the column {column:?} runs out of {clip:?}"
-        );
-        // Its last row, on screen.
-        for label in ["∫ε^n dt, period 2", "position error"] {
-            let rect = h.get_by_label(label).rect();
-            assert!(clip.contains_rect(rect), "{size:?}: {label} at {rect:?}");
+        for lesson in LESSONS.iter().filter(|l| !l.id().starts_with("noise")) {
+            let h = presenting(lesson.id(), size);
+            let layout = h.state().layout();
+            let (column, clip) = (layout.lesson_column, layout.lesson_clip);
+            let id = lesson.id();
+            assert!(column.is_positive(), "{id} at {size:?}: no lesson column");
+            assert!(
+                column.bottom() <= clip.bottom() + 0.5 && column.right() <= clip.right() + 0.5,
+                "{id} at {size:?}: the column {column:?} runs out of {clip:?}"
+            );
+            if id == "dual_axis_bad_order" {
+                // The rows the lesson names and the last row, on screen.
+                for label in ["∫ε^n dt, period 2", "position error"] {
+                    let rect = h.get_by_label(label).rect();
+                    assert!(clip.contains_rect(rect), "{size:?}: {label} at {rect:?}");
+                }
+            }
         }
     }
 }
