@@ -215,6 +215,43 @@ fn presenting_the_wrong_order_lesson_fits_its_text_and_readout_without_scrolling
     }
 }
 
+/// The colour the last frame painted the text `text` in, if it painted it.
+fn text_color(h: &Harness<'static, RinsApp>, text: &str) -> Option<eframe::egui::Color32> {
+    fn walk(shape: &eframe::egui::Shape, text: &str) -> Option<eframe::egui::Color32> {
+        match shape {
+            eframe::egui::Shape::Vec(shapes) => shapes.iter().find_map(|s| walk(s, text)),
+            eframe::egui::Shape::Text(t) if t.galley.text() == text => {
+                let section = t.galley.job.sections.first().map(|s| s.format.color);
+                let color = section.filter(|c| *c != eframe::egui::Color32::PLACEHOLDER);
+                Some(t.override_text_color.or(color).unwrap_or(t.fallback_color))
+            }
+            _ => None,
+        }
+    }
+    h.output().shapes.iter().find_map(|c| walk(&c.shape, text))
+}
+
+/// In the browser the theme follows the browser's, light in the web test: presenting painted
+/// the lesson's text light grey on the light theme's near-white.
+#[test]
+fn presenting_on_a_light_theme_paints_the_lesson_text_dark() {
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.id() == "dual_axis_bad_order")
+        .expect("lesson");
+    for (visuals, dark_text) in [
+        (eframe::egui::Visuals::light(), true),
+        (eframe::egui::Visuals::dark(), false),
+    ] {
+        let mut h = open_with(lesson_startup(lesson.id()), vec2(1280.0, 720.0));
+        h.ctx.set_visuals(visuals);
+        present(&mut h);
+        let c = text_color(&h, &lesson.text()).expect("the lesson's text is painted");
+        let grey = (u32::from(c.r()) + u32::from(c.g()) + u32::from(c.b())) / 3;
+        assert_eq!(grey < 128, dark_text, "the text is painted {c:?}");
+    }
+}
+
 #[test]
 fn the_slide_keys_step_the_lessons_and_play_and_a_typed_key_stays_in_its_field() {
     for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {

@@ -22,8 +22,13 @@ pub(super) fn present(ui: &mut egui::Ui, p: &mut Pieces<'_>) {
     if let Some(small) = style.text_styles.get_mut(&egui::TextStyle::Small) {
         small.size = body;
     }
-    // Text brighter than the usual grey: a projector washes it out.
-    style.visuals.widgets.noninteractive.fg_stroke.color = egui::Color32::from_gray(225);
+    // Text of more contrast than the usual grey: a projector washes it out. Dark on a light
+    // theme (the web follows the browser's): a light grey there was near white on white.
+    style.visuals.widgets.noninteractive.fg_stroke.color = if style.visuals.dark_mode {
+        egui::Color32::from_gray(225)
+    } else {
+        egui::Color32::from_gray(25)
+    };
     egui::Panel::top("present_bar").show(ui, |ui| {
         ui.add_space(2.0);
         present_bar(ui, p);
