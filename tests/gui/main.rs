@@ -17,6 +17,7 @@ mod lessons;
 mod long_run;
 mod noise;
 mod period_plot;
+mod phone_design;
 mod present;
 mod psins;
 mod scene;

@@ -39,12 +39,23 @@ fn screenshots_of_the_presenting_mode() {
         std::path::PathBuf::from,
     );
     std::fs::create_dir_all(&dir).expect("shots folder");
-    let shots: [(&str, &str, Vec2); 6] = [
+    // The first start, not presenting: what a projector at 1280x720 shows first.
+    let mut h = rendered(Startup::default(), vec2(1280.0, 720.0), 0.0);
+    let image = h.render().expect("render");
+    image
+        .save(dir.join("present-first-start-1280x720.png"))
+        .expect("write png");
+    let shots: [(&str, &str, Vec2); 7] = [
         ("1280x720", "intro_3_scale_factor", vec2(1280.0, 720.0)),
         ("1920x1080", "intro_3_scale_factor", vec2(1920.0, 1080.0)),
         (
             "1280x720-skew",
             "sec3_3_skew_dual_axis",
+            vec2(1280.0, 720.0),
+        ),
+        (
+            "1280x720-bad-order",
+            "dual_axis_bad_order",
             vec2(1280.0, 720.0),
         ),
         (
@@ -141,6 +152,103 @@ fn presenting_shows_the_lesson_beside_the_view_and_plots_in_large_type_that_fits
                 }
             }
         }
+    }
+}
+
+/// Issue 16: the noise lesson quotes the Error budget's numbers, a view presenting hides; they
+/// are listed beside its text, on screen without scrolling.
+#[test]
+fn presenting_the_noise_lesson_lists_the_budgets_numbers_it_quotes() {
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.id() == "noise_1_what_rotation_cannot_cancel")
+        .expect("lesson");
+    let quoted: Vec<_> = lesson
+        .figures
+        .iter()
+        .filter_map(|f| f.quote.map(|q| (f, q)))
+        .collect();
+    assert_eq!(quoted.len(), 5, "each number of the text is the budget's");
+    for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {
+        let h = presenting(lesson.id(), size);
+        let layout = h.state().layout();
+        h.get_by_label(quoted[0].1.source);
+        for (f, q) in &quoted {
+            for label in [format!("{} {}", f.shown, q.unit), q.case.to_owned()] {
+                let rect = h.get_by_label(&label).rect();
+                assert!(
+                    layout.lesson_clip.contains_rect(rect),
+                    "{size:?}: {label:?} at {rect:?} is out of {:?}",
+                    layout.lesson_clip
+                );
+                assert!(rect.right() <= layout.view3d.left(), "{label:?}");
+            }
+        }
+    }
+}
+
+/// Issue 16: the wrong-order lesson's readout (its periods, the cycle, the end) ran under the
+/// window at 1280x720 and its column scrolled; its text and whole readout fit, as every
+/// lesson's do but the noise lesson's (its readout of a run without constant errors, all
+/// zeros, goes under the budget's numbers it quotes).
+#[test]
+fn presenting_the_wrong_order_lesson_fits_its_text_and_readout_without_scrolling() {
+    for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {
+        for lesson in LESSONS.iter().filter(|l| !l.id().starts_with("noise")) {
+            let h = presenting(lesson.id(), size);
+            let layout = h.state().layout();
+            let (column, clip) = (layout.lesson_column, layout.lesson_clip);
+            let id = lesson.id();
+            assert!(column.is_positive(), "{id} at {size:?}: no lesson column");
+            assert!(
+                column.bottom() <= clip.bottom() + 0.5 && column.right() <= clip.right() + 0.5,
+                "{id} at {size:?}: the column {column:?} runs out of {clip:?}"
+            );
+            if id == "dual_axis_bad_order" {
+                // The rows the lesson names and the last row, on screen.
+                for label in ["∫ε^n dt, period 2", "position error"] {
+                    let rect = h.get_by_label(label).rect();
+                    assert!(clip.contains_rect(rect), "{size:?}: {label} at {rect:?}");
+                }
+            }
+        }
+    }
+}
+
+/// The colour the last frame painted the text `text` in, if it painted it.
+fn text_color(h: &Harness<'static, RinsApp>, text: &str) -> Option<eframe::egui::Color32> {
+    fn walk(shape: &eframe::egui::Shape, text: &str) -> Option<eframe::egui::Color32> {
+        match shape {
+            eframe::egui::Shape::Vec(shapes) => shapes.iter().find_map(|s| walk(s, text)),
+            eframe::egui::Shape::Text(t) if t.galley.text() == text => {
+                let section = t.galley.job.sections.first().map(|s| s.format.color);
+                let color = section.filter(|c| *c != eframe::egui::Color32::PLACEHOLDER);
+                Some(t.override_text_color.or(color).unwrap_or(t.fallback_color))
+            }
+            _ => None,
+        }
+    }
+    h.output().shapes.iter().find_map(|c| walk(&c.shape, text))
+}
+
+/// In the browser the theme follows the browser's, light in the web test: presenting painted
+/// the lesson's text light grey on the light theme's near-white.
+#[test]
+fn presenting_on_a_light_theme_paints_the_lesson_text_dark() {
+    let lesson = LESSONS
+        .iter()
+        .find(|l| l.id() == "dual_axis_bad_order")
+        .expect("lesson");
+    for (visuals, dark_text) in [
+        (eframe::egui::Visuals::light(), true),
+        (eframe::egui::Visuals::dark(), false),
+    ] {
+        let mut h = open_with(lesson_startup(lesson.id()), vec2(1280.0, 720.0));
+        h.ctx.set_visuals(visuals);
+        present(&mut h);
+        let c = text_color(&h, &lesson.text()).expect("the lesson's text is painted");
+        let grey = (u32::from(c.r()) + u32::from(c.g()) + u32::from(c.b())) / 3;
+        assert_eq!(grey < 128, dark_text, "the text is painted {c:?}");
     }
 }
 

@@ -55,11 +55,13 @@ impl LayoutMode {
     }
 }
 
-/// Which side panel [`LayoutMode::Medium`] shows.
+/// Which side panel [`LayoutMode::Medium`] shows. A start shows the lessons: a teacher
+/// projecting at 1280x720 (issue 16) starts on the lesson's text and readout, not on the
+/// scenario's controls that hid them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 enum SideTab {
-    #[default]
     Scenario,
+    #[default]
     Lessons,
 }
 
@@ -85,6 +87,9 @@ pub struct Layout {
     pub lesson_text: egui::Rect,
     /// While presenting: the part of the lesson column on screen (its scroll area's clip).
     pub lesson_clip: egui::Rect,
+    /// While presenting: all the lesson column holds, the text and the readout (it fits when
+    /// [`Self::lesson_clip`] contains it).
+    pub lesson_column: egui::Rect,
     /// The 3D view.
     pub view3d: egui::Rect,
     /// The central panel (the 3D view and the plots, or a design view).
@@ -108,6 +113,7 @@ impl Default for Layout {
             time_slider_width: 0.0,
             lesson_text: egui::Rect::NOTHING,
             lesson_clip: egui::Rect::NOTHING,
+            lesson_column: egui::Rect::NOTHING,
             view3d: egui::Rect::NOTHING,
             center: egui::Rect::NOTHING,
             plot_cells: [PlotCell::default(); 4],
