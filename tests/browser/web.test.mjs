@@ -560,8 +560,8 @@ async function touchChecks(browser) {
       `scrolled ${st.column_scroll.toFixed(0)} points`);
     check('touch: ... and leaves the camera', !st.camera_moved);
     // A quick flick's glide after the lift (touch::flick_scroll) is checked in
-    // tests/gui/touch.rs only: here the whole flick reaches the app in one or two frames and its
-    // speed reads 0 (open, issue 16).
+    // tests/gui/touch.rs only (at two frames a second too): here a flick of 24 moves 15 ms apart
+    // follows the finger (240 points) but does not glide on after the lift (open, issue 16).
     await save(swipes.page, 'touch-after-flick');
     await swipes.context.close();
   }
