@@ -102,7 +102,7 @@ fn overlap(a: eframe::egui::Rect, b: eframe::egui::Rect) -> bool {
 #[test]
 fn presenting_shows_the_lesson_beside_the_view_and_plots_in_large_type_that_fits() {
     for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {
-        for lesson in LESSONS.iter().filter(|l| !l.id().starts_with("noise")) {
+        for lesson in LESSONS.iter() {
             let h = presenting(lesson.id(), size);
             let layout = h.state().layout();
             let zoom = h.ctx.zoom_factor();
@@ -189,12 +189,12 @@ fn presenting_the_noise_lesson_lists_the_budgets_numbers_it_quotes() {
 
 /// Issue 16: the wrong-order lesson's readout (its periods, the cycle, the end) ran under the
 /// window at 1280x720 and its column scrolled; its text and whole readout fit, as every
-/// lesson's do but the noise lesson's (its readout of a run without constant errors, all
-/// zeros, goes under the budget's numbers it quotes).
+/// lesson's do (the noise lesson's readout, of a run without constant errors, waits folded
+/// under the budget's numbers it quotes).
 #[test]
 fn presenting_the_wrong_order_lesson_fits_its_text_and_readout_without_scrolling() {
     for size in [vec2(1280.0, 720.0), vec2(1920.0, 1080.0)] {
-        for lesson in LESSONS.iter().filter(|l| !l.id().starts_with("noise")) {
+        for lesson in LESSONS.iter() {
             let h = presenting(lesson.id(), size);
             let layout = h.state().layout();
             let (column, clip) = (layout.lesson_column, layout.lesson_clip);

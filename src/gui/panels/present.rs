@@ -128,24 +128,36 @@ fn lesson_column(ui: &mut egui::Ui, p: &mut Pieces<'_>) {
         p.actions.push(Action::OpenLesson(i));
     }
     lesson_panel::lesson_text(ui, lesson);
-    quoted_figures(ui, lesson);
+    let quotes = quoted_figures(ui, lesson);
     let text = egui::Rect::from_min_max(
         egui::pos2(ui.min_rect().left(), top),
         ui.min_rect().right_bottom(),
     );
     p.panels.layout.lesson_text = text;
     ui.separator();
-    readout::readout(ui, p.session, true);
+    if quotes {
+        // The lesson's numbers are the quoted ones above; the run's readout (the noise
+        // lesson's has no constant error, so all zeros) waits folded, and the column fits.
+        egui::CollapsingHeader::new("Readout of this run")
+            .default_open(false)
+            .show(ui, |ui| readout::readout(ui, p.session, true));
+    } else {
+        readout::readout(ui, p.session, true);
+    }
 }
 
 /// The text's numbers read in a view presenting hides (the noise lesson's, in the Error
-/// budget), under their source: without them the teacher quotes numbers nobody sees.
-fn quoted_figures(ui: &mut egui::Ui, lesson: &Lesson) {
+/// budget), under their source: without them the teacher quotes numbers nobody sees. Returns
+/// whether there were any.
+fn quoted_figures(ui: &mut egui::Ui, lesson: &Lesson) -> bool {
     let quoted: Vec<_> = lesson
         .figures
         .iter()
         .filter_map(|f| f.quote.map(|q| (f, q)))
         .collect();
+    if quoted.is_empty() {
+        return false;
+    }
     for group in quoted.chunk_by(|a, b| a.1.source == b.1.source) {
         let Some((_, first)) = group.first() else {
             continue;
@@ -165,6 +177,7 @@ fn quoted_figures(ui: &mut egui::Ui, lesson: &Lesson) {
                 }
             });
     }
+    true
 }
 
 /// The scenario controls in a window of their own, while the top bar's *Scenario…* has it
