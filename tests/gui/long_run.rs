@@ -255,12 +255,9 @@ fn the_plots_say_computing_where_the_data_will_come() {
     assert!(computing >= 2, "{computing} plots say computing");
 }
 
-/// Renders the app mid-run at 1280x720 into `$RINS_SHOTS_DIR` (default `target/shots`) as
-/// `long-run-computing.png` (and `long-run-cancelled.png` after Cancel), for a person to look
-/// at: `cargo test --test gui long_run::screenshots -- --ignored`.
-#[test]
-#[ignore = "writes screenshots for review; run with --ignored"]
-fn screenshots_of_a_long_run() {
+/// The folder the screenshot writers write to (`$RINS_SHOTS_DIR`, default `target/shots`),
+/// made, and a GPU harness at a projector's 1280x720.
+fn shots_at_1280x720() -> (std::path::PathBuf, egui_kittest::HarnessBuilder<RinsApp>) {
     let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
         |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
         std::path::PathBuf::from,
@@ -270,6 +267,16 @@ fn screenshots_of_a_long_run() {
         .with_size(Vec2::new(1280.0, 720.0))
         .with_pixels_per_point(1.0)
         .wgpu();
+    (dir, builder)
+}
+
+/// Renders the app mid-run at 1280x720 into `$RINS_SHOTS_DIR` (default `target/shots`) as
+/// `long-run-computing.png` (and `long-run-cancelled.png` after Cancel), for a person to look
+/// at: `cargo test --test gui long_run::screenshots -- --ignored`.
+#[test]
+#[ignore = "writes screenshots for review; run with --ignored"]
+fn screenshots_of_a_long_run() {
+    let (dir, builder) = shots_at_1280x720();
     let mut h = computing_at(&slow_scenario_of(72.0), builder);
     wait_until(&mut h, 60, "an estimate and a few samples", |h| {
         h.state()
@@ -299,15 +306,7 @@ fn screenshots_of_a_long_run() {
 #[test]
 #[ignore = "writes a screenshot for review; run with --ignored"]
 fn screenshot_of_the_exact_strapdown_mid_run() {
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).unwrap();
-    let builder = Harness::builder()
-        .with_size(Vec2::new(1280.0, 720.0))
-        .with_pixels_per_point(1.0)
-        .wgpu();
+    let (dir, builder) = shots_at_1280x720();
     let mut scenario = lesson_scenario("vehicle_2_roll_and_pitch.toml");
     scenario.run.duration_h = 72.0;
     let mut h = computing_at(&scenario, builder);

@@ -153,6 +153,18 @@ fn a_swipe_up_from_a_plot_scrolls_the_column_and_leaves_the_plot() {
     assert!(now > scrolled + 150.0, "{scrolled} -> {now}");
 }
 
+/// Asserts that the column, just released from a flick, scrolls on by more than 50 points
+/// over the next 12 frames.
+fn assert_glides_on(h: &mut Harness<'static, RinsApp>) {
+    let at_release = h.state().status().column_scroll;
+    idle(h, 12);
+    let later = h.state().status().column_scroll;
+    assert!(
+        later > at_release + 50.0,
+        "no momentum: {at_release} -> {later}"
+    );
+}
+
 #[test]
 fn a_flick_keeps_the_column_scrolling_after_the_finger_lifts() {
     let mut h = phone_at(0.25);
@@ -160,13 +172,7 @@ fn a_flick_keeps_the_column_scrolling_after_the_finger_lifts() {
     // egui's own momentum has too few frames to measure).
     let from = in_view(&h);
     swipe(&mut h, from, Vec2::new(0.0, -240.0), 4);
-    let at_release = h.state().status().column_scroll;
-    idle(&mut h, 12);
-    let later = h.state().status().column_scroll;
-    assert!(
-        later > at_release + 50.0,
-        "no momentum: {at_release} -> {later}"
-    );
+    assert_glides_on(&mut h);
 }
 
 #[test]
@@ -183,13 +189,7 @@ fn a_flick_at_two_frames_a_second_still_glides() {
     push_finger(&mut h, egui::TouchPhase::Move, from + by);
     push_finger(&mut h, egui::TouchPhase::End, from + by);
     h.step();
-    let at_release = h.state().status().column_scroll;
-    idle(&mut h, 12);
-    let later = h.state().status().column_scroll;
-    assert!(
-        later > at_release + 50.0,
-        "no momentum: {at_release} -> {later}"
-    );
+    assert_glides_on(&mut h);
 }
 
 #[test]

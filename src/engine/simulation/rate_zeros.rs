@@ -284,9 +284,9 @@ mod tests {
         }
     }
 
-    /// Checks `q.forced` on `spans` (in period `period_k`) against the piece cut at each zero
-    /// of the body rate (a scan of 16 attitudes, each sign change bracketed on the true rate)
-    /// and each part integrated with its own 8 nodes, and every eighth against the brute force.
+    /// Checks `q.forced` on `spans` (in period `period_k`) against the piece cut at each of its
+    /// kinks ([`Quadrature::kinks`]: a scan of 16 attitudes, each sign change bracketed on the
+    /// true rate, and a course change's cuts) and each part integrated with its own 8 nodes, and every eighth against the brute force.
     /// Returns how many pieces had a rate zero.
     fn check_pieces(q: &Quadrature, period_k: f64, spans: &[PieceSpan]) -> usize {
         let mut with_zeros = 0;
@@ -306,13 +306,9 @@ mod tests {
                 map_index: 0,
             };
             let got = q.forced(&IntervalMap::new(&q.a, h_s), period_k, &piece);
-            let mut cuts = q.rate_sign_changes_numeric(at, h_s);
-            with_zeros += usize::from(!cuts.is_empty());
-            let t0_s = q.run_time_s(at);
-            let mut turns = Vec::new();
-            q.vehicle.turn_cuts_inside(t0_s, t0_s + h_s, &mut turns);
-            cuts.extend(turns.iter().map(|t| t - t0_s));
-            cuts.sort_by(f64::total_cmp);
+            // The kinks the cut path takes: the scan's zeros and a course change's cuts.
+            let cuts = q.kinks(at, h_s);
+            with_zeros += usize::from(!q.rate_sign_changes_numeric(at, h_s).is_empty());
             let parts = forced_response_in_parts(&q.a, h_s, &cuts, |s| {
                 let (eps, nabla) = q.sources.eps_and_nabla_n(&q.motion(at.later(s)));
                 forcing_vector(&eps, &nabla)
