@@ -213,38 +213,45 @@ pub fn exp_times(a: &StateMatrix, tau_s: f64, v: &StateVector) -> StateVector {
 /// Most terms [`exp_times`] sums (it stops earlier as soon as a term adds nothing).
 const MAX_TAYLOR_TERMS: usize = 40;
 
-/// The powers `A^n` of the error model's matrix, for sums `sum_j e^{A tau_j} v_j` over many
-/// nodes at once: `sum_n A^n (sum_j tau_j^n / n! v_j)`, one matrix-vector product a term for
-/// all the nodes where [`exp_times`] takes one a term for each node.
+/// The powers `A^n` of the error model's matrix applied to a drift's forcing, for sums
+/// `sum_j e^{A tau_j} b(eps_j)` over many nodes at once, where `b(eps) = E eps` is
+/// [`forcing_vector`] of a drift alone (`-eps` into `phi'`, `+eps` into the accumulated angle):
+/// `sum_n (A^n E) (sum_j tau_j^n / n! eps_j)`, one 10x3 product a term for all the nodes where
+/// [`exp_times`] takes a 10x10 one a term for each node.
 #[derive(Clone, Debug)]
 pub struct TaylorPowers {
-    powers: Vec<StateMatrix>,
+    powers: Vec<SMatrix<f64, STATE_DIM, 3>>,
 }
 
 impl TaylorPowers {
-    /// `A^0 .. A^(MAX_TAYLOR_TERMS - 1)`.
+    /// `A^n E` for `n` in `0 .. MAX_TAYLOR_TERMS`.
     pub fn of(a: &StateMatrix) -> Self {
+        let mut e = SMatrix::<f64, STATE_DIM, 3>::zeros();
+        for i in 0..3 {
+            e[(PHI + i, i)] = -1.0;
+            e[(ACC + i, i)] = 1.0;
+        }
         let mut powers = Vec::with_capacity(MAX_TAYLOR_TERMS);
-        let mut p = StateMatrix::identity();
         for _ in 0..MAX_TAYLOR_TERMS {
-            powers.push(p);
-            p = a * p;
+            powers.push(e);
+            e = a * e;
         }
         Self { powers }
     }
 
-    /// `sum_j e^{A tau_j} v_j` for the `(tau_j, v_j)` of `nodes`, the series summed until a
-    /// term no longer changes the sum (as [`exp_times`] does, whose terms fall as fast).
-    pub fn sum_exp_times(&self, nodes: &[(f64, StateVector)]) -> StateVector {
+    /// `sum_j e^{A tau_j} b(eps_j)` for the `(tau_j, eps_j)` of `nodes` (`eps_j` a drift, rad/s,
+    /// times its quadrature weight), the series summed until a term no longer changes the sum
+    /// (as [`exp_times`] does, whose terms fall as fast).
+    pub fn sum_exp_times_drift(&self, nodes: &[(f64, Vector3<f64>)]) -> StateVector {
         let mut coefficients: Vec<f64> = vec![1.0; nodes.len()];
         let mut sum = StateVector::zeros();
         for (n, power) in self.powers.iter().enumerate() {
-            let mut moment = StateVector::zeros();
-            for ((tau_s, v), c) in nodes.iter().zip(&mut coefficients) {
+            let mut moment = Vector3::zeros();
+            for ((tau_s, eps), c) in nodes.iter().zip(&mut coefficients) {
                 if n > 0 {
                     *c *= tau_s / n as f64;
                 }
-                moment += v * *c;
+                moment += eps * *c;
             }
             let before = sum;
             sum += power * moment;
@@ -299,6 +306,36 @@ mod tests {
             .map(|(x, w)| w * x.powi(14))
             .sum();
         assert_relative_eq!(x14, 2.0 / 15.0, epsilon = 1e-14);
+    }
+
+    #[test]
+    fn summed_taylor_powers_are_each_drift_node_propagated_by_the_matrix_exponential() {
+        let a = error_dynamics_matrix(&EarthModel::Wgs84.at_latitude(0.7));
+        let nodes: Vec<(f64, Vector3<f64>)> = (0..12)
+            .map(|j| {
+                let tau_s = 0.3 * j as f64;
+                (
+                    tau_s,
+                    Vector3::new(1e-7, -2e-7 * tau_s, 3e-8 + 1e-9 * j as f64),
+                )
+            })
+            .collect();
+        let want: StateVector = nodes
+            .iter()
+            .map(|(tau_s, eps)| (a * *tau_s).exp() * forcing_vector(eps, &Vector3::zeros()))
+            .sum();
+        let got = TaylorPowers::of(&a).sum_exp_times_drift(&nodes);
+        for i in 0..STATE_DIM {
+            assert!(
+                (got[i] - want[i]).abs() <= 1e-13 * want.amax(),
+                "state {i}: {:e} vs {:e}",
+                got[i],
+                want[i]
+            );
+        }
+        // The dv and position states are reached only through A: a sum that stopped at the
+        // first term would leave them at zero.
+        assert!(want[DV].abs() > 1e-12 * want.amax());
     }
 
     #[test]

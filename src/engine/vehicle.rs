@@ -53,6 +53,12 @@ impl Sway {
         (self.amplitude_rad * s, self.amplitude_rad * w * c)
     }
 
+    /// The angle's acceleration where the angle is `angle_rad`: `-w^2 A sin(w t)`, rad/s^2.
+    pub fn acceleration(&self, angle_rad: f64) -> f64 {
+        let w = TAU / self.period_s;
+        -w * w * angle_rad
+    }
+
     /// The angles and rates of two sways of one period, `self` and `other`, at `t_s`: what
     /// [`Self::angle_and_rate`] gives each, to the bit, the phase's sine and cosine taken once.
     fn with_same_period(&self, other: &Sway, t_s: f64) -> ((f64, f64), (f64, f64)) {
@@ -151,6 +157,9 @@ pub struct VehicleState {
     pub yaw_change_rad: f64,
     /// `psi'(t)`, rad/s.
     pub yaw_rate_rad_s: f64,
+    /// `d/dt w_nv^n`, the vehicle's angular acceleration in `n` components, rad/s^2 (the sway's;
+    /// a course change turns at a constant rate).
+    pub w_nv_n_dot: Vector3<f64>,
 }
 
 /// The IMU body's attitude and rate at one instant: what the sensor errors are taken of.
@@ -220,14 +229,24 @@ impl VehicleMotion {
                 )
             };
         let (yaw, yaw_pitch, c_v_n) = yaw_pitch_roll(psi, theta, gamma);
-        let w_nv_n = Vector3::z() * yaw_rate_rad_s
-            + yaw.column(0) * theta_rate
-            + yaw_pitch.column(1) * gamma_rate;
+        let pitch_axis_n = yaw.column(0);
+        let roll_axis_n = yaw_pitch.column(1);
+        let w_nv_n =
+            Vector3::z() * yaw_rate_rad_s + pitch_axis_n * theta_rate + roll_axis_n * gamma_rate;
+        // Each sway's acceleration is `-w^2` times its angle; the pitch axis turns with the yaw,
+        // the roll axis with the yaw and the pitch.
+        let w_yaw_pitch_n = Vector3::z() * yaw_rate_rad_s + pitch_axis_n * theta_rate;
+        let w_nv_n_dot = Vector3::z() * self.yaw.acceleration(yaw_sway)
+            + pitch_axis_n * self.pitch.acceleration(theta)
+            + Vector3::z().cross(&pitch_axis_n) * (yaw_rate_rad_s * theta_rate)
+            + roll_axis_n * self.roll.acceleration(gamma)
+            + w_yaw_pitch_n.cross(&roll_axis_n) * gamma_rate;
         VehicleState {
             c_v_n,
             w_nv_n,
             yaw_change_rad,
             yaw_rate_rad_s,
+            w_nv_n_dot,
         }
     }
 
@@ -258,6 +277,44 @@ impl VehicleMotion {
             c_b_n: vehicle.c_v_n * c_b_v,
             w_nb_n: vehicle.w_nv_n + vehicle.c_v_n * w_vb_v,
         }
+    }
+
+    /// [`Self::imu_motion_from`] and the body's angular acceleration `d/dt w_nb^n`, rad/s^2,
+    /// for gimbals turning with the accelerations `gimbal_accel_rad_s2` (outer, inner; 0 but in
+    /// a ramp):
+    /// `d/dt w_nb^n = d/dt w_nv^n + C_v^n d/dt w_vb^v + w_nv^n x C_v^n w_vb^v`, with
+    /// `w_vb^v = alpha' U + beta' Rz(alpha) [1, 0, 0]` on the deck.
+    pub fn imu_motion_and_acceleration(
+        &self,
+        gimbals: &GimbalState,
+        gimbal_accel_rad_s2: (f64, f64),
+        t_s: f64,
+        m: &Matrix3<f64>,
+        side: Side,
+    ) -> (ImuMotion, Vector3<f64>) {
+        let vehicle = self.state_from(t_s, side);
+        let on_deck = self.gimbals_on_deck(gimbals, &vehicle);
+        let (c_b_v, w_vb_v) = on_deck.c_b_n_and_w_nb_n(m);
+        let mut outer_accel = gimbal_accel_rad_s2.0;
+        if self.isolate_heading {
+            outer_accel -= self.yaw.acceleration(self.yaw.angle_and_rate(t_s).0);
+        }
+        let (s, c) = on_deck.angles.outer_rad.sin_cos();
+        let (inner_rate, inner_accel) = (on_deck.inner_rate_rad_s, gimbal_accel_rad_s2.1);
+        let turning_inner = inner_rate * on_deck.outer_rate_rad_s;
+        let w_vb_v_dot = Vector3::new(
+            inner_accel * c - turning_inner * s,
+            inner_accel * s + turning_inner * c,
+            outer_accel,
+        );
+        let w_vb_n = vehicle.c_v_n * w_vb_v;
+        let motion = ImuMotion {
+            c_b_n: vehicle.c_v_n * c_b_v,
+            w_nb_n: vehicle.w_nv_n + w_vb_n,
+        };
+        let w_nb_n_dot =
+            vehicle.w_nv_n_dot + vehicle.c_v_n * w_vb_v_dot + vehicle.w_nv_n.cross(&w_vb_n);
+        (motion, w_nb_n_dot)
     }
 
     /// The gimbals as they stand on the deck: the scheme's, less the vehicle's change of yaw
@@ -406,6 +463,43 @@ mod tests {
             assert_relative_eq!(omega[(2, 1)], w.x, epsilon = 1e-8);
             assert_relative_eq!(omega[(0, 2)], w.y, epsilon = 1e-8);
             assert_relative_eq!(omega[(1, 0)], w.z, epsilon = 1e-8);
+        }
+    }
+
+    #[test]
+    fn imu_angular_acceleration_is_the_derivative_of_its_rate() {
+        let m = rot_x(0.2) * rot_z(0.4);
+        // Both gimbals accelerate, as in a ramp: rate r0 + a t.
+        let (outer_accel, inner_accel) = (0.02, -0.015);
+        let gimbals_at = |t: f64| GimbalState {
+            angles: GimbalAngles {
+                outer_rad: 0.1 * t + 0.5 * outer_accel * t * t,
+                inner_rad: -0.03 * t + 0.5 * inner_accel * t * t,
+            },
+            outer_rate_rad_s: 0.1 + outer_accel * t,
+            inner_rate_rad_s: -0.03 + inner_accel * t,
+        };
+        for isolate_heading in [false, true] {
+            let v = VehicleMotion {
+                isolate_heading,
+                ..swaying()
+            };
+            // 3 s is inside the course change, 20 s after it.
+            for t in [3.0, 20.0] {
+                let h = 1e-4;
+                let w_at = |t: f64| v.imu_motion(&gimbals_at(t), t, &m).w_nb_n;
+                let want = (w_at(t + h) - w_at(t - h)) / (2.0 * h);
+                let (motion, got) = v.imu_motion_and_acceleration(
+                    &gimbals_at(t),
+                    (outer_accel, inner_accel),
+                    t,
+                    &m,
+                    Side::After,
+                );
+                assert_eq!(motion, v.imu_motion(&gimbals_at(t), t, &m));
+                assert_relative_eq!(got, want, epsilon = 1e-8 * want.norm());
+                assert!(want.norm() > 1e-3, "{want}");
+            }
         }
     }
 

@@ -35,6 +35,7 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 mod cycle;
 mod harmonic;
+mod hermite;
 mod output;
 mod pieces;
 mod propagation;
@@ -55,6 +56,7 @@ pub use propagation::Propagation;
 // The parts see each other through these (each `use super::*`).
 use cycle::*;
 use harmonic::*;
+use hermite::*;
 use pieces::*;
 use propagation::*;
 use quadrature::*;

@@ -70,17 +70,40 @@ impl Quadrature {
         )
     }
 
-    /// The IMU's attitude at `at` and its rate there as the limit from earlier times (where a
-    /// course change starts or ends at `at`, the rate of the piece that ends there).
-    pub(super) fn motion_before(&self, at: StepTime) -> ImuMotion {
+    /// The IMU's attitude and rate at `at` (the rate from `side` of it), and its angular
+    /// acceleration `d/dt w_nb^n`, for gimbals accelerating at `gimbal_accel_rad_s2` (outer,
+    /// inner) there.
+    pub(super) fn motion_and_acceleration(
+        &self,
+        at: StepTime,
+        gimbal_accel_rad_s2: (f64, f64),
+        side: Side,
+    ) -> (ImuMotion, Vector3<f64>) {
         let gimbals = self
             .scheme
             .state_in_step(at.period_k, at.step_index, at.offset_in_step_s);
-        if self.vehicle.is_paper_case() {
-            return ImuMotion::on_level_ground(&gimbals, &self.sources.m);
-        }
-        self.vehicle
-            .imu_motion_from(&gimbals, self.run_time_s(at), &self.sources.m, Side::Before)
+        self.vehicle.imu_motion_and_acceleration(
+            &gimbals,
+            gimbal_accel_rad_s2,
+            self.run_time_s(at),
+            &self.sources.m,
+            side,
+        )
+    }
+
+    /// The gimbals' angular accelerations (outer, inner) over the `length_s` from `at`, rad/s^2:
+    /// constant there, since a piece never straddles a ramp's corner, so the rates at its ends
+    /// give them (0 but in a ramp).
+    pub(super) fn gimbal_acceleration(&self, at: StepTime, length_s: f64) -> (f64, f64) {
+        let state = |dt_s: f64| {
+            self.scheme
+                .state_in_step(at.period_k, at.step_index, at.offset_in_step_s + dt_s)
+        };
+        let (start, end) = (state(0.0), state(length_s));
+        (
+            (end.outer_rate_rad_s - start.outer_rate_rad_s) / length_s,
+            (end.inner_rate_rad_s - start.inner_rate_rad_s) / length_s,
+        )
     }
 
     /// The IMU's attitude and rate at `at`.

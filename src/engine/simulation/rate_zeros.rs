@@ -15,23 +15,30 @@
 //! with `g_i = C_b^n e_i dKa_i w_i` smooth and `s_i` the sign `w_i` has over most of the piece.
 //! The identity is exact for any `s_i`; the first integral's forcing is smooth, so the piece's
 //! own map integrates it as the pieces without kinks are. The second runs over the short parts
-//! on the other side of a zero, each with 8 nodes of its own (true attitudes: `g_i` carries the
-//! attitude's harmonics twice over, which a polynomial through 10 samples misses by 1e-5).
+//! on the other side of a zero, each with 8 nodes of its own, where `g_i` is the product of its
+//! two factors, the gyro axis `C_b^n e_i` and the rate `w_i`, each taken between the samples by
+//! Hermite interpolation ([`super::hermite`]) on its values and slopes there: the axis turns as
+//! `d/dt C_b^n = [w_nb^n x] C_b^n`, and the rate as `d/dt w_ib^b = C_n^b (d/dt w_nb^n - w_nb^n x
+//! w_ie^n)` with the body's angular acceleration from the vehicle's and the gimbals' motion
+//! ([`crate::engine::vehicle::VehicleMotion::imu_motion_and_acceleration`]). No attitude is
+//! computed beyond the piece's 10 samples. (A true attitude at each of those nodes cost 8 a
+//! part, about 16 a piece beside the 10 samples on the ship of `benches/ship.toml`; the values
+//! alone, without the slopes, miss a body rate, which carries the sway's harmonics twice over,
+//! by 1e-8 of it, which moved the 72 h ship's small U component of the accumulated angle by
+//! 3e-5 of itself.)
 //!
-//! Only where the zeros are comes from the polynomial through the 10 samples of `w_i`, which errs
-//! by about 1e-8 of it over a third of a 10 s sway: that moves a zero by about as much of the
-//! piece, and the integral by its square. The sign is scanned on [`SCAN_INTERVALS`] even steps
-//! of the polynomial, where the scan it replaces took [`RATE_SCAN_POINTS`] attitudes; a pair of
-//! zeros closer than a step is a dip of `w_i` whose `|w_i|` differs from the smooth one by less
-//! than `w_i''` times the step squared, a kink pair nothing downstream can see (both scans miss
-//! it). Checked against the cut parts of that scan (1e-10) and a brute-force integral (1e-8).
+//! The zeros of `w_i` come from the same interpolant: its sign is scanned on [`SCAN_INTERVALS`]
+//! even steps, where the scan it replaces took [`RATE_SCAN_POINTS`] attitudes, and each change
+//! of sign is placed at the zero of the cubic through the two scan points' values and slopes; a
+//! pair of zeros closer than a step is a dip of `w_i` whose `|w_i|` differs from the smooth one
+//! by less than `w_i''` times the step squared, a kink pair nothing downstream can see (both
+//! scans miss it). Checked against the cut parts of that scan, with true attitudes at every node,
+//! to 1e-10 of the piece's response, and against a brute-force integral to 1e-8 (its own error).
 
 use super::*;
 use crate::engine::drift::SplitForcing;
 use crate::engine::navigation::{gauss_legendre_on, TaylorPowers};
-
-/// Samples per piece: its start, its 8 quadrature nodes, its end.
-const SAMPLES: usize = NODES_PER_INTERVAL + 2;
+use nalgebra::Matrix3;
 
 /// Even steps of the piece on which the interpolant's sign is scanned.
 pub(super) const SCAN_INTERVALS: usize = 32;
@@ -40,93 +47,108 @@ pub(super) const SCAN_INTERVALS: usize = 32;
 /// powers of `A` the minority parts are propagated with.
 #[derive(Clone, Debug)]
 pub(super) struct RateZeroRule {
-    /// The samples' times as fractions of the piece: 0, the quadrature nodes, 1.
-    fractions: [f64; SAMPLES],
-    /// Barycentric weights of [`Self::fractions`].
-    weights: [f64; SAMPLES],
-    /// The interpolant at scan point `m / SCAN_INTERVALS` is `sum_j scan[m][j] f_j`.
-    scan: Vec<[f64; SAMPLES]>,
+    hermite: HermiteRule,
+    /// The interpolant at scan point `m / SCAN_INTERVALS` is `sum_k scan[m][k] data_k`.
+    scan: Vec<HermiteData>,
+    /// Its slope there (per unit fraction) is `sum_k scan_slopes[m][k] data_k`.
+    scan_slopes: Vec<HermiteData>,
     powers: TaylorPowers,
+}
+
+/// One sample of a piece: the forcing taken apart, the gyro axes in `n` and the slopes of both.
+struct Sample {
+    split: SplitForcing,
+    c_b_n: Matrix3<f64>,
+    /// `d/dt C_b^n = [w_nb^n x] C_b^n`.
+    c_b_n_dot: Matrix3<f64>,
+    /// `d/dt w_ib^b`, rad/s^2.
+    w_ib_b_dot: Vector3<f64>,
+}
+
+impl Sample {
+    /// The sample of `motion` with the body's angular acceleration `w_nb_n_dot`:
+    /// `d/dt w_ib^b = C_n^b (d/dt w_nb^n - w_nb^n x w_ie^n)` (`w_ie^n` is fixed in `n`).
+    fn new(sources: &ErrorSources, motion: &ImuMotion, w_nb_n_dot: &Vector3<f64>) -> Self {
+        let c_n_b = motion.c_b_n.transpose();
+        Self {
+            split: sources.split_at_rate_zeros(motion),
+            c_b_n: motion.c_b_n,
+            c_b_n_dot: motion.w_nb_n.cross_matrix() * motion.c_b_n,
+            w_ib_b_dot: c_n_b * (w_nb_n_dot - motion.w_nb_n.cross(&sources.w_ie_n)),
+        }
+    }
 }
 
 impl RateZeroRule {
     /// The rule for the error model's matrix `a`.
     pub(super) fn new(a: &StateMatrix) -> Self {
-        let mut fractions = [0.0; SAMPLES];
-        for (f, (t, _)) in fractions[1..=NODES_PER_INTERVAL]
-            .iter_mut()
-            .zip(gauss_legendre_on(0.0, 1.0))
-        {
-            *f = t;
-        }
-        fractions[SAMPLES - 1] = 1.0;
-        let weights = std::array::from_fn(|j| {
-            let product: f64 = (0..SAMPLES)
-                .filter(|&m| m != j)
-                .map(|m| fractions[j] - fractions[m])
-                .product();
-            1.0 / product
-        });
-        let mut rule = Self {
-            fractions,
-            weights,
-            scan: Vec::new(),
+        let hermite = HermiteRule::new();
+        let points = || (0..=SCAN_INTERVALS).map(|m| m as f64 / SCAN_INTERVALS as f64);
+        let scan = points().map(|u| hermite.coefficients_at(u)).collect();
+        let scan_slopes = points().map(|u| hermite.slope_coefficients_at(u)).collect();
+        Self {
+            hermite,
+            scan,
+            scan_slopes,
             powers: TaylorPowers::of(a),
-        };
-        rule.scan = (0..=SCAN_INTERVALS)
-            .map(|m| rule.coefficients_at(m as f64 / SCAN_INTERVALS as f64))
-            .collect();
-        rule
-    }
-
-    /// The interpolation coefficients at fraction `u` of the piece: `p(u) = sum_j c_j f_j`
-    /// (the barycentric formula; a sample's own point gives that sample).
-    fn coefficients_at(&self, u: f64) -> [f64; SAMPLES] {
-        let mut c = [0.0; SAMPLES];
-        if let Some(j) = self.fractions.iter().position(|&f| f == u) {
-            c[j] = 1.0;
-            return c;
         }
-        let mut total = 0.0;
-        for (cj, (f, w)) in c.iter_mut().zip(self.fractions.iter().zip(&self.weights)) {
-            *cj = w / (u - f);
-            total += *cj;
-        }
-        c.map(|cj| cj / total)
     }
 
-    /// The interpolant of `values` at fraction `u`.
-    fn value_at(&self, values: &[f64; SAMPLES], u: f64) -> f64 {
-        dot(&self.coefficients_at(u), values)
-    }
-
-    /// Where the interpolant of `values` changes sign, as fractions of the piece, sorted.
+    /// Where the interpolant of `data` changes sign, as fractions of the piece, sorted, each with
+    /// the sign after it; and the sign the piece starts with.
     ///
     /// Samples of one sign that all stand further from zero than half their spread have none:
     /// between samples a fifth of the piece apart or closer, the interpolant of a function this
-    /// smooth (module doc) strays from them by about 1e-8 of the spread, not half of it.
-    fn zeros_of(&self, values: &[f64; SAMPLES]) -> Vec<f64> {
-        let (lo, hi) = values
+    /// smooth (module doc) strays from them by far less than the spread, not half of it. A sign
+    /// change between two scan points is taken at the zero of the cubic through their values and
+    /// slopes, which errs from the interpolant's by its fourth derivative times a 32nd of the
+    /// piece to the fourth, about 1e-7 of the piece: the integral moves by the square of that.
+    fn zeros_of(&self, data: &HermiteData) -> (Vec<(f64, f64)>, f64) {
+        let sign_of = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
+        let (lo, hi) = data[..SAMPLES]
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
                 (lo.min(v), hi.max(v))
             });
         if lo > 0.5 * (hi - lo) || -hi > 0.5 * (hi - lo) {
-            return Vec::new();
+            return (Vec::new(), sign_of(lo));
         }
         let mut zeros = Vec::new();
         let step = 1.0 / SCAN_INTERVALS as f64;
-        let mut previous = values[0];
+        let mut previous = data[0];
+        let mut first_sign = None;
         for (m, row) in self.scan.iter().enumerate().skip(1) {
-            let p = dot(row, values);
+            let p = dot(row, data);
             if (previous < 0.0) != (p < 0.0) && previous != 0.0 && p != 0.0 {
-                let (lo, hi) = ((m - 1) as f64 * step, m as f64 * step);
-                let f = |u: f64| self.value_at(values, u);
-                zeros.push(bracketed_zero(f, (lo, previous), (hi, p)));
+                let slope = |k: usize| dot(&self.scan_slopes[k], data) * step;
+                let t = cubic_hermite_zero(previous, slope(m - 1), p, slope(m));
+                zeros.push(((m - 1) as f64 * step + t * step, sign_of(p)));
+            }
+            if first_sign.is_none() && previous != 0.0 {
+                first_sign = Some(sign_of(previous));
             }
             previous = p;
         }
-        zeros
+        (zeros, first_sign.unwrap_or(sign_of(previous)))
+    }
+
+    /// The samples of the piece of `h_s` starting at `at`: its start, its nodes and its end,
+    /// whose rate is the limit from inside the piece (a course change may start or end there,
+    /// and its rate jump belongs to the next piece).
+    fn samples(&self, quadrature: &Quadrature, at: StepTime, h_s: f64) -> [Sample; SAMPLES] {
+        let gimbal_accel = quadrature.gimbal_acceleration(at, h_s);
+        std::array::from_fn(|j| {
+            let u = self.hermite.fractions[j];
+            let side = if j + 1 == SAMPLES {
+                Side::Before
+            } else {
+                Side::After
+            };
+            let t = if j + 1 == SAMPLES { h_s } else { u * h_s };
+            let (motion, w_nb_n_dot) =
+                quadrature.motion_and_acceleration(at.later(t), gimbal_accel, side);
+            Sample::new(&quadrature.sources, &motion, &w_nb_n_dot)
+        })
     }
 
     /// The forced response over the piece of `map` starting at `at` on a moving deck, with the
@@ -138,61 +160,64 @@ impl RateZeroRule {
         at: StepTime,
     ) -> StateVector {
         let h_s = map.h_s;
-        let mut times_s = [0.0; SAMPLES];
-        times_s[1..=NODES_PER_INTERVAL].copy_from_slice(&map.node_offsets_s);
-        times_s[SAMPLES - 1] = h_s;
-        // The end's rate is the limit from inside the piece: a course change may start or end
-        // there, and its rate jump belongs to the next piece.
-        let samples: [SplitForcing; SAMPLES] = std::array::from_fn(|j| {
-            let motion = if j + 1 == SAMPLES {
-                quadrature.motion_before(at.later(h_s))
-            } else {
-                quadrature.motion(at.later(times_s[j]))
-            };
-            quadrature.sources.split_at_rate_zeros(&motion)
-        });
+        let samples = self.samples(quadrature, at, h_s);
         let mut node_eps: [Vector3<f64>; NODES_PER_INTERVAL] =
-            std::array::from_fn(|k| samples[k + 1].smooth_eps_n);
-        let mut minority: Vec<(f64, StateVector)> = Vec::new();
+            std::array::from_fn(|k| samples[k + 1].split.smooth_eps_n);
+        let mut minority: Vec<(f64, Vector3<f64>)> = Vec::with_capacity(4 * NODES_PER_INTERVAL);
         for axis in 0..3 {
-            if quadrature.sources.gyro.scale_asymmetry[axis] == 0.0 {
+            let asymmetry = quadrature.sources.gyro.scale_asymmetry[axis];
+            if asymmetry == 0.0 {
                 continue;
             }
-            let rates: [f64; SAMPLES] = std::array::from_fn(|j| samples[j].w_ib_b[axis]);
-            let parts = self.signed_parts(&rates);
+            let mut rate = [0.0; 2 * SAMPLES];
+            for (j, sample) in samples.iter().enumerate() {
+                rate[j] = sample.split.w_ib_b[axis];
+                rate[SAMPLES + j] = sample.w_ib_b_dot[axis] * h_s;
+            }
+            let parts = self.signed_parts(&rate);
             let majority = majority_sign(&parts);
             for (eps, s) in node_eps.iter_mut().zip(&samples[1..=NODES_PER_INTERVAL]) {
-                *eps += s.asymmetry_n[axis] * majority;
+                *eps += s.split.asymmetry_n[axis] * majority;
+            }
+            if parts.len() == 1 {
+                continue;
+            }
+            // The gyro axis in `n`, a component at a time: with the rate, what `g_i` is made of.
+            let mut axis_n = [[0.0; 2 * SAMPLES]; 3];
+            for (j, sample) in samples.iter().enumerate() {
+                for (row, data) in axis_n.iter_mut().enumerate() {
+                    data[j] = sample.c_b_n[(row, axis)];
+                    data[SAMPLES + j] = sample.c_b_n_dot[(row, axis)] * h_s;
+                }
             }
             for &(start, end, sign) in parts.iter().filter(|p| p.2 != majority) {
                 for (t_s, w_s) in gauss_legendre_on(start * h_s, end * h_s) {
-                    let motion = quadrature.motion(at.later(t_s));
-                    let g = quadrature.sources.split_at_rate_zeros(&motion).asymmetry_n[axis];
-                    let eps = g * ((sign - majority) * w_s);
-                    minority.push((h_s - t_s, forcing_vector(&eps, &Vector3::zeros())));
+                    let c = self.hermite.coefficients_at(t_s / h_s);
+                    let axis_at = Vector3::from_fn(|row, _| dot(&c, &axis_n[row]));
+                    let weight = asymmetry * dot(&c, &rate) * (sign - majority) * w_s;
+                    minority.push((h_s - t_s, axis_at * weight));
                 }
             }
         }
         let b: [StateVector; NODES_PER_INTERVAL] =
-            std::array::from_fn(|k| forcing_vector(&node_eps[k], &samples[k + 1].nabla_n));
+            std::array::from_fn(|k| forcing_vector(&node_eps[k], &samples[k + 1].split.nabla_n));
         let smooth = map.forced_response(&b);
         if minority.is_empty() {
             smooth
         } else {
-            smooth + self.powers.sum_exp_times(&minority)
+            smooth + self.powers.sum_exp_times_drift(&minority)
         }
     }
 
-    /// The piece cut at the zeros of the interpolant of `rates`: each part's start and end (as
+    /// The piece cut at the zeros of the interpolant of `rate`: each part's start and end (as
     /// fractions) and the sign of the rate over it.
-    fn signed_parts(&self, rates: &[f64; SAMPLES]) -> Vec<(f64, f64, f64)> {
-        let zeros = self.zeros_of(rates);
+    fn signed_parts(&self, rate: &HermiteData) -> Vec<(f64, f64, f64)> {
+        let (zeros, mut sign) = self.zeros_of(rate);
         let mut parts = Vec::with_capacity(zeros.len() + 1);
         let mut start = 0.0;
-        for end in zeros.into_iter().chain(std::iter::once(1.0)) {
-            let mid = self.value_at(rates, 0.5 * (start + end));
-            parts.push((start, end, if mid < 0.0 { -1.0 } else { 1.0 }));
-            start = end;
+        for (end, after) in zeros.into_iter().chain(std::iter::once((1.0, 0.0))) {
+            parts.push((start, end, sign));
+            (start, sign) = (end, after);
         }
         parts
     }
@@ -206,10 +231,6 @@ fn majority_sign(parts: &[(f64, f64, f64)]) -> f64 {
     } else {
         -1.0
     }
-}
-
-fn dot(a: &[f64; SAMPLES], b: &[f64; SAMPLES]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 #[cfg(test)]
@@ -286,8 +307,9 @@ mod tests {
 
     /// Checks `q.forced` on `spans` (in period `period_k`) against the piece cut at each of its
     /// kinks ([`Quadrature::kinks`]: a scan of 16 attitudes, each sign change bracketed on the
-    /// true rate, and a course change's cuts) and each part integrated with its own 8 nodes, and every eighth against the brute force.
-    /// Returns how many pieces had a rate zero.
+    /// true rate, and a course change's cuts) and each part integrated with its own 8 nodes at
+    /// true attitudes, and every eighth against the brute force. Returns how many pieces had a
+    /// rate zero.
     fn check_pieces(q: &Quadrature, period_k: f64, spans: &[PieceSpan]) -> usize {
         let mut with_zeros = 0;
         for (n, span) in spans.iter().enumerate() {
