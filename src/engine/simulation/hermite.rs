@@ -103,17 +103,50 @@ impl HermiteRule {
     }
 }
 
-/// The zero of the cubic through `(0, p0)` and `(1, p1)` with slopes `d0` and `d1` (per unit
-/// of its parameter), whose ends have opposite signs: the parameter of the zero, in `(0, 1)`.
-pub(super) fn cubic_hermite_zero(p0: f64, d0: f64, p1: f64, d1: f64) -> f64 {
-    let q = |t: f64| {
-        let (t2, t3) = (t * t, t * t * t);
-        (2.0 * t3 - 3.0 * t2 + 1.0) * p0
-            + (t3 - 2.0 * t2 + t) * d0
-            + (-2.0 * t3 + 3.0 * t2) * p1
-            + (t3 - t2) * d1
-    };
-    bracketed_zero(q, (0.0, p0), (1.0, p1))
+/// The cubic through `(0, p0)` and `(1, p1)` with slopes `d0` and `d1` (per unit of its
+/// parameter) at `t`.
+fn cubic_hermite(p0: f64, d0: f64, p1: f64, d1: f64, t: f64) -> f64 {
+    let (t2, t3) = (t * t, t * t * t);
+    (2.0 * t3 - 3.0 * t2 + 1.0) * p0
+        + (t3 - 2.0 * t2 + t) * d0
+        + (-2.0 * t3 + 3.0 * t2) * p1
+        + (t3 - t2) * d1
+}
+
+/// Where the cubic through `(0, p0)` and `(1, p1)` with slopes `d0` and `d1` changes sign in
+/// `(0, 1)`, in order: it is cut at its turning points (the zeros of its quadratic slope), and
+/// each monotone stretch whose ends differ in sign holds one zero, bracketed to rounding.
+pub(super) fn cubic_hermite_sign_changes(p0: f64, d0: f64, p1: f64, d1: f64) -> Vec<f64> {
+    let q = |t: f64| cubic_hermite(p0, d0, p1, d1, t);
+    // q'(t) = a t^2 + b t + c.
+    let a = 6.0 * p0 + 3.0 * d0 - 6.0 * p1 + 3.0 * d1;
+    let b = -6.0 * p0 - 4.0 * d0 + 6.0 * p1 - 2.0 * d1;
+    let c = d0;
+    let mut cuts = [0.0, 1.0, 1.0, 1.0];
+    let mut n = 1;
+    let discriminant = b * b - 4.0 * a * c;
+    if a != 0.0 && discriminant > 0.0 {
+        // The stable pair of roots: q = -(b + sign(b) sqrt(D)) / 2.
+        let root = -0.5 * (b + discriminant.sqrt().copysign(b));
+        let mut turns = [root / a, if root != 0.0 { c / root } else { 0.0 }];
+        turns.sort_by(f64::total_cmp);
+        for t in turns.into_iter().filter(|t| *t > 0.0 && *t < 1.0) {
+            cuts[n] = t;
+            n += 1;
+        }
+    } else if a == 0.0 && b != 0.0 && -c / b > 0.0 && -c / b < 1.0 {
+        cuts[n] = -c / b;
+        n += 1;
+    }
+    cuts[n] = 1.0;
+    let mut zeros = Vec::new();
+    for pair in cuts[..=n].windows(2) {
+        let (lo, hi) = ((pair[0], q(pair[0])), (pair[1], q(pair[1])));
+        if (lo.1 < 0.0) != (hi.1 < 0.0) && lo.1 != 0.0 && hi.1 != 0.0 {
+            zeros.push(bracketed_zero(q, lo, hi));
+        }
+    }
+    zeros
 }
 
 /// `sum_k a_k b_k`.
@@ -138,11 +171,38 @@ mod tests {
     }
 
     #[test]
-    fn the_zero_of_a_cubic_hermite_piece_is_a_zero_of_that_cubic() {
+    fn a_cubic_hermite_piece_changes_sign_at_its_zeros_and_nowhere_else() {
         // q(t) = (t - 0.3) (t + 1) (t - 2) = t^3 - 1.3 t^2 - 1.7 t + 0.6: q(0) = 0.6,
         // q(1) = -1.4, q'(0) = -1.7, q'(1) = -1.3.
-        let t = cubic_hermite_zero(0.6, -1.7, -1.4, -1.3);
-        assert!((t - 0.3).abs() < 1e-12, "{t}");
+        let zeros = cubic_hermite_sign_changes(0.6, -1.7, -1.4, -1.3);
+        assert_eq!(zeros.len(), 1);
+        assert!((zeros[0] - 0.3).abs() < 1e-12, "{zeros:?}");
+        // (t - 0.2) (t - 0.6) (t - 0.9): two turning points inside, three zeros. A dip between
+        // ends of one sign: (t - 0.4)^2 + 0.01 has none, (t - 0.4)^2 - 0.01 two.
+        let cubic = |r: [f64; 3]| {
+            let q = |t: f64| (t - r[0]) * (t - r[1]) * (t - r[2]);
+            let dq = |t: f64| {
+                (t - r[1]) * (t - r[2]) + (t - r[0]) * (t - r[2]) + (t - r[0]) * (t - r[1])
+            };
+            cubic_hermite_sign_changes(q(0.0), dq(0.0), q(1.0), dq(1.0))
+        };
+        let three = cubic([0.2, 0.6, 0.9]);
+        assert_eq!(three.len(), 3);
+        for (got, want) in three.iter().zip([0.2, 0.6, 0.9]) {
+            assert!((got - want).abs() < 1e-12, "{three:?}");
+        }
+        let dip = |depth: f64| {
+            let q = |t: f64| (t - 0.4) * (t - 0.4) + depth;
+            let dq = |t: f64| 2.0 * (t - 0.4);
+            cubic_hermite_sign_changes(q(0.0), dq(0.0), q(1.0), dq(1.0))
+        };
+        assert!(dip(0.01).is_empty());
+        let two = dip(-0.01);
+        assert_eq!(two.len(), 2);
+        assert!(
+            (two[0] - 0.3).abs() < 1e-12 && (two[1] - 0.5).abs() < 1e-12,
+            "{two:?}"
+        );
     }
 
     #[test]

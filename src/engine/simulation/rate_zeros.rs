@@ -27,12 +27,12 @@
 //! by 1e-8 of it, which moved the 72 h ship's small U component of the accumulated angle by
 //! 3e-5 of itself.)
 //!
-//! The zeros of `w_i` come from the same interpolant: its sign is scanned on [`SCAN_INTERVALS`]
-//! even steps, where the scan it replaces took [`RATE_SCAN_POINTS`] attitudes, and each change
-//! of sign is placed at the zero of the cubic through the two scan points' values and slopes; a
-//! pair of zeros closer than a step is a dip of `w_i` whose `|w_i|` differs from the smooth one
-//! by less than `w_i''` times the step squared, a kink pair nothing downstream can see (both
-//! scans miss it). Checked against the cut parts of that scan, with true attitudes at every node,
+//! The zeros of `w_i` come from its samples too: between two neighbouring samples it is the
+//! cubic through their values and slopes, whose sign changes are found exactly (its turning
+//! points cut it into monotone stretches), each then moved onto the degree-19 interpolant by a
+//! Newton step. That replaced a scan of the interpolant on 32 even steps, which on pieces of half
+//! a sway period moved a 72 h run's U accumulated angle by 1e-5 of itself (the cubics: 5e-8). Checked against the cut parts of the scan of [`RATE_SCAN_POINTS`] true
+//! attitudes (each sign change bracketed on the true rate), with true attitudes at every node,
 //! to 1e-10 of the piece's response, and against a brute-force integral to 1e-8 (its own error).
 
 use super::*;
@@ -40,18 +40,11 @@ use crate::engine::drift::SplitForcing;
 use crate::engine::navigation::{gauss_legendre_on, TaylorPowers};
 use nalgebra::Matrix3;
 
-/// Even steps of the piece on which the interpolant's sign is scanned.
-pub(super) const SCAN_INTERVALS: usize = 32;
-
 /// The fixed interpolation and scan of a piece's samples (as fractions of the piece), and the
 /// powers of `A` the minority parts are propagated with.
 #[derive(Clone, Debug)]
 pub(super) struct RateZeroRule {
     hermite: HermiteRule,
-    /// The interpolant at scan point `m / SCAN_INTERVALS` is `sum_k scan[m][k] data_k`.
-    scan: Vec<HermiteData>,
-    /// Its slope there (per unit fraction) is `sum_k scan_slopes[m][k] data_k`.
-    scan_slopes: Vec<HermiteData>,
     powers: TaylorPowers,
 }
 
@@ -82,14 +75,8 @@ impl Sample {
 impl RateZeroRule {
     /// The rule for the error model's matrix `a`.
     pub(super) fn new(a: &StateMatrix) -> Self {
-        let hermite = HermiteRule::new();
-        let points = || (0..=SCAN_INTERVALS).map(|m| m as f64 / SCAN_INTERVALS as f64);
-        let scan = points().map(|u| hermite.coefficients_at(u)).collect();
-        let scan_slopes = points().map(|u| hermite.slope_coefficients_at(u)).collect();
         Self {
-            hermite,
-            scan,
-            scan_slopes,
+            hermite: HermiteRule::new(),
             powers: TaylorPowers::of(a),
         }
     }
@@ -97,39 +84,57 @@ impl RateZeroRule {
     /// Where the interpolant of `data` changes sign, as fractions of the piece, sorted, each with
     /// the sign after it; and the sign the piece starts with.
     ///
-    /// Samples of one sign that all stand further from zero than half their spread have none:
-    /// between samples a fifth of the piece apart or closer, the interpolant of a function this
-    /// smooth (module doc) strays from them by far less than the spread, not half of it. A sign
-    /// change between two scan points is taken at the zero of the cubic through their values and
-    /// slopes, which errs from the interpolant's by its fourth derivative times a 32nd of the
-    /// piece to the fourth, about 1e-7 of the piece: the integral moves by the square of that.
+    /// Between two neighbouring samples the function is taken as the cubic through their values
+    /// and slopes, whose sign changes are found exactly (its turning points cut it into monotone
+    /// stretches), and each zero is then moved onto the interpolant's by a Newton step. Over a
+    /// gap of at most a fifth of the piece the cubic errs by its fourth derivative times the
+    /// gap to the fourth over 384, about 2e-4 of a 10 s sway's rate over a third of its period:
+    /// a zero moves by about 1e-4 of the piece before the step, and a dip of the rate shallower
+    /// than that, which it misses, changes `|w_i|` by less than its depth over less than the gap.
     fn zeros_of(&self, data: &HermiteData) -> (Vec<(f64, f64)>, f64) {
         let sign_of = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
-        let (lo, hi) = data[..SAMPLES]
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                (lo.min(v), hi.max(v))
-            });
-        if lo > 0.5 * (hi - lo) || -hi > 0.5 * (hi - lo) {
-            return (Vec::new(), sign_of(lo));
-        }
+        let u = &self.hermite.fractions;
         let mut zeros = Vec::new();
-        let step = 1.0 / SCAN_INTERVALS as f64;
-        let mut previous = data[0];
-        let mut first_sign = None;
-        for (m, row) in self.scan.iter().enumerate().skip(1) {
-            let p = dot(row, data);
-            if (previous < 0.0) != (p < 0.0) && previous != 0.0 && p != 0.0 {
-                let slope = |k: usize| dot(&self.scan_slopes[k], data) * step;
-                let t = cubic_hermite_zero(previous, slope(m - 1), p, slope(m));
-                zeros.push(((m - 1) as f64 * step + t * step, sign_of(p)));
+        for j in 0..SAMPLES - 1 {
+            let gap = u[j + 1] - u[j];
+            let (p0, p1) = (data[j], data[j + 1]);
+            let (d0, d1) = (data[SAMPLES + j] * gap, data[SAMPLES + j + 1] * gap);
+            // The cubic strays from its ends' values by at most 4/27 of each slope: none here.
+            if (p0 < 0.0) == (p1 < 0.0) && p0.abs().min(p1.abs()) > 0.15 * (d0.abs() + d1.abs()) {
+                continue;
             }
-            if first_sign.is_none() && previous != 0.0 {
-                first_sign = Some(sign_of(previous));
+            let changes = cubic_hermite_sign_changes(p0, d0, p1, d1);
+            let count = changes.len();
+            for (k, t) in changes.into_iter().enumerate() {
+                let z = self.newton_step(data, u[j] + t * gap, (u[j], u[j + 1]));
+                // The sign after the zero: the next sample's if it is the last zero of the gap.
+                let after = if (count - k) % 2 == 1 {
+                    sign_of(p1)
+                } else {
+                    -sign_of(p1)
+                };
+                zeros.push((z, after));
             }
-            previous = p;
         }
-        (zeros, first_sign.unwrap_or(sign_of(previous)))
+        // A rate that starts at exactly 0 takes its sign from its slope there.
+        let first = if data[0] != 0.0 {
+            data[0]
+        } else {
+            data[SAMPLES]
+        };
+        (zeros, sign_of(first))
+    }
+
+    /// One Newton step from `u` toward the interpolant's zero, kept inside `bounds`.
+    fn newton_step(&self, data: &HermiteData, u: f64, bounds: (f64, f64)) -> f64 {
+        let value = dot(&self.hermite.coefficients_at(u), data);
+        let slope = dot(&self.hermite.slope_coefficients_at(u), data);
+        let next = u - value / slope;
+        if next.is_finite() && next > bounds.0 && next < bounds.1 {
+            next
+        } else {
+            u
+        }
     }
 
     /// The samples of the piece of `h_s` starting at `at`: its start, its nodes and its end,
