@@ -31,9 +31,11 @@
 //! cubic through their values and slopes, whose sign changes are found exactly (its turning
 //! points cut it into monotone stretches), each then moved onto the degree-19 interpolant by a
 //! Newton step. That replaced a scan of the interpolant on 32 even steps, which on pieces of half
-//! a sway period moved a 72 h run's U accumulated angle by 1e-5 of itself (the cubics: 5e-8). Checked against the cut parts of the scan of [`RATE_SCAN_POINTS`] true
-//! attitudes (each sign change bracketed on the true rate), with true attitudes at every node,
-//! to 1e-10 of the piece's response, and against a brute-force integral to 1e-8 (its own error).
+//! a sway period moved a 72 h run's U accumulated angle by 1e-5 of itself (the cubics: 5e-8).
+//!
+//! Checked against the cut parts of the scan of [`RATE_SCAN_POINTS`] true attitudes (each sign
+//! change bracketed on the true rate), with true attitudes at every node, to 1e-10 of the piece's
+//! response, and against a brute-force integral to 1e-8 (its own error).
 
 use super::*;
 use crate::engine::drift::SplitForcing;
@@ -140,18 +142,26 @@ impl RateZeroRule {
     /// The samples of the piece of `h_s` starting at `at`: its start, its nodes and its end,
     /// whose rate is the limit from inside the piece (a course change may start or end there,
     /// and its rate jump belongs to the next piece).
-    fn samples(&self, quadrature: &Quadrature, at: StepTime, h_s: f64) -> [Sample; SAMPLES] {
+    fn samples(
+        &self,
+        quadrature: &Quadrature,
+        at: StepTime,
+        map: &IntervalMap,
+    ) -> [Sample; SAMPLES] {
+        let h_s = map.h_s;
         let gimbal_accel = quadrature.gimbal_acceleration(at, h_s);
+        // The nodes at the map's own offsets: the smooth part is the map's quadrature.
+        let mut times_s = [0.0; SAMPLES];
+        times_s[1..=NODES_PER_INTERVAL].copy_from_slice(&map.node_offsets_s);
+        times_s[SAMPLES - 1] = h_s;
         std::array::from_fn(|j| {
-            let u = self.hermite.fractions[j];
             let side = if j + 1 == SAMPLES {
                 Side::Before
             } else {
                 Side::After
             };
-            let t = if j + 1 == SAMPLES { h_s } else { u * h_s };
             let (motion, w_nb_n_dot) =
-                quadrature.motion_and_acceleration(at.later(t), gimbal_accel, side);
+                quadrature.motion_and_acceleration(at.later(times_s[j]), gimbal_accel, side);
             Sample::new(&quadrature.sources, &motion, &w_nb_n_dot)
         })
     }
@@ -165,7 +175,7 @@ impl RateZeroRule {
         at: StepTime,
     ) -> StateVector {
         let h_s = map.h_s;
-        let samples = self.samples(quadrature, at, h_s);
+        let samples = self.samples(quadrature, at, map);
         let mut node_eps: [Vector3<f64>; NODES_PER_INTERVAL] =
             std::array::from_fn(|k| samples[k + 1].split.smooth_eps_n);
         let mut minority: Vec<(f64, Vector3<f64>)> = Vec::with_capacity(4 * NODES_PER_INTERVAL);
