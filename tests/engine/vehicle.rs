@@ -356,3 +356,27 @@ fn a_swaying_ship_matches_an_independent_runge_kutta_integration() {
     assert_relative_eq!(engine.dlat_rad, reference[5], max_relative = 1e-5);
     assert_relative_eq!(engine.dlon_rad, reference[6], max_relative = 1e-5);
 }
+
+#[test]
+fn a_swaying_ship_with_the_asymmetry_matches_an_independent_runge_kutta_integration() {
+    // The asymmetry's |w| has kinks inside the RK4 steps, where its error falls as the step's
+    // square: 15 min of the ship (the course change starts inside) at 20 ms agree to about
+    // 1e-6. The engine takes the kinks from its samples' interpolants (simulation/rate_zeros.rs).
+    let mut run = ship_at_sea(0.25);
+    run.gyro.scale_asymmetry = Vector3::new(20.0, -10.0, 15.0).map(ppm_to_ratio);
+    let engine = simulate(&run, 10).final_sample.state;
+    let reference = rk4_reference(&run, 0.02);
+    let phi = Vector3::new(reference[0], reference[1], reference[2]);
+    assert_relative_eq!(engine.phi_n, phi, max_relative = 1e-5);
+    assert_relative_eq!(engine.dv_n.x, reference[3], max_relative = 1e-5);
+    assert_relative_eq!(engine.dv_n.y, reference[4], max_relative = 1e-5);
+    assert_relative_eq!(engine.dlat_rad, reference[5], max_relative = 1e-5);
+    assert_relative_eq!(engine.dlon_rad, reference[6], max_relative = 1e-5);
+    let accumulated = Vector3::new(reference[7], reference[8], reference[9]);
+    assert_relative_eq!(engine.eps_integral_n, accumulated, max_relative = 1e-5);
+    // The asymmetry is no small part of it: without it the misalignment is another.
+    let mut without = run;
+    without.gyro.scale_asymmetry = Vector3::zeros();
+    let phi_without = simulate(&without, 10).final_sample.state.phi_n;
+    assert!((engine.phi_n - phi_without).norm() > 0.1 * engine.phi_n.norm());
+}
