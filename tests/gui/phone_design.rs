@@ -3,7 +3,7 @@
 //! Compare schemes' names in view, and a tab that keeps its place when it is switched.
 
 use crate::harness::{lesson_scenario, open_at, open_with, step_until};
-use eframe::egui::{Pos2, Rect, Role, Vec2};
+use eframe::egui::{self, Pos2, Rect, Role, Vec2};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use rins_explorer::gui::design::{compare_view, matrix_view::term_label, DesignTab};
@@ -130,6 +130,61 @@ fn on_a_phone_compare_keeps_the_scheme_names_in_view() {
     assert!(widest <= PHONE.x + 0.5, "a label reaches {widest}");
 }
 
+/// Brings the matrix's row `name` on the screen and scrolls its cells sideways to their end,
+/// as a swipe or a wheel over them does; returns the row name's rect on the screen.
+fn matrix_scrolled_to_its_end(h: &mut Harness<'static, RinsApp>, name: &str) -> Rect {
+    let row = reach(h, Find::Label(name));
+    let row = row.translate(Vec2::new(0.0, -h.state().layout().column_scroll));
+    h.hover_at(Pos2::new(row.right() + 40.0, row.center().y));
+    h.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: Vec2::new(-5000.0, 0.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers: egui::Modifiers::NONE,
+    });
+    // egui animates a wheel's scroll.
+    for _ in 0..60 {
+        h.step();
+    }
+    // Off the cells: no cell outlined, no tooltip.
+    h.hover_at(row.center());
+    h.run();
+    row
+}
+
+#[test]
+fn on_a_phone_the_matrix_keeps_its_row_names_in_view_at_its_last_column() {
+    let mut h = phone_on(DesignTab::Sensitivity);
+    let columns = &h
+        .state()
+        .design()
+        .sensitivity_job()
+        .expect("a matrix")
+        .list()
+        .columns;
+    let last_column = columns.last().expect("a column").label.clone();
+    let terms = ErrorTerm::all();
+    let (first, last) = (term_label(terms[0]), term_label(terms[terms.len() - 1]));
+    let row = matrix_scrolled_to_its_end(&mut h, &first);
+    // The screen's last cell is the last column's ...
+    h.hover_at(Pos2::new(PHONE.x - 20.0, row.center().y));
+    h.run();
+    h.get_by_label_contains(&format!("under {last_column}"));
+    // ... and the row names are still where they were, on the screen.
+    let screen = Rect::from_min_size(Pos2::ZERO, PHONE);
+    for label in [&first, &last] {
+        let at = h.get_by_label(label).rect();
+        assert!(
+            at.left() >= 0.0 && at.right() <= PHONE.x && at.width() > 30.0,
+            "{label} at {at:?} after the cells scrolled sideways"
+        );
+    }
+    let now = h.get_by_label(&first).rect();
+    assert!(screen.contains_rect(now), "{first} at {now:?}");
+    assert!((now.left() - row.left()).abs() < 0.5, "{row:?} -> {now:?}");
+}
+
 #[test]
 fn on_a_phone_switching_a_design_tab_keeps_the_tab_strip_under_the_finger() {
     // A lesson open: its text above the tabs, so that the page is scrolled to reach them.
@@ -200,10 +255,19 @@ fn screenshots_of_the_design_views_on_a_phone() {
         h.run();
         for (name, find) in parts {
             reach(&mut h, *find);
-            let image = h.render().expect("render");
-            image
-                .save(dir.join(format!("phone-{name}.png")))
-                .expect("write png");
+            save_shot(&mut h, &dir, name);
+        }
+        if tab == DesignTab::Sensitivity {
+            matrix_scrolled_to_its_end(&mut h, &term_label(terms[0]));
+            save_shot(&mut h, &dir, "matrix-last-column");
         }
     }
+}
+
+/// Renders `h` into `dir/phone-{name}.png`.
+fn save_shot(h: &mut Harness<'static, RinsApp>, dir: &std::path::Path, name: &str) {
+    let image = h.render().expect("render");
+    image
+        .save(dir.join(format!("phone-{name}.png")))
+        .expect("write png");
 }

@@ -168,19 +168,33 @@ pub fn matrix_ui(
     }
     let cells = job.outputs();
     let scale = LogColorScale::from_values(cells.iter().map(|c| c.position_error_m));
-    let mut action = None;
-    // On a phone the page scrolls down: the heatmap only sideways, as tall as its rows (a
-    // scroll area of what was left of the screen was a few rows tall, issue 16).
-    let area = if is_one_column(ui) {
-        egui::ScrollArea::horizontal().auto_shrink([false, true])
-    } else {
-        egui::ScrollArea::both().auto_shrink([false, false])
-    };
-    area.show(ui, |ui| {
+    let body = |ui: &mut egui::Ui| {
         legend_ui(ui, scale);
         ui.add_space(4.0);
-        action = heatmap_ui(ui, job, scale, scenario);
-    });
+        // The row names stay put while the cells scroll sideways: on a phone the last columns
+        // are a scroll away, and a cell must still say which error it is (issue 16).
+        ui.horizontal_top(|ui| {
+            ui.spacing_mut().item_spacing.x = 0.0;
+            row_names_ui(ui);
+            egui::ScrollArea::horizontal()
+                .id_salt("matrix_cells")
+                .auto_shrink([false, true])
+                .show(ui, |ui| heatmap_ui(ui, job, scale, scenario))
+                .inner
+        })
+        .inner
+    };
+    // On a phone the page scrolls down (a scroll area of what was left of the screen was a
+    // few rows tall, issue 16); elsewhere the matrix scrolls down in its panel.
+    let action = if is_one_column(ui) {
+        body(ui)
+    } else {
+        egui::ScrollArea::vertical()
+            .id_salt("matrix_rows")
+            .auto_shrink([false, false])
+            .show(ui, body)
+            .inner
+    };
     added.or(action)
 }
 
@@ -249,9 +263,10 @@ fn legend_ui(ui: &mut egui::Ui, scale: Option<LogColorScale>) {
         ui.weak("no cell computed yet");
         return;
     };
-    ui.horizontal(|ui| {
+    // Wrapped: on a phone the bar goes under its label, within the screen.
+    let width = (ui.available_width() - 20.0).clamp(160.0, 420.0);
+    ui.horizontal_wrapped(|ui| {
         ui.label("position error at the end of the run (log scale):");
-        let width = (ui.available_width() - 20.0).clamp(160.0, 420.0);
         let (rect, _) = ui.allocate_exact_size(Vec2::new(width, 34.0), Sense::hover());
         let painter = ui.painter_at(rect.expand(2.0));
         let bar = Rect::from_min_size(rect.min, Vec2::new(width, 14.0));
@@ -310,8 +325,8 @@ fn legend_ui(ui: &mut egui::Ui, scale: Option<LogColorScale>) {
     });
 }
 
-/// Where the heatmap's parts go: the row labels down the left, the column headers along the
-/// top, the cells from `origin`.
+/// Where the heatmap's parts go: the column headers along the top, the cells from `origin`
+/// (the row names are a column of their own, [`row_names_ui`]).
 #[derive(Clone, Copy)]
 struct HeatmapGrid {
     rect: Rect,
@@ -335,20 +350,17 @@ impl HeatmapGrid {
     /// The size of `nrows` by `ncols` cells in a width of `available_w`.
     fn size(available_w: f32, nrows: usize, ncols: usize) -> Vec2 {
         let cell_w = Self::cell_w(available_w, ncols);
-        Vec2::new(
-            ROW_LABEL_W + cell_w * ncols as f32,
-            HEADER_H + CELL_H * nrows as f32,
-        )
+        Vec2::new(cell_w * ncols as f32, HEADER_H + CELL_H * nrows as f32)
     }
 
     fn cell_w(available_w: f32, ncols: usize) -> f32 {
-        ((available_w - ROW_LABEL_W - 8.0) / ncols as f32).clamp(MIN_CELL_W, 120.0)
+        ((available_w - 8.0) / ncols as f32).clamp(MIN_CELL_W, 120.0)
     }
 
     fn new(rect: Rect, available_w: f32, nrows: usize, ncols: usize) -> Self {
         Self {
             rect,
-            origin: rect.min + Vec2::new(ROW_LABEL_W, HEADER_H),
+            origin: rect.min + Vec2::new(0.0, HEADER_H),
             cell_w: Self::cell_w(available_w, ncols),
             cell_h: CELL_H,
             nrows,
@@ -392,7 +404,14 @@ fn heatmap_ui(
     for (i, term) in terms.iter().enumerate() {
         // A line between tables, drawn before the row's cells as they overlap it.
         let new_table = i > 0 && terms[i - 1].table != term.table;
-        row_label(ui, &painter, &grid, i, *term, new_table);
+        if new_table {
+            table_line(
+                ui,
+                &painter,
+                grid.rect.x_range(),
+                grid.origin.y + i as f32 * grid.cell_h,
+            );
+        }
         for j in 0..ncols {
             let cell = job.outputs().get(i * ncols + j);
             let r = grid.cell_rect(i, j).shrink(0.5);
@@ -477,33 +496,39 @@ fn column_headers(
     }
 }
 
-/// Row `i`'s term at the left, with a line above the row where a new table starts.
-fn row_label(
-    ui: &egui::Ui,
-    painter: &egui::Painter,
-    grid: &HeatmapGrid,
-    i: usize,
-    term: ErrorTerm,
-    new_table: bool,
-) {
-    let y = grid.origin.y + (i as f32 + 0.5) * grid.cell_h;
-    painter.text(
-        Pos2::new(grid.rect.left() + 4.0, y),
-        egui::Align2::LEFT_CENTER,
-        term_label(term),
-        egui::FontId::proportional(12.0),
-        ui.visuals().text_color(),
+/// The row names, a column beside the cells at their rows' heights: each a label (a test
+/// finds it), with the line between tables the cells have too.
+fn row_names_ui(ui: &mut egui::Ui) {
+    ui.vertical(|ui| {
+        ui.spacing_mut().item_spacing.y = 0.0;
+        ui.allocate_exact_size(Vec2::new(ROW_LABEL_W, HEADER_H), Sense::hover());
+        let terms = ErrorTerm::all();
+        for (i, term) in terms.iter().enumerate() {
+            let (rect, response) =
+                ui.allocate_exact_size(Vec2::new(ROW_LABEL_W, CELL_H), Sense::hover());
+            let name = term_label(*term);
+            let painter = ui.painter_at(rect);
+            painter.text(
+                rect.left_center() + Vec2::new(4.0, 0.0),
+                egui::Align2::LEFT_CENTER,
+                &name,
+                egui::FontId::proportional(12.0),
+                ui.visuals().text_color(),
+            );
+            if i > 0 && terms[i - 1].table != term.table {
+                table_line(ui, &painter, rect.x_range(), rect.top());
+            }
+            response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &name));
+        }
+    });
+}
+
+/// The line above a row where a new table starts, across `x` at `y`.
+fn table_line(ui: &egui::Ui, painter: &egui::Painter, x: egui::Rangef, y: f32) {
+    painter.line_segment(
+        [Pos2::new(x.min, y), Pos2::new(x.max, y)],
+        Stroke::new(1.5, ui.visuals().window_fill()),
     );
-    if new_table {
-        let y0 = grid.origin.y + i as f32 * grid.cell_h;
-        painter.line_segment(
-            [
-                Pos2::new(grid.rect.left(), y0),
-                Pos2::new(grid.rect.right(), y0),
-            ],
-            Stroke::new(1.5, ui.visuals().window_fill()),
-        );
-    }
 }
 
 /// One cell in `r`: its colour and (with `show_value`) its value, or a placeholder until it is
