@@ -52,6 +52,8 @@ pub struct RinsApp {
     has_wgpu: bool,
     /// Where the frames' time went (for the browser test's frame budget).
     frame_times: FrameTimes,
+    /// A finger's lift held a frame after its last move.
+    lift: super::touch_lift::HeldLift,
 }
 
 impl RinsApp {
@@ -89,6 +91,7 @@ impl RinsApp {
             panels: PanelsState::default(),
             has_wgpu,
             frame_times: FrameTimes::default(),
+            lift: Default::default(),
         };
         app.sync(&cc.egui_ctx);
         app
@@ -232,6 +235,11 @@ impl RinsApp {
             frame_times: self.frame_times,
             column_scroll: self.panels.layout().column_scroll,
             camera_moved: self.camera.camera() != &crate::gui::scene::OrbitCamera::default(),
+            eps_detached: self.panels.layout().eps_detached,
+            eps_frame: {
+                let r = self.panels.layout().plot_cells[0].frame;
+                [r.left(), r.top(), r.right(), r.bottom()]
+            },
             presenting: self.presenting.is_on(),
         }
     }
@@ -578,6 +586,11 @@ pub struct AppStatus {
     pub column_scroll: f32,
     /// Whether the 3D view's camera is off its default (orbited or zoomed).
     pub camera_moved: bool,
+    /// Whether the `eps^n` plot was dragged or zoomed away from the cursor (the browser test
+    /// pans it by touch, then double-taps it back).
+    pub eps_detached: bool,
+    /// The `eps^n` plot's frame on the screen, `[left, top, right, bottom]` points.
+    pub eps_frame: [f32; 4],
     /// Whether the app presents (the browser test presses F5).
     pub presenting: bool,
 }
@@ -623,6 +636,7 @@ impl eframe::App for RinsApp {
 
     fn raw_input_hook(&mut self, ctx: &egui::Context, raw_input: &mut egui::RawInput) {
         super::touch::announce_touch_screen(ctx, raw_input);
+        self.lift.hook(ctx, raw_input);
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {

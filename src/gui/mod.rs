@@ -47,6 +47,7 @@ mod runner;
 pub mod scene;
 pub mod state;
 mod touch;
+mod touch_lift;
 
 pub use app::{AppStatus, RinsApp, Startup};
 #[cfg(not(target_arch = "wasm32"))]

@@ -10,7 +10,11 @@
 //!   touch drags, with momentum after a flick);
 //! - a tap on a view engages it: it then orbits, pans and zooms as with a mouse, until a tap
 //!   outside it;
-//! - a double tap resets it (the camera, or the plot's bounds), engaged or not.
+//! - a double tap resets it (the camera, or the plot's bounds), engaged or not: two taps
+//!   within [`DOUBLE_TAP_S`] and [`DOUBLE_TAP_SLOP`] ([`double_tapped`]), looser than egui's
+//!   double click (0.3 s from release to release and 6 points), which a finger's second tap
+//!   misses by landing a few points off or, on a phone drawing a few frames a second, by a
+//!   frame's delay.
 //!
 //! With a mouse nothing changes: [`takes_gestures`] is always true.
 
@@ -112,6 +116,71 @@ fn hint(ui: &egui::Ui, rect: egui::Rect, engaged: bool) {
     painter.galley(at, galley, egui::Color32::from_gray(230));
 }
 
+/// Most time between the releases of a double tap's two taps, s (Android's double tap allows
+/// 0.3 s from the first lift to the second touch; a tap lasts about 0.1 s, and a frame or two
+/// of a slow phone's come on top).
+pub const DOUBLE_TAP_S: f64 = 0.5;
+/// Farthest a double tap's second tap may land from its first, points (a fingertip's width).
+pub const DOUBLE_TAP_SLOP: f32 = 30.0;
+
+/// The taps seen so far (kept in egui's memory, per window).
+#[derive(Clone, Copy, Debug, Default)]
+struct Taps {
+    /// The pass these were last updated in.
+    pass: u64,
+    /// The last tap that did not end a double tap: time, s, and where.
+    last: Option<(f64, egui::Pos2)>,
+    /// Where this pass's tap ended a double tap.
+    double: Option<egui::Pos2>,
+}
+
+/// The key of [`Taps`] in egui's temporary memory.
+fn taps_key() -> egui::Id {
+    egui::Id::unique("rins_touch_taps")
+}
+
+/// Whether a double tap ended in `rect` this frame, on a touch screen (never with a mouse: its
+/// double click is egui's).
+pub fn double_tapped(ctx: &egui::Context, rect: egui::Rect) -> bool {
+    if !ctx.input(|i| i.has_touch_screen()) {
+        return false;
+    }
+    let pass = ctx.cumulative_pass_nr();
+    let mut taps = ctx.data(|d| d.get_temp::<Taps>(taps_key()).unwrap_or_default());
+    if taps.pass != pass {
+        let tap = ctx.input(|i| {
+            i.pointer
+                .any_click()
+                .then(|| i.pointer.interact_pos())
+                .flatten()
+                .map(|pos| (i.time, pos))
+        });
+        taps = next_taps(taps, tap);
+        taps.pass = pass;
+        ctx.data_mut(|d| d.insert_temp(taps_key(), taps));
+    }
+    taps.double.is_some_and(|pos| rect.contains(pos))
+}
+
+/// The taps after this pass's `tap` (time, s, and where; `None` without one).
+fn next_taps(taps: Taps, tap: Option<(f64, egui::Pos2)>) -> Taps {
+    let Some((time, pos)) = tap else {
+        return Taps {
+            double: None,
+            ..taps
+        };
+    };
+    let double = taps
+        .last
+        .is_some_and(|(t0, p0)| time - t0 <= DOUBLE_TAP_S && p0.distance(pos) <= DOUBLE_TAP_SLOP);
+    Taps {
+        pass: taps.pass,
+        // A third tap starts the next double tap.
+        last: (!double).then_some((time, pos)),
+        double: double.then_some(pos),
+    }
+}
+
 /// `plot`, shown next in `ui` under the id `id_salt` (the one given to `Plot::new`), with its
 /// drag, zoom and scroll turned off on a touch screen until it is tapped ([`takes_gestures`]);
 /// a double tap still resets it.
@@ -121,6 +190,12 @@ pub fn plot<'a>(ui: &egui::Ui, id_salt: &str, plot: egui_plot::Plot<'a>) -> egui
     let Some(rect) = egui_plot::PlotMemory::load(ui.ctx(), plot_id).map(|m| *m.transform().frame())
     else {
         return plot;
+    };
+    // A finger's double tap that egui's double click misses.
+    let plot = if double_tapped(ui.ctx(), rect) {
+        plot.reset()
+    } else {
+        plot
     };
     if takes_gestures(ui, plot_id, rect) {
         return plot;

@@ -192,6 +192,67 @@ fn a_flick_at_two_frames_a_second_still_glides() {
     assert_glides_on(&mut h);
 }
 
+/// Runs a frame with this frame's events passed through the app's `raw_input_hook` first, as
+/// eframe does (the harness does not call it).
+fn hooked_step(h: &mut Harness<'static, RinsApp>) {
+    let ctx = h.ctx.clone();
+    let mut raw = egui::RawInput {
+        events: std::mem::take(&mut h.input_mut().events),
+        ..egui::RawInput::default()
+    };
+    eframe::App::raw_input_hook(h.state_mut(), &ctx, &mut raw);
+    h.input_mut().events = raw.events;
+    h.step();
+}
+
+#[test]
+fn a_swipes_last_move_in_the_frame_of_its_lift_still_scrolls_the_column() {
+    // As eframe's web runner sends a finger at 4 frames a second: the frame it runs inside
+    // `pointerup` has the last move and the release, the touch ends in the next one.
+    let mut h = phone_at(0.25);
+    let from = in_view(&h);
+    let by = Vec2::new(0.0, -240.0);
+    for i in 0..3 {
+        let phase = [egui::TouchPhase::Start, egui::TouchPhase::Move][i.min(1)];
+        push_finger(&mut h, phase, from + by * (i as f32 / 3.0));
+        hooked_step(&mut h);
+    }
+    let (end, touch) = (from + by, egui::TouchId(0));
+    let lift = egui::Event::PointerButton {
+        pos: end,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    };
+    h.input_mut().events.extend([
+        egui::Event::PointerMoved(end),
+        egui::Event::Touch {
+            device_id: egui::TouchDeviceId(1),
+            id: touch,
+            phase: egui::TouchPhase::Move,
+            pos: end,
+            force: None,
+        },
+        lift.clone(),
+    ]);
+    hooked_step(&mut h);
+    h.input_mut().events.extend([
+        lift,
+        egui::Event::PointerGone,
+        egui::Event::Touch {
+            device_id: egui::TouchDeviceId(1),
+            id: touch,
+            phase: egui::TouchPhase::End,
+            pos: end,
+            force: None,
+        },
+    ]);
+    hooked_step(&mut h);
+    let scrolled = h.state().status().column_scroll;
+    assert!(scrolled >= 239.0, "the column stopped {scrolled} points in");
+    assert_glides_on(&mut h);
+}
+
 #[test]
 fn a_tap_engages_the_3d_view_and_a_double_tap_resets_it() {
     let mut h = phone();
@@ -205,6 +266,31 @@ fn a_tap_engages_the_3d_view_and_a_double_tap_resets_it() {
     assert!(status.column_scroll < 1.0, "{}", status.column_scroll);
     tap(&mut h, at);
     tap(&mut h, at);
+    idle(&mut h, 2);
+    assert!(
+        !h.state().status().camera_moved,
+        "the double tap did not reset"
+    );
+}
+
+/// A finger's double tap at `at`: the second tap 12 points off and about 0.4 s after the first
+/// (release to release), outside egui's double click (6 points, 0.3 s).
+fn finger_double_tap(h: &mut Harness<'static, RinsApp>, at: Pos2) {
+    tap(h, at);
+    idle(h, 10);
+    tap(h, at + Vec2::new(9.0, 8.0));
+}
+
+#[test]
+fn a_fingers_double_tap_a_little_off_and_late_still_resets_the_3d_view() {
+    let mut h = phone();
+    let at = in_view(&h);
+    tap(&mut h, at);
+    idle(&mut h, 30);
+    swipe(&mut h, at, Vec2::new(80.0, 40.0), 10);
+    idle(&mut h, 30);
+    assert!(h.state().status().camera_moved, "the view did not orbit");
+    finger_double_tap(&mut h, at);
     idle(&mut h, 2);
     assert!(
         !h.state().status().camera_moved,
@@ -235,5 +321,15 @@ fn a_tapped_plot_pans_and_a_double_tap_puts_it_back() {
     assert!(
         !h.state().layout().eps_detached,
         "the double tap did not reset the plot"
+    );
+    // Again, with a finger's double tap a little off and late.
+    swipe(&mut h, at, Vec2::new(-100.0, 0.0), 10);
+    idle(&mut h, 30);
+    assert!(h.state().layout().eps_detached, "the plot did not pan");
+    finger_double_tap(&mut h, at);
+    idle(&mut h, 2);
+    assert!(
+        !h.state().layout().eps_detached,
+        "the finger's double tap did not reset the plot"
     );
 }

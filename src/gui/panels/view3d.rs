@@ -115,7 +115,7 @@ fn camera_input(ui: &egui::Ui, response: &egui::Response, p: &mut Pieces<'_>, ge
             p.camera.zoom(scroll);
         }
     }
-    if response.double_clicked() {
+    if response.double_clicked() || crate::gui::touch::double_tapped(ui.ctx(), response.rect) {
         p.camera.reset_camera();
     }
 }
