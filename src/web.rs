@@ -50,6 +50,7 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
         .map_err(|_| JsValue::from_str(&format!("rins-explorer: #{canvas_id} is not a canvas")))?;
 
     let startup = startup_from_fragment(&location_hash());
+    crate::gui::finger_clock::install(&canvas)?;
 
     let runner = eframe::WebRunner::new();
     runner

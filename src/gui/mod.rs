@@ -29,6 +29,7 @@ pub mod design;
 mod export;
 pub mod figure;
 pub mod files;
+pub(crate) mod finger_clock;
 pub mod format;
 mod keys;
 pub mod label_layout;

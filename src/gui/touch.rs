@@ -237,8 +237,10 @@ fn flick_key(area_id: egui::Id) -> egui::Id {
 /// egui's scrolled areas have momentum after a drag, measured over the last tenth of a
 /// second: at a phone's 10 to 20 frames per second that is one or two frames, too few, and a
 /// quick flick stopped dead. Here the speed is measured over the frames of the last
-/// [`FLICK_WINDOW_S`] of the drag, whatever the frame rate, and decays over
-/// [`FLICK_DECAY_S`]; a touch stops it. Without a touch screen this is `area.show`.
+/// [`FLICK_WINDOW_S`] of the drag, whatever the frame rate (on the web by the browser's clock
+/// of the finger's moves, which a burst of input does not spoil: [`super::finger_clock`]),
+/// and decays over [`FLICK_DECAY_S`]; a touch stops it. Without a touch screen this is
+/// `area.show`.
 pub fn flick_scroll<R>(
     ui: &mut egui::Ui,
     area: egui::ScrollArea,
@@ -249,7 +251,9 @@ pub fn flick_scroll<R>(
     }
     let key = flick_key(ui.scope_id());
     let mut flick = ui.data(|d| d.get_temp::<Flick>(key).unwrap_or_default());
-    let (now, down) = ui.input(|i| (i.time, i.any_touches()));
+    // The pointer too: eframe's web runner runs a frame on `pointerdown`, before the touch
+    // that comes with it (a flick whose moves all reach the next frame starts there).
+    let (now, down) = ui.input(|i| (i.time, i.any_touches() || i.pointer.any_down()));
     let mut area = area;
     if down {
         flick.speed = 0.0;
@@ -275,7 +279,7 @@ pub fn flick_scroll<R>(
     } else if flick.speed == 0.0 {
         // The finger lifted this frame (samples left): egui's own momentum, or else ours.
         if !flick.samples.is_empty() && output.state.velocity().y.abs() < 1.0 {
-            flick.speed = lift_speed(&flick.samples, now);
+            flick.speed = speed_at_lift(&flick.samples, now, ui.ctx().zoom_factor());
             flick.time = now;
         }
         flick.samples = if flick.speed == 0.0 {
@@ -296,6 +300,22 @@ pub fn flick_scroll<R>(
     }
     ui.data_mut(|d| d.insert_temp(key, flick));
     output
+}
+
+/// The speed of the offset as the finger lifted at `now`, points per second: the finger's own
+/// by the browser's clock where the page has it and the column moved under it
+/// ([`super::finger_clock`]), else measured over the frames ([`lift_speed`]).
+fn speed_at_lift(samples: &[(f64, f32)], now: f64, zoom: f32) -> f32 {
+    let finger = super::finger_clock::take_lift_speed();
+    let moved = match (samples.first(), samples.last()) {
+        (Some(a), Some(b)) => (b.1 - a.1).abs() > 0.5,
+        _ => false,
+    };
+    match finger {
+        // The content follows the finger: up the screen is down the column.
+        Some(speed) if moved => -speed / zoom,
+        _ => lift_speed(samples, now),
+    }
 }
 
 /// The speed of the offset as the finger lifted at `now`, points per second: over the

@@ -205,6 +205,57 @@ fn hooked_step(h: &mut Harness<'static, RinsApp>) {
     h.step();
 }
 
+/// A finger's event at `pos` (eframe's `Touch`, without its pointer event).
+fn touch_event(phase: egui::TouchPhase, pos: Pos2) -> egui::Event {
+    egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(0),
+        phase,
+        pos,
+        force: None,
+    }
+}
+
+/// A press (`pressed`) or release of the primary button at `pos`.
+fn button(pos: Pos2, pressed: bool) -> egui::Event {
+    egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    }
+}
+
+#[test]
+fn a_flick_whose_moves_all_come_in_the_frame_after_its_press_still_glides() {
+    // As a browser that hands the page its input late and in a burst (headless Chromium at 4
+    // frames a second): eframe's frame inside `pointerdown` has the press alone; the one inside
+    // `pointerup` the touch, the moves coalesced into one and the release; the touch ends
+    // in the next.
+    let mut h = phone_at(0.25);
+    let from = in_view(&h);
+    let end = from + Vec2::new(0.0, -240.0);
+    h.input_mut().events.push(button(from, true));
+    hooked_step(&mut h);
+    h.input_mut().events.extend([
+        button(from, true),
+        touch_event(egui::TouchPhase::Start, from),
+        egui::Event::PointerMoved(end),
+        touch_event(egui::TouchPhase::Move, end),
+        button(end, false),
+    ]);
+    hooked_step(&mut h);
+    h.input_mut().events.extend([
+        button(end, false),
+        egui::Event::PointerGone,
+        touch_event(egui::TouchPhase::End, end),
+    ]);
+    hooked_step(&mut h);
+    let scrolled = h.state().status().column_scroll;
+    assert!(scrolled >= 239.0, "the column stopped {scrolled} points in");
+    assert_glides_on(&mut h);
+}
+
 #[test]
 fn a_swipes_last_move_in_the_frame_of_its_lift_still_scrolls_the_column() {
     // As eframe's web runner sends a finger at 4 frames a second: the frame it runs inside
@@ -217,35 +268,17 @@ fn a_swipes_last_move_in_the_frame_of_its_lift_still_scrolls_the_column() {
         push_finger(&mut h, phase, from + by * (i as f32 / 3.0));
         hooked_step(&mut h);
     }
-    let (end, touch) = (from + by, egui::TouchId(0));
-    let lift = egui::Event::PointerButton {
-        pos: end,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: egui::Modifiers::NONE,
-    };
+    let end = from + by;
     h.input_mut().events.extend([
         egui::Event::PointerMoved(end),
-        egui::Event::Touch {
-            device_id: egui::TouchDeviceId(1),
-            id: touch,
-            phase: egui::TouchPhase::Move,
-            pos: end,
-            force: None,
-        },
-        lift.clone(),
+        touch_event(egui::TouchPhase::Move, end),
+        button(end, false),
     ]);
     hooked_step(&mut h);
     h.input_mut().events.extend([
-        lift,
+        button(end, false),
         egui::Event::PointerGone,
-        egui::Event::Touch {
-            device_id: egui::TouchDeviceId(1),
-            id: touch,
-            phase: egui::TouchPhase::End,
-            pos: end,
-            force: None,
-        },
+        touch_event(egui::TouchPhase::End, end),
     ]);
     hooked_step(&mut h);
     let scrolled = h.state().status().column_scroll;

@@ -403,14 +403,9 @@ fn heatmap_ui(
     let show_values = grid.cell_w >= MIN_CELL_W;
     for (i, term) in terms.iter().enumerate() {
         // A line between tables, drawn before the row's cells as they overlap it.
-        let new_table = i > 0 && terms[i - 1].table != term.table;
-        if new_table {
-            table_line(
-                ui,
-                &painter,
-                grid.rect.x_range(),
-                grid.origin.y + i as f32 * grid.cell_h,
-            );
+        if i > 0 && terms[i - 1].table != term.table {
+            let y = grid.origin.y + i as f32 * grid.cell_h;
+            table_line(ui, &painter, grid.rect.x_range(), y);
         }
         for j in 0..ncols {
             let cell = job.outputs().get(i * ncols + j);
