@@ -52,8 +52,8 @@ pub struct RinsApp {
     has_wgpu: bool,
     /// Where the frames' time went (for the browser test's frame budget).
     frame_times: FrameTimes,
-    /// A finger's lift held a frame after its last move.
-    lift: super::touch_lift::HeldLift,
+    /// eframe's events of a finger, made one pointer's.
+    finger_events: super::touch_events::FingerEvents,
 }
 
 impl RinsApp {
@@ -91,7 +91,7 @@ impl RinsApp {
             panels: PanelsState::default(),
             has_wgpu,
             frame_times: FrameTimes::default(),
-            lift: Default::default(),
+            finger_events: Default::default(),
         };
         app.sync(&cc.egui_ctx);
         app
@@ -636,7 +636,7 @@ impl eframe::App for RinsApp {
 
     fn raw_input_hook(&mut self, ctx: &egui::Context, raw_input: &mut egui::RawInput) {
         super::touch::announce_touch_screen(ctx, raw_input);
-        self.lift.hook(ctx, raw_input);
+        self.finger_events.hook(ctx, raw_input);
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {

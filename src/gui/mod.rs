@@ -48,7 +48,7 @@ mod runner;
 pub mod scene;
 pub mod state;
 mod touch;
-mod touch_lift;
+mod touch_events;
 
 pub use app::{AppStatus, RinsApp, Startup};
 #[cfg(not(target_arch = "wasm32"))]

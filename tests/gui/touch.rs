@@ -234,26 +234,90 @@ fn a_flick_whose_moves_all_come_in_the_frame_after_its_press_still_glides() {
     // in the next.
     let mut h = phone_at(0.25);
     let from = in_view(&h);
-    let end = from + Vec2::new(0.0, -240.0);
-    h.input_mut().events.push(button(from, true));
-    hooked_step(&mut h);
+    burst(&mut h, &[from, from + Vec2::new(0.0, -240.0)]);
+    let scrolled = h.state().status().column_scroll;
+    assert!(scrolled >= 239.0, "the column stopped {scrolled} points in");
+    assert_glides_on(&mut h);
+}
+
+/// The frames of one finger's stroke through `points` as eframe's web runner makes them when
+/// the browser hands it over in a burst, each through the app's `raw_input_hook`: the frame
+/// inside `pointerdown` with its press; the one inside `pointerup` with `touchstart`'s press,
+/// the moves and the release; the next with `touchend`'s release and the touch's end.
+fn burst(h: &mut Harness<'static, RinsApp>, points: &[Pos2]) {
+    let (first, last) = (points[0], points[points.len() - 1]);
+    h.input_mut().events.push(button(first, true));
+    hooked_step(h);
+    let input = h.input_mut();
+    input.events.push(button(first, true));
+    input
+        .events
+        .push(touch_event(egui::TouchPhase::Start, first));
+    for &p in &points[1..] {
+        input.events.push(egui::Event::PointerMoved(p));
+        input.events.push(touch_event(egui::TouchPhase::Move, p));
+    }
+    input.events.push(button(last, false));
+    hooked_step(h);
     h.input_mut().events.extend([
-        button(from, true),
-        touch_event(egui::TouchPhase::Start, from),
+        button(last, false),
+        egui::Event::PointerGone,
+        touch_event(egui::TouchPhase::End, last),
+    ]);
+    hooked_step(h);
+}
+
+#[test]
+fn a_pan_that_reaches_the_app_in_a_burst_still_pans_the_tapped_plot() {
+    let mut h = phone();
+    let from = in_view(&h);
+    swipe(&mut h, from, Vec2::new(0.0, -300.0), 20);
+    idle(&mut h, 60);
+    let plots = h.state().layout().plots;
+    let at = plots.left_top() + Vec2::new(plots.width() * 0.5, 60.0);
+    tap(&mut h, at);
+    idle(&mut h, 30);
+    burst(&mut h, &[at, at + Vec2::new(-120.0, 0.0)]);
+    idle(&mut h, 2);
+    assert!(h.state().layout().eps_detached, "the burst did not pan");
+}
+
+#[test]
+fn a_tap_that_wobbles_is_one_tap_not_a_double_tap() {
+    let mut h = phone();
+    let at = in_view(&h);
+    tap(&mut h, at);
+    idle(&mut h, 30);
+    swipe(&mut h, at, Vec2::new(80.0, 40.0), 10);
+    idle(&mut h, 30);
+    assert!(h.state().status().camera_moved, "the view did not orbit");
+    // Two points of wobble come with the lift.
+    h.input_mut().events.push(button(at, true));
+    hooked_step(&mut h);
+    h.input_mut()
+        .events
+        .extend([button(at, true), touch_event(egui::TouchPhase::Start, at)]);
+    hooked_step(&mut h);
+    burst_end(&mut h, at + Vec2::new(2.0, 0.0));
+    idle(&mut h, 2);
+    assert!(h.state().status().camera_moved, "one tap reset the view");
+}
+
+/// The end of a stroke as eframe sends it: the frame inside `pointerup` with the last move
+/// to `end` and the release, then `touchend`'s release and the touch's end.
+fn burst_end(h: &mut Harness<'static, RinsApp>, end: Pos2) {
+    h.input_mut().events.extend([
         egui::Event::PointerMoved(end),
         touch_event(egui::TouchPhase::Move, end),
         button(end, false),
     ]);
-    hooked_step(&mut h);
+    hooked_step(h);
     h.input_mut().events.extend([
         button(end, false),
         egui::Event::PointerGone,
         touch_event(egui::TouchPhase::End, end),
     ]);
-    hooked_step(&mut h);
-    let scrolled = h.state().status().column_scroll;
-    assert!(scrolled >= 239.0, "the column stopped {scrolled} points in");
-    assert_glides_on(&mut h);
+    hooked_step(h);
 }
 
 #[test]
@@ -268,19 +332,7 @@ fn a_swipes_last_move_in_the_frame_of_its_lift_still_scrolls_the_column() {
         push_finger(&mut h, phase, from + by * (i as f32 / 3.0));
         hooked_step(&mut h);
     }
-    let end = from + by;
-    h.input_mut().events.extend([
-        egui::Event::PointerMoved(end),
-        touch_event(egui::TouchPhase::Move, end),
-        button(end, false),
-    ]);
-    hooked_step(&mut h);
-    h.input_mut().events.extend([
-        button(end, false),
-        egui::Event::PointerGone,
-        touch_event(egui::TouchPhase::End, end),
-    ]);
-    hooked_step(&mut h);
+    burst_end(&mut h, from + by);
     let scrolled = h.state().status().column_scroll;
     assert!(scrolled >= 239.0, "the column stopped {scrolled} points in");
     assert_glides_on(&mut h);
