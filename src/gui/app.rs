@@ -235,6 +235,7 @@ impl RinsApp {
             frame_times: self.frame_times,
             column_scroll: self.panels.layout().column_scroll,
             camera_moved: self.camera.camera() != &crate::gui::scene::OrbitCamera::default(),
+            playing: self.playback.is_playing(),
             eps_detached: self.panels.layout().eps_detached,
             eps_frame: {
                 let r = self.panels.layout().plot_cells[0].frame;
@@ -586,6 +587,8 @@ pub struct AppStatus {
     pub column_scroll: f32,
     /// Whether the 3D view's camera is off its default (orbited or zoomed).
     pub camera_moved: bool,
+    /// Whether the time plays (the `eps^n` plot follows the cursor while it does).
+    pub playing: bool,
     /// Whether the `eps^n` plot was dragged or zoomed away from the cursor (the browser test
     /// pans it by touch, then double-taps it back).
     pub eps_detached: bool,

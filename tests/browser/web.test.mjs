@@ -524,7 +524,12 @@ async function pausedShot(app, name) {
 
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
-/** One finger through CDP: `points` [x, y] from the touch to the lift, `stepMs` apart. */
+/**
+ * One finger through CDP: `points` [x, y] from the touch to the lift, each event sent once the
+ * page has handled the one before and `stepMs` more have passed. In headless Chromium on
+ * SwiftShader that is 250 to 300 ms an event (the page handles input at its 3 to 4 frames a
+ * second, and CDP answers only then): a slow drag, whatever `stepMs` says.
+ */
 async function finger(cdp, points, stepMs) {
   const at = ([x, y]) => [{ x, y, id: 0, radiusX: 4, radiusY: 4, force: 1 }];
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(points[0]) });
@@ -534,6 +539,35 @@ async function finger(cdp, points, stepMs) {
   }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
 }
+
+/**
+ * A finger at its own pace: `events` [type, [x, y] or null for the lift, ms after the one
+ * before], each sent at its time without waiting for the page (see `finger`), as a phone's
+ * screen reports a finger. The page gets them as fast as it handles them: a flick's moves
+ * coalesced into its few frames, two taps 80 ms apart within a frame or two.
+ */
+async function fingerAtItsPace(cdp, events) {
+  const sent = [];
+  for (const [type, p, afterMs] of events) {
+    if (afterMs > 0) await sleep(afterMs);
+    const touchPoints = p ? [{ x: p[0], y: p[1], id: 0, radiusX: 4, radiusY: 4, force: 1 }] : [];
+    sent.push(cdp.send('Input.dispatchTouchEvent', { type, touchPoints }));
+  }
+  await Promise.all(sent);
+}
+
+/** `points` as a stroke for `fingerAtItsPace`: the touch, the moves `stepMs` apart, the lift `liftMs` after the last. */
+const stroke = (points, stepMs, liftMs = 0) => [
+  ['touchStart', points[0], 0],
+  ...points.slice(1).map((p) => ['touchMove', p, stepMs]),
+  ['touchEnd', null, liftMs],
+];
+
+/** A tap at `p`, 40 ms down. */
+const tapAt = (p) => [['touchStart', p, 0], ['touchEnd', null, 40]];
+
+/** A double tap at `p`: two taps 80 ms apart. */
+const doubleTapAt = (p) => [...tapAt(p), ['touchStart', p, 80], ['touchEnd', null, 40]];
 
 /** `n + 1` points from `from` by `[dx, dy]`. */
 const line = ([x, y], [dx, dy], n) =>
@@ -559,9 +593,17 @@ async function touchChecks(browser) {
     check('touch: a slow swipe up from the 3D view scrolls the column', st.column_scroll > 150,
       `scrolled ${st.column_scroll.toFixed(0)} points`);
     check('touch: ... and leaves the camera', !st.camera_moved);
-    // A quick flick's glide after the lift (touch::flick_scroll) is checked in
-    // tests/gui/touch.rs only (at two frames a second too): here a flick of 24 moves 15 ms apart
-    // follows the finger (240 points) but does not glide on after the lift (open, issue 16).
+    // A quick flick (240 points in 24 moves 15 ms apart) scrolls on after the finger lifts
+    // (touch::flick_scroll): the column goes past the finger's 240 points.
+    const before = st.column_scroll;
+    await fingerAtItsPace(cdp, stroke(line(view, [0, -240], 24), 15));
+    const atLift = (await appStatus(swipes.page)).column_scroll;
+    await sleep(2000);
+    st = await appStatus(swipes.page);
+    check('touch: a quick flick scrolls the column on after the finger lifts',
+      st.column_scroll > before + 240 + 50,
+      `column at ${before.toFixed(0)} before, ${atLift.toFixed(0)} as the finger lifted, ` +
+      `${st.column_scroll.toFixed(0)} 2 s later`);
     await save(swipes.page, 'touch-after-flick');
     await swipes.context.close();
   }
@@ -576,10 +618,42 @@ async function touchChecks(browser) {
     let st = await appStatus(taps.page);
     check('touch: a tap, then a drag on the 3D view orbits the camera', st.camera_moved,
       `column at ${st.column_scroll.toFixed(0)} points`);
-    // A double tap's reset is checked in tests/gui/touch.rs only: two taps 80 ms apart here
-    // do not reach egui as a double click (open, issue 16).
+    await fingerAtItsPace(cdp, doubleTapAt(view));
+    await sleep(800);
+    st = await appStatus(taps.page);
+    check('touch: a double tap resets the 3D view', !st.camera_moved);
+    await touchPlotChecks(taps.page, cdp);
     await taps.context.close();
   }
+}
+
+/**
+ * The `eps^n` plot on a phone: a tap engages it, a drag pans it, a double tap puts it back.
+ * The time paused first (a tap on the time bar's Pause): while it plays the plot follows it.
+ */
+async function touchPlotChecks(page, cdp) {
+  await fingerAtItsPace(cdp, tapAt([33, 780]));
+  await sleep(600);
+  let st = await appStatus(page);
+  if (!check('touch: a tap on Pause pauses', st.playing === false)) return;
+  const [l, t, r, b] = st.eps_frame ?? [0, 0, 0, 0];
+  const at = [(l + r) / 2, (t + b) / 2];
+  if (!check('touch: the eps plot is on the screen', t >= 0 && b <= 844 && r - l > 100,
+    `frame ${st.eps_frame.map((v) => v.toFixed(0)).join(', ')}`)) return;
+  await fingerAtItsPace(cdp, tapAt(at));
+  await sleep(600);
+  // A pan that rests before the lift: nothing glides.
+  await fingerAtItsPace(cdp, stroke(line(at, [-120, 0], 8), 30, 400));
+  await sleep(600);
+  st = await appStatus(page);
+  const panned = st.eps_detached;
+  await save(page, 'touch-plot-panned');
+  await fingerAtItsPace(cdp, doubleTapAt(at));
+  await sleep(800);
+  st = await appStatus(page);
+  check('touch: a tap, then a drag pans the eps plot, and a double tap puts it back',
+    panned && !st.eps_detached, `panned: ${panned}, detached after the double tap: ${st.eps_detached}`);
+  await save(page, 'touch-plot-double-tapped');
 }
 
 // ---------------------------------------------------------------------------------------------
