@@ -187,16 +187,17 @@ fn next_taps(taps: Taps, tap: Option<(f64, egui::Pos2)>) -> Taps {
 pub fn plot<'a>(ui: &egui::Ui, id_salt: &str, plot: egui_plot::Plot<'a>) -> egui_plot::Plot<'a> {
     // egui_plot's own id for the plot: its memory holds where the last frame drew it.
     let plot_id = ui.make_persistent_id(egui::IdSalt::new(id_salt));
-    let Some(rect) = egui_plot::PlotMemory::load(ui.ctx(), plot_id).map(|m| *m.transform().frame())
-    else {
+    let Some(mut memory) = egui_plot::PlotMemory::load(ui.ctx(), plot_id) else {
         return plot;
     };
-    // A finger's double tap that egui's double click misses.
-    let plot = if double_tapped(ui.ctx(), rect) {
-        plot.reset()
-    } else {
-        plot
-    };
+    let rect = *memory.transform().frame();
+    // A finger's double tap that egui's double click misses: what egui_plot does on a double
+    // click, before the plot reads its memory (not `Plot::reset`, whose new memory maps this
+    // frame's tap to the default bounds: a tap on the eps plot moved the time to 0).
+    if double_tapped(ui.ctx(), rect) {
+        memory.auto_bounds = true.into();
+        memory.store(ui.ctx(), plot_id);
+    }
     if takes_gestures(ui, plot_id, rect) {
         return plot;
     }
