@@ -29,6 +29,7 @@ pub mod design;
 mod export;
 pub mod figure;
 pub mod files;
+pub(crate) mod finger_clock;
 pub mod format;
 mod keys;
 pub mod label_layout;
@@ -47,6 +48,7 @@ mod runner;
 pub mod scene;
 pub mod state;
 mod touch;
+mod touch_events;
 
 pub use app::{AppStatus, RinsApp, Startup};
 #[cfg(not(target_arch = "wasm32"))]

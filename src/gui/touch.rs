@@ -10,7 +10,11 @@
 //!   touch drags, with momentum after a flick);
 //! - a tap on a view engages it: it then orbits, pans and zooms as with a mouse, until a tap
 //!   outside it;
-//! - a double tap resets it (the camera, or the plot's bounds), engaged or not.
+//! - a double tap resets it (the camera, or the plot's bounds), engaged or not: two taps
+//!   within [`DOUBLE_TAP_S`] and [`DOUBLE_TAP_SLOP`] ([`double_tapped`]), looser than egui's
+//!   double click (0.3 s from release to release and 6 points), which a finger's second tap
+//!   misses by landing a few points off or, on a phone drawing a few frames a second, by a
+//!   frame's delay.
 //!
 //! With a mouse nothing changes: [`takes_gestures`] is always true.
 
@@ -112,16 +116,88 @@ fn hint(ui: &egui::Ui, rect: egui::Rect, engaged: bool) {
     painter.galley(at, galley, egui::Color32::from_gray(230));
 }
 
+/// Most time between the releases of a double tap's two taps, s (Android's double tap allows
+/// 0.3 s from the first lift to the second touch; a tap lasts about 0.1 s, and a frame or two
+/// of a slow phone's come on top).
+pub const DOUBLE_TAP_S: f64 = 0.5;
+/// Farthest a double tap's second tap may land from its first, points (a fingertip's width).
+pub const DOUBLE_TAP_SLOP: f32 = 30.0;
+
+/// The taps seen so far (kept in egui's memory, per window).
+#[derive(Clone, Copy, Debug, Default)]
+struct Taps {
+    /// The pass these were last updated in.
+    pass: u64,
+    /// The last tap that did not end a double tap: time, s, and where.
+    last: Option<(f64, egui::Pos2)>,
+    /// Where this pass's tap ended a double tap.
+    double: Option<egui::Pos2>,
+}
+
+/// The key of [`Taps`] in egui's temporary memory.
+fn taps_key() -> egui::Id {
+    egui::Id::unique("rins_touch_taps")
+}
+
+/// Whether a double tap ended in `rect` this frame, on a touch screen (never with a mouse: its
+/// double click is egui's).
+pub fn double_tapped(ctx: &egui::Context, rect: egui::Rect) -> bool {
+    if !ctx.input(|i| i.has_touch_screen()) {
+        return false;
+    }
+    let pass = ctx.cumulative_pass_nr();
+    let mut taps = ctx.data(|d| d.get_temp::<Taps>(taps_key()).unwrap_or_default());
+    if taps.pass != pass {
+        let tap = ctx.input(|i| {
+            i.pointer
+                .any_click()
+                .then(|| i.pointer.interact_pos())
+                .flatten()
+                .map(|pos| (i.time, pos))
+        });
+        taps = next_taps(taps, tap);
+        taps.pass = pass;
+        ctx.data_mut(|d| d.insert_temp(taps_key(), taps));
+    }
+    taps.double.is_some_and(|pos| rect.contains(pos))
+}
+
+/// The taps after this pass's `tap` (time, s, and where; `None` without one).
+fn next_taps(taps: Taps, tap: Option<(f64, egui::Pos2)>) -> Taps {
+    let Some((time, pos)) = tap else {
+        return Taps {
+            double: None,
+            ..taps
+        };
+    };
+    let double = taps
+        .last
+        .is_some_and(|(t0, p0)| time - t0 <= DOUBLE_TAP_S && p0.distance(pos) <= DOUBLE_TAP_SLOP);
+    Taps {
+        pass: taps.pass,
+        // A third tap starts the next double tap.
+        last: (!double).then_some((time, pos)),
+        double: double.then_some(pos),
+    }
+}
+
 /// `plot`, shown next in `ui` under the id `id_salt` (the one given to `Plot::new`), with its
 /// drag, zoom and scroll turned off on a touch screen until it is tapped ([`takes_gestures`]);
 /// a double tap still resets it.
 pub fn plot<'a>(ui: &egui::Ui, id_salt: &str, plot: egui_plot::Plot<'a>) -> egui_plot::Plot<'a> {
     // egui_plot's own id for the plot: its memory holds where the last frame drew it.
     let plot_id = ui.make_persistent_id(egui::IdSalt::new(id_salt));
-    let Some(rect) = egui_plot::PlotMemory::load(ui.ctx(), plot_id).map(|m| *m.transform().frame())
-    else {
+    let Some(mut memory) = egui_plot::PlotMemory::load(ui.ctx(), plot_id) else {
         return plot;
     };
+    let rect = *memory.transform().frame();
+    // A finger's double tap that egui's double click misses: what egui_plot does on a double
+    // click, before the plot reads its memory (not `Plot::reset`, whose new memory maps this
+    // frame's tap to the default bounds: a tap on the eps plot moved the time to 0).
+    if double_tapped(ui.ctx(), rect) {
+        memory.auto_bounds = true.into();
+        memory.store(ui.ctx(), plot_id);
+    }
     if takes_gestures(ui, plot_id, rect) {
         return plot;
     }
@@ -162,8 +238,10 @@ fn flick_key(area_id: egui::Id) -> egui::Id {
 /// egui's scrolled areas have momentum after a drag, measured over the last tenth of a
 /// second: at a phone's 10 to 20 frames per second that is one or two frames, too few, and a
 /// quick flick stopped dead. Here the speed is measured over the frames of the last
-/// [`FLICK_WINDOW_S`] of the drag, whatever the frame rate, and decays over
-/// [`FLICK_DECAY_S`]; a touch stops it. Without a touch screen this is `area.show`.
+/// [`FLICK_WINDOW_S`] of the drag, whatever the frame rate (on the web by the browser's clock
+/// of the finger's moves, which a burst of input does not spoil: [`super::finger_clock`]),
+/// and decays over [`FLICK_DECAY_S`]; a touch stops it. Without a touch screen this is
+/// `area.show`.
 pub fn flick_scroll<R>(
     ui: &mut egui::Ui,
     area: egui::ScrollArea,
@@ -174,7 +252,9 @@ pub fn flick_scroll<R>(
     }
     let key = flick_key(ui.scope_id());
     let mut flick = ui.data(|d| d.get_temp::<Flick>(key).unwrap_or_default());
-    let (now, down) = ui.input(|i| (i.time, i.any_touches()));
+    // The pointer too: eframe's web runner runs a frame on `pointerdown`, before the touch
+    // that comes with it (a flick whose moves all reach the next frame starts there).
+    let (now, down) = ui.input(|i| (i.time, i.any_touches() || i.pointer.any_down()));
     let mut area = area;
     if down {
         flick.speed = 0.0;
@@ -200,7 +280,7 @@ pub fn flick_scroll<R>(
     } else if flick.speed == 0.0 {
         // The finger lifted this frame (samples left): egui's own momentum, or else ours.
         if !flick.samples.is_empty() && output.state.velocity().y.abs() < 1.0 {
-            flick.speed = lift_speed(&flick.samples, now);
+            flick.speed = speed_at_lift(&flick.samples, now, ui.ctx().zoom_factor());
             flick.time = now;
         }
         flick.samples = if flick.speed == 0.0 {
@@ -221,6 +301,22 @@ pub fn flick_scroll<R>(
     }
     ui.data_mut(|d| d.insert_temp(key, flick));
     output
+}
+
+/// The speed of the offset as the finger lifted at `now`, points per second: the finger's own
+/// by the browser's clock where the page has it and the column moved under it
+/// ([`super::finger_clock`]), else measured over the frames ([`lift_speed`]).
+fn speed_at_lift(samples: &[(f64, f32)], now: f64, zoom: f32) -> f32 {
+    let finger = super::finger_clock::take_lift_speed();
+    let moved = match (samples.first(), samples.last()) {
+        (Some(a), Some(b)) => (b.1 - a.1).abs() > 0.5,
+        _ => false,
+    };
+    match finger {
+        // The content follows the finger: up the screen is down the column.
+        Some(speed) if moved => -speed / zoom,
+        _ => lift_speed(samples, now),
+    }
 }
 
 /// The speed of the offset as the finger lifted at `now`, points per second: over the

@@ -192,6 +192,152 @@ fn a_flick_at_two_frames_a_second_still_glides() {
     assert_glides_on(&mut h);
 }
 
+/// Runs a frame with this frame's events passed through the app's `raw_input_hook` first, as
+/// eframe does (the harness does not call it).
+fn hooked_step(h: &mut Harness<'static, RinsApp>) {
+    let ctx = h.ctx.clone();
+    let mut raw = egui::RawInput {
+        events: std::mem::take(&mut h.input_mut().events),
+        ..egui::RawInput::default()
+    };
+    eframe::App::raw_input_hook(h.state_mut(), &ctx, &mut raw);
+    h.input_mut().events = raw.events;
+    h.step();
+}
+
+/// A finger's event at `pos` (eframe's `Touch`, without its pointer event).
+fn touch_event(phase: egui::TouchPhase, pos: Pos2) -> egui::Event {
+    egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(0),
+        phase,
+        pos,
+        force: None,
+    }
+}
+
+/// A press (`pressed`) or release of the primary button at `pos`.
+fn button(pos: Pos2, pressed: bool) -> egui::Event {
+    egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    }
+}
+
+#[test]
+fn a_flick_whose_moves_all_come_in_the_frame_after_its_press_still_glides() {
+    // As a browser that hands the page its input late and in a burst (headless Chromium at 4
+    // frames a second): eframe's frame inside `pointerdown` has the press alone; the one inside
+    // `pointerup` the touch, the moves coalesced into one and the release; the touch ends
+    // in the next.
+    let mut h = phone_at(0.25);
+    let from = in_view(&h);
+    burst(&mut h, &[from, from + Vec2::new(0.0, -240.0)]);
+    let scrolled = h.state().status().column_scroll;
+    assert!(scrolled >= 239.0, "the column stopped {scrolled} points in");
+    assert_glides_on(&mut h);
+}
+
+/// The frames of one finger's stroke through `points` as eframe's web runner makes them when
+/// the browser hands it over in a burst, each through the app's `raw_input_hook`: the frame
+/// inside `pointerdown` with its press; the one inside `pointerup` with `touchstart`'s press,
+/// the moves and the release; the next with `touchend`'s release and the touch's end.
+fn burst(h: &mut Harness<'static, RinsApp>, points: &[Pos2]) {
+    let (first, last) = (points[0], points[points.len() - 1]);
+    h.input_mut().events.push(button(first, true));
+    hooked_step(h);
+    let input = h.input_mut();
+    input.events.push(button(first, true));
+    input
+        .events
+        .push(touch_event(egui::TouchPhase::Start, first));
+    for &p in &points[1..] {
+        input.events.push(egui::Event::PointerMoved(p));
+        input.events.push(touch_event(egui::TouchPhase::Move, p));
+    }
+    input.events.push(button(last, false));
+    hooked_step(h);
+    h.input_mut().events.extend([
+        button(last, false),
+        egui::Event::PointerGone,
+        touch_event(egui::TouchPhase::End, last),
+    ]);
+    hooked_step(h);
+}
+
+#[test]
+fn a_pan_that_reaches_the_app_in_a_burst_still_pans_the_tapped_plot() {
+    let mut h = phone();
+    let from = in_view(&h);
+    swipe(&mut h, from, Vec2::new(0.0, -300.0), 20);
+    idle(&mut h, 60);
+    let plots = h.state().layout().plots;
+    let at = plots.left_top() + Vec2::new(plots.width() * 0.5, 60.0);
+    tap(&mut h, at);
+    idle(&mut h, 30);
+    burst(&mut h, &[at, at + Vec2::new(-120.0, 0.0)]);
+    idle(&mut h, 2);
+    assert!(h.state().layout().eps_detached, "the burst did not pan");
+}
+
+#[test]
+fn a_tap_that_wobbles_is_one_tap_not_a_double_tap() {
+    let mut h = phone();
+    let at = in_view(&h);
+    tap(&mut h, at);
+    idle(&mut h, 30);
+    swipe(&mut h, at, Vec2::new(80.0, 40.0), 10);
+    idle(&mut h, 30);
+    assert!(h.state().status().camera_moved, "the view did not orbit");
+    // Two points of wobble come with the lift.
+    h.input_mut().events.push(button(at, true));
+    hooked_step(&mut h);
+    h.input_mut()
+        .events
+        .extend([button(at, true), touch_event(egui::TouchPhase::Start, at)]);
+    hooked_step(&mut h);
+    burst_end(&mut h, at + Vec2::new(2.0, 0.0));
+    idle(&mut h, 2);
+    assert!(h.state().status().camera_moved, "one tap reset the view");
+}
+
+/// The end of a stroke as eframe sends it: the frame inside `pointerup` with the last move
+/// to `end` and the release, then `touchend`'s release and the touch's end.
+fn burst_end(h: &mut Harness<'static, RinsApp>, end: Pos2) {
+    h.input_mut().events.extend([
+        egui::Event::PointerMoved(end),
+        touch_event(egui::TouchPhase::Move, end),
+        button(end, false),
+    ]);
+    hooked_step(h);
+    h.input_mut().events.extend([
+        button(end, false),
+        egui::Event::PointerGone,
+        touch_event(egui::TouchPhase::End, end),
+    ]);
+    hooked_step(h);
+}
+
+#[test]
+fn a_swipes_last_move_in_the_frame_of_its_lift_still_scrolls_the_column() {
+    // As eframe's web runner sends a finger at 4 frames a second: the frame it runs inside
+    // `pointerup` has the last move and the release, the touch ends in the next one.
+    let mut h = phone_at(0.25);
+    let from = in_view(&h);
+    let by = Vec2::new(0.0, -240.0);
+    for i in 0..3 {
+        let phase = [egui::TouchPhase::Start, egui::TouchPhase::Move][i.min(1)];
+        push_finger(&mut h, phase, from + by * (i as f32 / 3.0));
+        hooked_step(&mut h);
+    }
+    burst_end(&mut h, from + by);
+    let scrolled = h.state().status().column_scroll;
+    assert!(scrolled >= 239.0, "the column stopped {scrolled} points in");
+    assert_glides_on(&mut h);
+}
+
 #[test]
 fn a_tap_engages_the_3d_view_and_a_double_tap_resets_it() {
     let mut h = phone();
@@ -205,6 +351,31 @@ fn a_tap_engages_the_3d_view_and_a_double_tap_resets_it() {
     assert!(status.column_scroll < 1.0, "{}", status.column_scroll);
     tap(&mut h, at);
     tap(&mut h, at);
+    idle(&mut h, 2);
+    assert!(
+        !h.state().status().camera_moved,
+        "the double tap did not reset"
+    );
+}
+
+/// A finger's double tap at `at`: the second tap 12 points off and about 0.4 s after the first
+/// (release to release), outside egui's double click (6 points, 0.3 s).
+fn finger_double_tap(h: &mut Harness<'static, RinsApp>, at: Pos2) {
+    tap(h, at);
+    idle(h, 10);
+    tap(h, at + Vec2::new(9.0, 8.0));
+}
+
+#[test]
+fn a_fingers_double_tap_a_little_off_and_late_still_resets_the_3d_view() {
+    let mut h = phone();
+    let at = in_view(&h);
+    tap(&mut h, at);
+    idle(&mut h, 30);
+    swipe(&mut h, at, Vec2::new(80.0, 40.0), 10);
+    idle(&mut h, 30);
+    assert!(h.state().status().camera_moved, "the view did not orbit");
+    finger_double_tap(&mut h, at);
     idle(&mut h, 2);
     assert!(
         !h.state().status().camera_moved,
@@ -235,5 +406,15 @@ fn a_tapped_plot_pans_and_a_double_tap_puts_it_back() {
     assert!(
         !h.state().layout().eps_detached,
         "the double tap did not reset the plot"
+    );
+    // Again, with a finger's double tap a little off and late.
+    swipe(&mut h, at, Vec2::new(-100.0, 0.0), 10);
+    idle(&mut h, 30);
+    assert!(h.state().layout().eps_detached, "the plot did not pan");
+    finger_double_tap(&mut h, at);
+    idle(&mut h, 2);
+    assert!(
+        !h.state().layout().eps_detached,
+        "the finger's double tap did not reset the plot"
     );
 }
