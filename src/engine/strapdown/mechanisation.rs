@@ -1,19 +1,26 @@
-//! The navigation computer of the exact run: its state, its equations on the Earth of the
-//! scenario (module doc of [`super`]), and one classical Runge-Kutta step of them.
+//! The navigation computer of the exact run: its state, and its update of it by one step's
+//! coning- and sculling-corrected increments on the Earth of the scenario (module doc of
+//! [`super`]).
 
-use super::plan::{PlannedStep, Reading};
+use super::plan::PlannedStep;
 use crate::engine::earth::{EarthModel, EARTH_RATE_RAD_S, WGS84_A_M, WGS84_F};
-use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3};
+use nalgebra::{Quaternion, UnitQuaternion, Vector2, Vector3};
 
-/// The integrated state: attitude quaternion `[w, i, j, k]` (body to computed navigation
-/// frame), `v_E`, `v_N`, latitude, longitude, and the accumulated angle `int eps^n dt` (E, N, U).
-pub(super) type State = SVector<f64, 11>;
-
-pub(super) const Q: usize = 0;
-pub(super) const V: usize = 4;
-pub(super) const LAT: usize = 6;
-pub(super) const LON: usize = 7;
-pub(super) const ACC: usize = 8;
+/// The navigation computer's state.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct State {
+    /// Body to computed navigation frame, unit.
+    pub(super) q_b_n: Quaternion<f64>,
+    /// `v_E`, `v_N`, m/s.
+    pub(super) v_en_mps: Vector2<f64>,
+    pub(super) latitude_rad: f64,
+    pub(super) longitude_rad: f64,
+    /// The accumulated angle `int eps^n dt` (E, N, U), rad.
+    pub(super) acc_n_rad: Vector3<f64>,
+    /// The last step's mean rate of `v_E`, `v_N`, m/s^2: the step's middle velocity is taken
+    /// half a step on from its start at this rate.
+    pub(super) dv_dt_en_mps2: Vector2<f64>,
+}
 
 /// The Earth about a base latitude `L0`: what the navigation computer needs at a stage's
 /// latitude `L0 + d`, from a Taylor series in `d`, re-based ([`LocalEarth`]) whenever `|d|`
@@ -98,71 +105,28 @@ impl StepEarth {
     }
 }
 
-/// The top two rows of the rotation matrix of the quaternion `[w, x, y, z]` after normalising
-/// it (a stage's quaternion is off unit by about `(w h)^2`): the usual products over `|q|^2`.
-/// Only E and N are integrated, so the third row is never needed.
-fn east_north_rows_of(w: f64, x: f64, y: f64, z: f64) -> nalgebra::Matrix2x3<f64> {
-    let s = 2.0 / (w * w + x * x + y * y + z * z);
-    let (xx, yy, zz) = (x * x * s, y * y * s, z * z * s);
-    let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
-    let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
-    nalgebra::Matrix2x3::new(
-        1.0 - yy - zz,
-        xy - wz,
-        xz + wy,
-        xy + wz,
-        1.0 - xx - zz,
-        yz - wx,
-    )
+/// The unit quaternion of the rotation vector `phi`: `[cos(|phi|/2), sin(|phi|/2) phi/|phi|]`,
+/// by its series below 0.1 rad (the first left out, `|phi|^8 / 10^7`, is below 1e-22).
+pub(super) fn quaternion_of_rotation(phi: &Vector3<f64>) -> Quaternion<f64> {
+    let t2 = phi.norm_squared();
+    let (c, k) = if t2 < 1e-2 {
+        (
+            1.0 - t2 / 8.0 * (1.0 - t2 / 48.0 * (1.0 - t2 / 120.0)),
+            0.5 - t2 / 48.0 * (1.0 - t2 / 80.0 * (1.0 - t2 / 168.0)),
+        )
+    } else {
+        let t = t2.sqrt();
+        let (s, c) = (0.5 * t).sin_cos();
+        (c, s / t)
+    };
+    Quaternion::from_parts(c, phi * k)
 }
 
-/// The navigation computer's equations: the state's derivative for a reading, on the Earth at
-/// the stage's own computed latitude (from the step's [`StepEarth`]).
-fn derivative(x: &State, reading: &Reading, step_earth: &StepEarth) -> State {
-    let q = Quaternion::new(x[Q], x[Q + 1], x[Q + 2], x[Q + 3]);
-    let (v_e, v_n) = (x[V], x[V + 1]);
-    let earth = step_earth.near(x[LAT]);
-    let w_ie_n = Vector3::new(
-        0.0,
-        EARTH_RATE_RAD_S * earth.cos_l,
-        EARTH_RATE_RAD_S * earth.sin_l,
-    );
-    let v_n_over_r_m = v_n * earth.inv_r_m;
-    let v_e_over_r_n = v_e * earth.inv_r_n;
-    let w_en_n = Vector3::new(
-        -v_n_over_r_m,
-        v_e_over_r_n,
-        v_e_over_r_n * earth.sin_l * earth.sec_l,
-    );
-    let pure = |w: Vector3<f64>| Quaternion::from_parts(0.0, w);
-    let q_dot = (q * pure(reading.w_ib_b) - pure(w_ie_n + w_en_n) * q) * 0.5;
-    let f_en = east_north_rows_of(x[Q], x[Q + 1], x[Q + 2], x[Q + 3]) * reading.f_b;
-    // (2 w_ie^n + w_en^n) x [v_E, v_N, 0], its E and N components.
-    let w = 2.0 * w_ie_n + w_en_n;
-    let mut dx = State::zeros();
-    dx.fixed_rows_mut::<4>(Q)
-        .copy_from(&q_dot.coords.xyzw_to_wxyz());
-    dx[V] = f_en.x + w.z * v_n;
-    dx[V + 1] = f_en.y - w.z * v_e;
-    dx[LAT] = v_n_over_r_m;
-    dx[LON] = v_e_over_r_n * earth.sec_l;
-    dx.fixed_rows_mut::<3>(ACC).copy_from(&reading.eps_n);
-    dx
-}
-
-/// `[i, j, k, w]` (nalgebra's storage) as `[w, i, j, k]`.
-pub(super) trait WxyzOrder {
-    fn xyzw_to_wxyz(&self) -> nalgebra::Vector4<f64>;
-}
-
-impl WxyzOrder for nalgebra::Vector4<f64> {
-    fn xyzw_to_wxyz(&self) -> nalgebra::Vector4<f64> {
-        nalgebra::Vector4::new(self[3], self[0], self[1], self[2])
-    }
-}
-
-pub(super) fn quaternion_of(x: &State) -> UnitQuaternion<f64> {
-    UnitQuaternion::new_normalize(Quaternion::new(x[Q], x[Q + 1], x[Q + 2], x[Q + 3]))
+/// `v` turned by the unit quaternion `q` (`C(q) v`), by two cross products.
+fn rotate(q: &Quaternion<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    let u = q.imag();
+    let t = u.cross(v) * 2.0;
+    v + t * q.w + u.cross(&t)
 }
 
 /// How far the computed latitude may move from [`StepEarth`]'s base before it is re-based, rad
@@ -185,7 +149,7 @@ impl LocalEarth {
         }
     }
 
-    /// The series for a step starting at `latitude_rad` (a step moves it by about 1e-9 rad).
+    /// The series for a step at `latitude_rad` (a step moves it by about 1e-9 rad).
     fn around(&mut self, latitude_rad: f64) -> &StepEarth {
         if (latitude_rad - self.base.latitude_rad).abs() > REBASE_RAD {
             self.base = StepEarth::at(self.model, latitude_rad);
@@ -194,16 +158,54 @@ impl LocalEarth {
     }
 }
 
-/// One classical Runge-Kutta step of the navigation computer over `step`, the quaternion
-/// normalised after it.
-pub(super) fn rk4_step(x: &mut State, step: &PlannedStep, local_earth: &mut LocalEarth) {
+/// One update of the navigation computer by `step` (`docs/model.md`, "The exact strapdown"):
+///
+/// ```text
+/// zeta = w_in^n h,    q <- q(-zeta) q q(phi)
+/// v    <- v + (I - [zeta x] / 2) C dv^b - h (2 w_ie^n + w_en^n) x v      (E and N)
+/// L    <- L + h (v_N + v_N') / (2 R_M),   lambda <- lambda + h (v_E + v_E') sec L / (2 R_N)
+/// ```
+///
+/// with `C` the attitude at the step's start, the Earth and transport rates and the Coriolis
+/// term at the step's middle (its velocity and latitude taken half a step on from the start at
+/// the last step's rates), and the navigation frame's turn over the step, `zeta`, applied to
+/// the velocity increment as `int (I - [zeta(t) x]) dt`'s first order (its second,
+/// `zeta^2 / 6` of 1e-6 rad at 100 Hz, is about 1e-13 of the step's velocity increment).
+pub(super) fn update(x: &mut State, step: &PlannedStep, local_earth: &mut LocalEarth) {
     let h = step.h_s;
-    let earth = local_earth.around(x[LAT]);
-    let k1 = derivative(x, &step.start, earth);
-    let k2 = derivative(&(*x + k1 * (0.5 * h)), &step.middle, earth);
-    let k3 = derivative(&(*x + k2 * (0.5 * h)), &step.middle, earth);
-    let k4 = derivative(&(*x + k3 * h), &step.end, earth);
-    *x += (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
-    let q = quaternion_of(x);
-    x.fixed_rows_mut::<4>(Q).copy_from(&q.coords.xyzw_to_wxyz());
+    let v_mid = x.v_en_mps + x.dv_dt_en_mps2 * (0.5 * h);
+    let base = local_earth.around(x.latitude_rad);
+    let lat_mid = x.latitude_rad + 0.5 * h * v_mid.y * base.inv_r_m;
+    let earth = base.near(lat_mid);
+    let w_ie_n = Vector3::new(
+        0.0,
+        EARTH_RATE_RAD_S * earth.cos_l,
+        EARTH_RATE_RAD_S * earth.sin_l,
+    );
+    let v_e_over_r_n = v_mid.x * earth.inv_r_n;
+    let w_en_n = Vector3::new(
+        -v_mid.y * earth.inv_r_m,
+        v_e_over_r_n,
+        v_e_over_r_n * earth.sin_l * earth.sec_l,
+    );
+    let zeta = (w_ie_n + w_en_n) * h;
+    let f_n = rotate(&x.q_b_n, &step.body.dv_b);
+    let f_n = f_n - zeta.cross(&f_n) * 0.5;
+    // (2 w_ie^n + w_en^n) x [v_E, v_N, 0], its E and N components.
+    let w_u = 2.0 * w_ie_n.z + w_en_n.z;
+    let dv = Vector2::new(f_n.x + h * w_u * v_mid.y, f_n.y - h * w_u * v_mid.x);
+    let v_mean = x.v_en_mps + dv * 0.5;
+    x.v_en_mps += dv;
+    x.dv_dt_en_mps2 = dv / h;
+    x.latitude_rad += h * v_mean.y * earth.inv_r_m;
+    x.longitude_rad += h * v_mean.x * earth.inv_r_n * earth.sec_l;
+    let q = quaternion_of_rotation(&-zeta) * x.q_b_n * quaternion_of_rotation(&step.body.phi_b);
+    // One Newton step to unit length: the products leave it off by about 1e-16.
+    x.q_b_n = q * (1.5 - 0.5 * q.norm_squared());
+    x.acc_n_rad += step.eps_n_dt;
+}
+
+/// The attitude of the state, as a unit quaternion.
+pub(super) fn attitude_of(x: &State) -> UnitQuaternion<f64> {
+    UnitQuaternion::new_normalize(x.q_b_n)
 }

@@ -33,13 +33,15 @@
 //! way, to the bit. The latitude's sine and cosine and the radii are taken about once in 64 m
 //! of latitude error, a Taylor series about them in between ([`mechanisation`]'s `StepEarth`).
 
+mod increments;
 mod mechanisation;
 mod plan;
+mod turning;
 
 use super::earth::EarthAtLatitude;
 use super::navigation::NavErrorState;
 use super::simulation::{NavSample, SimulationInput};
-use mechanisation::{quaternion_of, rk4_step, LocalEarth, State, WxyzOrder, ACC, LAT, LON, Q, V};
+use mechanisation::{attitude_of, update, LocalEarth, State};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector2};
 use plan::{PlannedStep, Planner};
 
@@ -66,9 +68,7 @@ struct Navigator {
     /// The true attitude at the walk's time.
     c_true: Matrix3<f64>,
     t_s: f64,
-    spacing_s: f64,
     samples: Vec<NavSample>,
-    max_samples: usize,
 }
 
 impl ExactRun {
@@ -81,32 +81,30 @@ impl ExactRun {
             DEFAULT_UPDATE_RATE_HZ
         };
         let duration_s = input.duration_s.max(0.0);
-        let planner = Planner::new(input, rate_hz, duration_s);
+        let max_samples = max_samples.max(2);
+        let planner = Planner::new(input, rate_hz, duration_s, max_samples);
         let c_true = planner.initial_attitude();
         let init = &input.initial_state;
         // The computed attitude of an initial misalignment: C(computed) = exp(-[phi x]) C(true).
         let c_computed = Rotation3::new(-init.phi_n) * Rotation3::from_matrix_unchecked(c_true);
-        let q = UnitQuaternion::from_rotation_matrix(&c_computed);
-        let mut x = State::zeros();
-        x.fixed_rows_mut::<4>(Q).copy_from(&q.coords.xyzw_to_wxyz());
-        x[V] = init.dv_n.x;
-        x[V + 1] = init.dv_n.y;
-        x[LAT] = input.latitude_rad + init.dlat_rad;
-        x[LON] = init.dlon_rad;
-        x.fixed_rows_mut::<3>(ACC).copy_from(&init.eps_integral_n);
-        let max_samples = max_samples.max(2);
+        let x = State {
+            q_b_n: UnitQuaternion::from_rotation_matrix(&c_computed).into_inner(),
+            v_en_mps: Vector2::new(init.dv_n.x, init.dv_n.y),
+            latitude_rad: input.latitude_rad + init.dlat_rad,
+            longitude_rad: init.dlon_rad,
+            acc_n_rad: init.eps_integral_n,
+            dv_dt_en_mps2: Vector2::zeros(),
+        };
         let mut navigator = Navigator {
-            local_earth: LocalEarth::new(input.earth_model, x[LAT]),
+            local_earth: LocalEarth::new(input.earth_model, x.latitude_rad),
             earth: input.earth(),
             duration_s,
             x,
             c_true,
             t_s: 0.0,
-            spacing_s: duration_s / (max_samples - 1) as f64,
             samples: Vec::with_capacity(max_samples),
-            max_samples,
         };
-        navigator.offer_sample();
+        navigator.samples.push(navigator.sample());
         Self { planner, navigator }
     }
 
@@ -130,7 +128,7 @@ impl ExactRun {
         &self.navigator.samples
     }
 
-    /// Walks about `work` Runge-Kutta steps (or to the run's end); returns [`Self::is_done`].
+    /// Walks about `work` update steps (or to the run's end); returns [`Self::is_done`].
     pub fn advance(&mut self, work: usize) -> bool {
         walk(&mut self.planner, &mut self.navigator, work);
         self.is_done()
@@ -206,41 +204,34 @@ fn walk(planner: &mut Planner, navigator: &mut Navigator, work: usize) {
 }
 
 impl Navigator {
-    /// Integrates the planned steps, sampling the errors on the grid.
+    /// Integrates the planned steps, sampling the errors where the plan says.
     fn walk(&mut self, steps: &[PlannedStep]) {
         for step in steps {
-            rk4_step(&mut self.x, step, &mut self.local_earth);
-            self.c_true = step.c_b_n_end;
+            update(&mut self.x, step, &mut self.local_earth);
             self.t_s = step.t_end_s;
-            self.offer_sample();
+            if let Some(c_b_n) = step.c_b_n_end {
+                self.c_true = c_b_n;
+            }
+            if step.sample {
+                self.samples.push(self.sample());
+            }
         }
     }
     /// The navigation error now.
     fn sample(&self) -> NavSample {
-        let c_computed = quaternion_of(&self.x).to_rotation_matrix();
+        let c_computed = attitude_of(&self.x).to_rotation_matrix();
         let c_err = Rotation3::from_matrix_unchecked(self.c_true) * c_computed.inverse();
         let state = NavErrorState {
             phi_n: c_err.scaled_axis(),
-            dv_n: Vector2::new(self.x[V], self.x[V + 1]),
-            dlat_rad: self.x[LAT] - self.earth.latitude_rad,
-            dlon_rad: self.x[LON],
-            eps_integral_n: self.x.fixed_rows::<3>(ACC).into_owned(),
+            dv_n: self.x.v_en_mps,
+            dlat_rad: self.x.latitude_rad - self.earth.latitude_rad,
+            dlon_rad: self.x.longitude_rad,
+            eps_integral_n: self.x.acc_n_rad,
         };
         NavSample {
             t_s: self.t_s,
             state,
             position_error_m: state.position_error_m(&self.earth),
-        }
-    }
-
-    /// Keeps a sample where the walk has passed the next grid time.
-    fn offer_sample(&mut self) {
-        let next = self.samples.len();
-        if next + 1 >= self.max_samples {
-            return;
-        }
-        if self.t_s >= next as f64 * self.spacing_s - 1e-9 * self.spacing_s {
-            self.samples.push(self.sample());
         }
     }
 }

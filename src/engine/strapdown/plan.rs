@@ -1,9 +1,13 @@
-//! What the exact run's sensors read, step by step: the truth (the IMU on its gimbals on the
-//! vehicle, and its sensors' errors), and the plan of Runge-Kutta steps that never straddle a
-//! boundary where a rate jumps. The plan does not depend on what the navigation computer
-//! integrates, so it can be made ahead, on another core ([`super::ExactRun::advance`]).
+//! What the exact run's IMU gives, step by step: the truth (the IMU on its gimbals on the
+//! vehicle, and its sensors' errors), and the plan of update steps that never straddle a
+//! boundary where a rate jumps, with each step's sensor increments and their coning and
+//! sculling corrections ([`super::increments`]). The plan does not depend on what the
+//! navigation computer integrates, so it can be made ahead, on another core
+//! ([`super::ExactRun::advance`]).
 
-use crate::engine::attitude::GimbalState;
+use super::increments::{BodyStep, HalfIncrements};
+use super::turning::{SteadyFrame, SteadyTurn};
+use crate::engine::attitude::{rot_x, rot_z, GimbalState};
 use crate::engine::sensor_errors::{AccelErrors, GyroErrors};
 use crate::engine::simulation::SimulationInput;
 use crate::engine::vehicle::{Side, VehicleMotion};
@@ -21,17 +25,17 @@ pub(super) struct Reading {
 }
 
 /// The true IMU and its sensors.
-struct Truth {
+pub(super) struct Truth {
     scheme: crate::engine::scheme::Scheme,
     vehicle: VehicleMotion,
     m: Matrix3<f64>,
-    gyro: GyroErrors,
-    accel: AccelErrors,
+    pub(super) gyro: GyroErrors,
+    pub(super) accel: AccelErrors,
     /// `dK_g + dC` and `dK_a + dA`, computed once.
-    gyro_linear: Matrix3<f64>,
-    accel_linear: Matrix3<f64>,
-    w_ie_n: Vector3<f64>,
-    f_n: Vector3<f64>,
+    pub(super) gyro_linear: Matrix3<f64>,
+    pub(super) accel_linear: Matrix3<f64>,
+    pub(super) w_ie_n: Vector3<f64>,
+    pub(super) f_n: Vector3<f64>,
 }
 
 impl Truth {
@@ -73,39 +77,94 @@ impl Truth {
         };
         (motion.c_b_n, reading)
     }
+
+    /// `C_b^n = A Rz(theta0 + w t) B` over `at` if one gimbal turns steadily there (or none
+    /// does) on a still vehicle, and the gyros have no asymmetry ([`SteadyTurn`]); else `None`.
+    pub(super) fn steady_frame(&self, at: &Segment) -> Option<SteadyFrame> {
+        if self.vehicle.is_moving() || self.gyro.has_asymmetry() {
+            return None;
+        }
+        let start = self.gimbals(at, 0.0);
+        let end = self.gimbals(at, at.length_s);
+        let (outer_w, inner_w) = (start.outer_rate_rad_s, start.inner_rate_rad_s);
+        if outer_w != end.outer_rate_rad_s || inner_w != end.inner_rate_rad_s {
+            return None;
+        }
+        let (c_v_n, g) = if self.vehicle.is_paper_case() {
+            (Matrix3::identity(), start)
+        } else {
+            let vehicle = self.vehicle.state_from(at.t0_s, Side::After);
+            (
+                vehicle.c_v_n,
+                self.vehicle.gimbals_on_deck(&start, &vehicle),
+            )
+        };
+        let (alpha, beta) = (g.angles.outer_rad, g.angles.inner_rad);
+        if inner_w == 0.0 {
+            return Some(SteadyFrame {
+                a_n: c_v_n,
+                b_b: rot_x(beta) * self.m,
+                theta0_rad: alpha,
+                rate_rad_s: g.outer_rate_rad_s,
+            });
+        }
+        if g.outer_rate_rad_s != 0.0 {
+            return None;
+        }
+        // The cyclic permutation taking z to x: Rx(beta) = P Rz(beta) P^T.
+        #[rustfmt::skip]
+        let p = Matrix3::new(
+            0.0, 0.0, 1.0,
+            1.0, 0.0, 0.0,
+            0.0, 1.0, 0.0,
+        );
+        Some(SteadyFrame {
+            a_n: c_v_n * rot_z(alpha) * p,
+            b_b: p.transpose() * self.m,
+            theta0_rad: beta,
+            rate_rad_s: inner_w,
+        })
+    }
 }
 
 /// A stretch of the run inside one scheme step and between course-change boundaries, walked in
-/// `steps` equal Runge-Kutta steps.
-#[derive(Clone, Copy, Debug)]
-struct Segment {
+/// `steps` equal update steps.
+#[derive(Clone, Debug)]
+pub(super) struct Segment {
     period_k: f64,
     step_index: usize,
     /// Offset of the segment's start into its scheme step, s.
     offset_in_step_s: f64,
     /// Run time of the segment's start, s.
     t0_s: f64,
-    length_s: f64,
+    pub(super) length_s: f64,
     steps: usize,
     /// Steps done.
     done: usize,
+    /// The closed-form sensors of a steady turn, where it is one.
+    turn: Option<SteadyTurn>,
 }
 
-/// One planned Runge-Kutta step: its length and the sensor readings at its start, middle and
-/// end, with the true attitude at its end.
+/// One planned update step: its length, the body's coning- and sculling-corrected motion
+/// over it, and the true drift's integral; at a sample time and at the run's end also the
+/// true attitude.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct PlannedStep {
     pub(super) h_s: f64,
-    pub(super) start: Reading,
-    pub(super) middle: Reading,
-    pub(super) end: Reading,
-    /// The true `C_b^n` at the step's end.
-    pub(super) c_b_n_end: Matrix3<f64>,
+    pub(super) body: BodyStep,
+    /// `int eps^n dt` over the step, rad (or, in a steady turn, over the steps since it was
+    /// last handed on: [`SteadyTurn::take_eps`]).
+    pub(super) eps_n_dt: Vector3<f64>,
+    /// The true `C_b^n` at the step's end, where the navigation computer needs it: at a
+    /// sample ([`Self::sample`]) and at the run's end.
+    pub(super) c_b_n_end: Option<Matrix3<f64>>,
+    /// Whether the navigation error is sampled at the step's end.
+    pub(super) sample: bool,
     /// Run time at the step's end, s.
     pub(super) t_end_s: f64,
 }
 
-/// The run cut into Runge-Kutta steps, with their readings, as far as planned.
+/// The run cut into update steps, with their increments, as far as planned.
 pub(super) struct Planner {
     truth: Truth,
     rate_hz: f64,
@@ -118,12 +177,22 @@ pub(super) struct Planner {
     /// The next scheme step to cut into segments: (period, step index).
     next_step: (usize, usize),
     done: bool,
+    /// The sample grid ([`super::ExactRun::new`]): its spacing, its size, and the next sample
+    /// (the first is the run's start).
+    spacing_s: f64,
+    max_samples: usize,
+    next_sample: usize,
 }
 
 impl Planner {
     /// The plan of `input`'s first `duration_s` at `rate_hz` (at least one step per scheme
-    /// step and course-change stretch).
-    pub(super) fn new(input: &SimulationInput, rate_hz: f64, duration_s: f64) -> Self {
+    /// step and course-change stretch), sampled on a grid of `max_samples` (at least 2).
+    pub(super) fn new(
+        input: &SimulationInput,
+        rate_hz: f64,
+        duration_s: f64,
+        max_samples: usize,
+    ) -> Self {
         Self {
             truth: Truth::new(input),
             rate_hz,
@@ -133,6 +202,9 @@ impl Planner {
             carried: None,
             next_step: (0, 0),
             done: duration_s <= 0.0,
+            spacing_s: duration_s / (max_samples - 1) as f64,
+            max_samples,
+            next_sample: 1,
         }
     }
 
@@ -146,6 +218,7 @@ impl Planner {
             length_s: 0.0,
             steps: 0,
             done: 0,
+            turn: None,
         };
         self.truth.reading(&start, 0.0, Side::After).0
     }
@@ -164,8 +237,7 @@ impl Planner {
                 break;
             };
             while segment.done < segment.steps && left > 0 {
-                out.push(self.step(&segment));
-                segment.done += 1;
+                out.push(self.step(&mut segment));
                 left -= 1;
             }
             if segment.done < segment.steps {
@@ -174,11 +246,73 @@ impl Planner {
         }
     }
 
-    /// The readings of the segment's next step.
-    fn step(&mut self, segment: &Segment) -> PlannedStep {
+    /// Whether the navigation error is sampled at the planned time: the first step to pass
+    /// the next grid time (the grid's last sample is the run's end, taken by
+    /// [`super::ExactRun::finish`]).
+    fn sample_due(&mut self) -> bool {
+        let next = self.next_sample;
+        let due = next + 1 < self.max_samples
+            && self.t_s >= next as f64 * self.spacing_s - 1e-9 * self.spacing_s;
+        if due {
+            self.next_sample += 1;
+        }
+        due
+    }
+
+    /// The segment's next step.
+    fn step(&mut self, segment: &mut Segment) -> PlannedStep {
         let h_s = segment.length_s / segment.steps as f64;
         let s0 = segment.done as f64 * h_s;
         let last = segment.done + 1 == segment.steps;
+        let end_s = if last { segment.length_s } else { s0 + h_s };
+        self.t_s = segment.t0_s + end_s;
+        let sample = self.sample_due();
+        let run_end = last && self.t_s >= self.duration_s - 1e-9 * self.duration_s;
+        let wants_truth = sample || run_end;
+        let (lines, eps_n_dt, c_b_n_end) = match &mut segment.turn {
+            Some(turn) => {
+                let lines = turn.step();
+                // The drift is summed over the steps, and handed on where it is sampled and
+                // where the stretch ends.
+                let eps_n_dt = if wants_truth || last {
+                    turn.take_eps()
+                } else {
+                    Vector3::zeros()
+                };
+                (
+                    lines,
+                    eps_n_dt,
+                    wants_truth.then(|| turn.attitude_at(end_s)),
+                )
+            }
+            None => {
+                let (increments, eps_n_dt, c_b_n_end) =
+                    self.read_step(segment, s0, end_s, h_s, last);
+                (increments.lines(), eps_n_dt, Some(c_b_n_end))
+            }
+        };
+        segment.done += 1;
+        PlannedStep {
+            h_s,
+            body: lines.body_step(),
+            eps_n_dt,
+            c_b_n_end: if wants_truth { c_b_n_end } else { None },
+            sample,
+            t_end_s: self.t_s,
+        }
+    }
+
+    /// A step's increments from the sensors read at its start, middle and end (the general
+    /// path: any motion, any errors), `int eps^n dt` by Simpson's rule, and the true attitude
+    /// at its end.
+    fn read_step(
+        &mut self,
+        segment: &Segment,
+        s0: f64,
+        end_s: f64,
+        h_s: f64,
+        last: bool,
+    ) -> (HalfIncrements, Vector3<f64>, Matrix3<f64>) {
         // The first step of a segment reads its start from the segment's side of a jump; inside
         // a segment a step starts where the last ended, whose reading is carried over.
         let start = match self.carried.take() {
@@ -186,19 +320,17 @@ impl Planner {
             _ => self.truth.reading(segment, s0, Side::After).1,
         };
         let (_, middle) = self.truth.reading(segment, s0 + 0.5 * h_s, Side::After);
-        let end_s = if last { segment.length_s } else { s0 + h_s };
         let (c_b_n_end, end) = self.truth.reading(segment, end_s, Side::Before);
         self.carried = (!last).then_some(end);
-        self.t_s = segment.t0_s + end_s;
-        PlannedStep {
+        let increments = HalfIncrements::of_samples(
             h_s,
-            start,
-            middle,
-            end,
-            c_b_n_end,
-            t_end_s: self.t_s,
-        }
+            [&start.w_ib_b, &middle.w_ib_b, &end.w_ib_b],
+            [&start.f_b, &middle.f_b, &end.f_b],
+        );
+        let eps_n_dt = (start.eps_n + middle.eps_n * 4.0 + end.eps_n) * (h_s / 6.0);
+        (increments, eps_n_dt, c_b_n_end)
     }
+
     /// The next stretch to walk: the rest of the current scheme step up to the next course
     /// change boundary or the run's end; `None` past the end.
     fn next_segment(&mut self) -> Option<Segment> {
@@ -234,7 +366,7 @@ impl Planner {
             };
         }
         let length_s = (end_s - t0_s).max(0.0);
-        Some(Segment {
+        let mut segment = Segment {
             period_k: k as f64,
             step_index: i,
             offset_in_step_s: t0_s - step_start_s,
@@ -242,6 +374,9 @@ impl Planner {
             length_s,
             steps: ((length_s * self.rate_hz).ceil() as usize).max(1),
             done: 0,
-        })
+            turn: None,
+        };
+        segment.turn = SteadyTurn::of(&self.truth, &segment, segment.steps);
+        Some(segment)
     }
 }
