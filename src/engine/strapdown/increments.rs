@@ -3,7 +3,8 @@
 //! velocity increments), and the computer's coning and sculling corrections of them
 //! (`docs/model.md`, "The exact strapdown").
 
-use nalgebra::Vector3;
+use super::mechanisation::{quaternion_of_rotation, rotate};
+use nalgebra::{Quaternion, Vector3};
 
 /// The sensor increments of one update step of length `h`, in body axes: the integrals of the
 /// sensed `w_ib^b` (rad) and `f^b` (m/s) over `[0, h/2]` and `[h/2, h]`.
@@ -26,12 +27,39 @@ pub(super) struct Lines {
     pub(super) s_b: Vector3<f64>,
 }
 
-/// The body's motion over one update step, from its increments: the rotation vector of
+/// The body's motion over one update, from its increments: the rotation vector of
 /// `C_{b(end)}^{b(start)}` (rad) and `int C_{b(t)}^{b(start)} f^b dt` (m/s).
 #[derive(Clone, Copy, Debug)]
-pub(super) struct BodyStep {
+pub(super) struct BodyMotion {
     pub(super) phi_b: Vector3<f64>,
     pub(super) dv_b: Vector3<f64>,
+}
+
+/// The body's motion over one planned step, as the navigation computer takes it: the unit
+/// quaternion of `C_{b(end)}^{b(start)}` and `int C_{b(t)}^{b(start)} f^b dt` (m/s).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct BodyStep {
+    pub(super) turn_b: Quaternion<f64>,
+    pub(super) dv_b: Vector3<f64>,
+}
+
+impl BodyStep {
+    /// One update's motion.
+    pub(super) fn of(motion: &BodyMotion) -> Self {
+        Self {
+            turn_b: quaternion_of_rotation(&motion.phi_b),
+            dv_b: motion.dv_b,
+        }
+    }
+
+    /// This step followed by `next`: the turns composed, `next`'s velocity increment turned
+    /// into this step's start axes.
+    pub(super) fn then(&self, next: &Self) -> Self {
+        Self {
+            turn_b: self.turn_b * next.turn_b,
+            dv_b: self.dv_b + rotate(&self.turn_b, &next.dv_b),
+        }
+    }
 }
 
 impl HalfIncrements {
@@ -86,7 +114,7 @@ impl Lines {
     /// sculling term `2/3 (dtheta_1 x dv_2 + dv_1 x dtheta_2)`; the others are of third and
     /// fourth order (`(w h)^2 f h` and `(w h)^3 f h`: about 1e-5 and 1e-8 m/s a step at
     /// 10 deg/s and 10 Hz), so they are kept.
-    pub(super) fn body_step(&self) -> BodyStep {
+    pub(super) fn body_step(&self) -> BodyMotion {
         let Self {
             a_b: a,
             b_b: b,
@@ -105,7 +133,7 @@ impl Lines {
         let inner =
             ar * (1.0 / 6.0) + as_ * 0.125 + br * (1.0 / 16.0) + a.cross(&ar) * (1.0 / 24.0);
         let second_third = a.cross(&inner) + b.cross(&ar) * (1.0 / 16.0);
-        BodyStep {
+        BodyMotion {
             phi_b: a + b * 0.5 + ab * (1.0 / 12.0),
             dv_b: r + s * 0.5 + first + beta + second_third,
         }
@@ -129,7 +157,7 @@ mod tests {
             c[0] + c[1] * t + c[2] * (t * t) + c[3] * (t * t * t)
         }
 
-        fn exact(&self, h: f64) -> BodyStep {
+        fn exact(&self, h: f64) -> BodyMotion {
             let n = 2000;
             let dt = h / n as f64;
             let mut c = Matrix3::identity();
@@ -149,7 +177,7 @@ mod tests {
                 c += (k1.0 + (k2.0 + k3.0) * 2.0 + k4.0) * (dt / 6.0);
                 u += (k1.1 + (k2.1 + k3.1) * 2.0 + k4.1) * (dt / 6.0);
             }
-            BodyStep {
+            BodyMotion {
                 phi_b: Rotation3::from_matrix(&c).scaled_axis(),
                 dv_b: u,
             }
@@ -215,5 +243,110 @@ mod tests {
             );
             assert!(coarse[i + 2] > 100.0 * coarse[i], "{what}: {coarse:?}");
         }
+    }
+
+    /// `theta` of the unit quaternion `q` (its rotation angle).
+    fn angle_of(q: &nalgebra::Quaternion<f64>) -> f64 {
+        2.0 * q.imag().norm().atan2(q.w.abs())
+    }
+
+    #[test]
+    fn classical_coning_is_followed_to_its_closed_form_and_not_without_the_coning_term() {
+        // The body cones at 2 deg half-angle at 1 Hz: q(t) = [cos b/2, sin b/2 (cos Wt, sin Wt,
+        // 0)], w^b = (-W sin b sin Wt, W sin b cos Wt, -W (1 - cos b)), its increments exact.
+        // After 10 s at 100 Hz the corrected update is within 3e-9 rad of q(t) (1.2e-9), and
+        // 16 times closer at 200 Hz (fourth order); the plain sum of the increments is 2.5e-5
+        // off (second order).
+        let (b, w) = (2f64.to_radians(), std::f64::consts::TAU);
+        let truth = |t: f64| {
+            let s = (0.5 * b).sin();
+            Quaternion::new((0.5 * b).cos(), s * (w * t).cos(), s * (w * t).sin(), 0.0)
+        };
+        let increment = |t0: f64, t1: f64| {
+            Vector3::new(
+                b.sin() * ((w * t1).cos() - (w * t0).cos()),
+                b.sin() * ((w * t1).sin() - (w * t0).sin()),
+                -w * (1.0 - b.cos()) * (t1 - t0),
+            )
+        };
+        let error_after_10_s = |h: f64, coning: bool| {
+            let n = (10.0 / h).round() as usize;
+            let mut q = truth(0.0);
+            for k in 0..n {
+                let t0 = k as f64 * h;
+                let halves = HalfIncrements {
+                    d_theta_b: [increment(t0, t0 + h / 2.0), increment(t0 + h / 2.0, t0 + h)],
+                    d_v_b: [Vector3::zeros(); 2],
+                };
+                let phi = if coning {
+                    halves.lines().body_step().phi_b
+                } else {
+                    halves.d_theta_b[0] + halves.d_theta_b[1]
+                };
+                q *= quaternion_of_rotation(&phi);
+            }
+            angle_of(&(truth(n as f64 * h).conjugate() * q))
+        };
+        let (at_100, at_200) = (error_after_10_s(0.01, true), error_after_10_s(0.005, true));
+        assert!(at_100 < 3e-9, "{at_100:e}");
+        assert!(at_100 / at_200 > 12.0, "{at_100:e} then {at_200:e}");
+        let plain = error_after_10_s(0.01, false);
+        assert!(plain > 1e-5, "without the coning term: {plain:e}");
+    }
+
+    #[test]
+    fn classical_sculling_is_followed_and_not_without_the_sculling_terms() {
+        // The body rolls 2 deg at 1 Hz, theta = b sin Wt, while it is shaken 1 m/s^2 along the
+        // reference y axis in phase: the true velocity change is (0, (1 - cos WT) / W, 0), and a
+        // force and rate in phase rectify into z for an update without the sculling terms.
+        // After 10 s at 100 Hz the corrected update is within 1e-8 m/s of it (5.5e-9), and 16
+        // times closer at 200 Hz; with the rotation compensation alone it is 1.1e-4 m/s off.
+        let (b, w) = (2f64.to_radians(), std::f64::consts::TAU);
+        let roll =
+            |t: f64| nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), b * (w * t).sin());
+        let f_b = |t: f64| roll(t).inverse() * Vector3::new(0.0, (w * t).sin(), 0.0);
+        // Simpson's rule on 32 pieces: 1e-15 of a half step's increment.
+        let integral = |t0: f64, t1: f64| {
+            let d = (t1 - t0) / 32.0;
+            (0..=32).fold(Vector3::zeros(), |acc, i| {
+                let weight = if i == 0 || i == 32 {
+                    1.0
+                } else {
+                    2.0 + 2.0 * (i % 2) as f64
+                };
+                acc + f_b(t0 + i as f64 * d) * (weight * d / 3.0)
+            })
+        };
+        let angle =
+            |t0: f64, t1: f64| Vector3::new(b * ((w * t1).sin() - (w * t0).sin()), 0.0, 0.0);
+        let error_after_10_s = |h: f64, sculling: bool| {
+            let n = (10.0 / h).round() as usize;
+            let mut v = Vector3::zeros();
+            for k in 0..n {
+                let t0 = k as f64 * h;
+                let tm = t0 + h / 2.0;
+                let halves = HalfIncrements {
+                    d_theta_b: [angle(t0, tm), angle(tm, t0 + h)],
+                    d_v_b: [integral(t0, tm), integral(tm, t0 + h)],
+                };
+                let dv_b = if sculling {
+                    halves.lines().body_step().dv_b
+                } else {
+                    let (alpha, nu) = (
+                        halves.d_theta_b[0] + halves.d_theta_b[1],
+                        halves.d_v_b[0] + halves.d_v_b[1],
+                    );
+                    nu + alpha.cross(&nu) * 0.5
+                };
+                v += roll(t0) * dv_b;
+            }
+            let t = n as f64 * h;
+            (v - Vector3::new(0.0, (1.0 - (w * t).cos()) / w, 0.0)).norm()
+        };
+        let (at_100, at_200) = (error_after_10_s(0.01, true), error_after_10_s(0.005, true));
+        assert!(at_100 < 1e-8, "{at_100:e}");
+        assert!(at_100 / at_200 > 12.0, "{at_100:e} then {at_200:e}");
+        let plain = error_after_10_s(0.01, false);
+        assert!(plain > 5e-5, "without the sculling terms: {plain:e}");
     }
 }

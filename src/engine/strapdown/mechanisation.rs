@@ -123,7 +123,7 @@ pub(super) fn quaternion_of_rotation(phi: &Vector3<f64>) -> Quaternion<f64> {
 }
 
 /// `v` turned by the unit quaternion `q` (`C(q) v`), by two cross products.
-fn rotate(q: &Quaternion<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+pub(super) fn rotate(q: &Quaternion<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     let u = q.imag();
     let t = u.cross(v) * 2.0;
     v + t * q.w + u.cross(&t)
@@ -161,7 +161,7 @@ impl LocalEarth {
 /// One update of the navigation computer by `step` (`docs/model.md`, "The exact strapdown"):
 ///
 /// ```text
-/// zeta = w_in^n h,    q <- q(-zeta) q q(phi)
+/// zeta = w_in^n h,    q <- q(-zeta) q q_b      (q_b: the body's turn over the step)
 /// v    <- v + (I - [zeta x] / 2) C dv^b - h (2 w_ie^n + w_en^n) x v      (E and N)
 /// L    <- L + h (v_N + v_N') / (2 R_M),   lambda <- lambda + h (v_E + v_E') sec L / (2 R_N)
 /// ```
@@ -199,7 +199,7 @@ pub(super) fn update(x: &mut State, step: &PlannedStep, local_earth: &mut LocalE
     x.dv_dt_en_mps2 = dv / h;
     x.latitude_rad += h * v_mean.y * earth.inv_r_m;
     x.longitude_rad += h * v_mean.x * earth.inv_r_n * earth.sec_l;
-    let q = quaternion_of_rotation(&-zeta) * x.q_b_n * quaternion_of_rotation(&step.body.phi_b);
+    let q = quaternion_of_rotation(&-zeta) * x.q_b_n * step.body.turn_b;
     // One Newton step to unit length: the products leave it off by about 1e-16.
     x.q_b_n = q * (1.5 - 0.5 * q.norm_squared());
     x.acc_n_rad += step.eps_n_dt;

@@ -269,9 +269,9 @@ impl Planner {
         let sample = self.sample_due();
         let run_end = last && self.t_s >= self.duration_s - 1e-9 * self.duration_s;
         let wants_truth = sample || run_end;
-        let (lines, eps_n_dt, c_b_n_end) = match &mut segment.turn {
+        let (body, eps_n_dt, c_b_n_end) = match &mut segment.turn {
             Some(turn) => {
-                let lines = turn.step();
+                let body = BodyStep::of(&turn.step().body_step());
                 // The drift is summed over the steps, and handed on where it is sampled and
                 // where the stretch ends.
                 let eps_n_dt = if wants_truth || last {
@@ -279,22 +279,17 @@ impl Planner {
                 } else {
                     Vector3::zeros()
                 };
-                (
-                    lines,
-                    eps_n_dt,
-                    wants_truth.then(|| turn.attitude_at(end_s)),
-                )
+                (body, eps_n_dt, wants_truth.then(|| turn.attitude_at(end_s)))
             }
             None => {
-                let (increments, eps_n_dt, c_b_n_end) =
-                    self.read_step(segment, s0, end_s, h_s, last);
-                (increments.lines(), eps_n_dt, Some(c_b_n_end))
+                let (body, eps_n_dt, c_b_n_end) = self.read_step(segment, s0, end_s, h_s, last);
+                (body, eps_n_dt, Some(c_b_n_end))
             }
         };
         segment.done += 1;
         PlannedStep {
             h_s,
-            body: lines.body_step(),
+            body,
             eps_n_dt,
             c_b_n_end: if wants_truth { c_b_n_end } else { None },
             sample,
@@ -302,9 +297,12 @@ impl Planner {
         }
     }
 
-    /// A step's increments from the sensors read at its start, middle and end (the general
-    /// path: any motion, any errors), `int eps^n dt` by Simpson's rule, and the true attitude
-    /// at its end.
+    /// A step's motion from the sensors read at its start, its quarters, its middle and its
+    /// end (the general path: any motion, any errors): two updates of half the step, each by
+    /// the increments of its quarters ([`HalfIncrements::of_samples`]), so that the coning and
+    /// sculling terms' fifth-order error, which a swaying, turning body makes 50 times that of
+    /// a Runge-Kutta step on the same readings, is 16 times smaller. `int eps^n dt` by
+    /// Simpson's rule on each half, and the true attitude at the end.
     fn read_step(
         &mut self,
         segment: &Segment,
@@ -312,23 +310,30 @@ impl Planner {
         end_s: f64,
         h_s: f64,
         last: bool,
-    ) -> (HalfIncrements, Vector3<f64>, Matrix3<f64>) {
+    ) -> (BodyStep, Vector3<f64>, Matrix3<f64>) {
         // The first step of a segment reads its start from the segment's side of a jump; inside
         // a segment a step starts where the last ended, whose reading is carried over.
         let start = match self.carried.take() {
             Some(r) if segment.done > 0 => r,
             _ => self.truth.reading(segment, s0, Side::After).1,
         };
-        let (_, middle) = self.truth.reading(segment, s0 + 0.5 * h_s, Side::After);
+        let read = |at: f64| self.truth.reading(segment, s0 + at * h_s, Side::After).1;
+        let (first, middle, third) = (read(0.25), read(0.5), read(0.75));
         let (c_b_n_end, end) = self.truth.reading(segment, end_s, Side::Before);
         self.carried = (!last).then_some(end);
-        let increments = HalfIncrements::of_samples(
-            h_s,
-            [&start.w_ib_b, &middle.w_ib_b, &end.w_ib_b],
-            [&start.f_b, &middle.f_b, &end.f_b],
-        );
-        let eps_n_dt = (start.eps_n + middle.eps_n * 4.0 + end.eps_n) * (h_s / 6.0);
-        (increments, eps_n_dt, c_b_n_end)
+        let half = |r: [&Reading; 3]| {
+            let increments = HalfIncrements::of_samples(
+                0.5 * h_s,
+                [&r[0].w_ib_b, &r[1].w_ib_b, &r[2].w_ib_b],
+                [&r[0].f_b, &r[1].f_b, &r[2].f_b],
+            );
+            BodyStep::of(&increments.lines().body_step())
+        };
+        let body = half([&start, &first, &middle]).then(&half([&middle, &third, &end]));
+        let eps = |r: [&Reading; 3]| r[0].eps_n + r[1].eps_n * 4.0 + r[2].eps_n;
+        let eps_n_dt =
+            (eps([&start, &first, &middle]) + eps([&middle, &third, &end])) * (h_s / 12.0);
+        (body, eps_n_dt, c_b_n_end)
     }
 
     /// The next stretch to walk: the rest of the current scheme step up to the next course
