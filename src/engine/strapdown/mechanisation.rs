@@ -106,13 +106,21 @@ impl StepEarth {
 }
 
 /// The unit quaternion of the rotation vector `phi`: `[cos(|phi|/2), sin(|phi|/2) phi/|phi|]`,
-/// by its series below 0.1 rad (the first left out, `|phi|^8 / 10^7`, is below 1e-22).
+/// by its series below 0.1 rad (the first left out, `|phi|^8 / 10^7`, is below 1e-22), and
+/// its first three terms below 0.01 rad (`|phi|^6 / 46080` left out: 2e-17).
 pub(super) fn quaternion_of_rotation(phi: &Vector3<f64>) -> Quaternion<f64> {
+    const C: [f64; 3] = [1.0 / 8.0, 1.0 / 48.0, 1.0 / 120.0];
+    const K: [f64; 3] = [1.0 / 48.0, 1.0 / 80.0, 1.0 / 168.0];
     let t2 = phi.norm_squared();
-    let (c, k) = if t2 < 1e-2 {
+    let (c, k) = if t2 < 1e-4 {
         (
-            1.0 - t2 / 8.0 * (1.0 - t2 / 48.0 * (1.0 - t2 / 120.0)),
-            0.5 - t2 / 48.0 * (1.0 - t2 / 80.0 * (1.0 - t2 / 168.0)),
+            1.0 - t2 * C[0] * (1.0 - t2 * C[1]),
+            0.5 - t2 * K[0] * (1.0 - t2 * K[1]),
+        )
+    } else if t2 < 1e-2 {
+        (
+            1.0 - t2 * C[0] * (1.0 - t2 * C[1] * (1.0 - t2 * C[2])),
+            0.5 - t2 * K[0] * (1.0 - t2 * K[1] * (1.0 - t2 * K[2])),
         )
     } else {
         let t = t2.sqrt();

@@ -209,8 +209,8 @@ impl Navigator {
         for step in steps {
             update(&mut self.x, step, &mut self.local_earth);
             self.t_s = step.t_end_s;
-            if let Some(c_b_n) = step.c_b_n_end {
-                self.c_true = c_b_n;
+            if let Some(c_b_n) = &step.c_b_n_end {
+                self.c_true = **c_b_n;
             }
             if step.sample {
                 self.samples.push(self.sample());

@@ -148,7 +148,7 @@ pub(super) struct Segment {
 /// One planned update step: its length, the body's coning- and sculling-corrected motion
 /// over it, and the true drift's integral; at a sample time and at the run's end also the
 /// true attitude.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub(super) struct PlannedStep {
     pub(super) h_s: f64,
     pub(super) body: BodyStep,
@@ -157,7 +157,9 @@ pub(super) struct PlannedStep {
     pub(super) eps_n_dt: Vector3<f64>,
     /// The true `C_b^n` at the step's end, where the navigation computer needs it: at a
     /// sample ([`Self::sample`]) and at the run's end.
-    pub(super) c_b_n_end: Option<Matrix3<f64>>,
+    /// (Boxed: it is there at about one step in ten thousand, and a step the navigation
+    /// computer reads is copied twice.)
+    pub(super) c_b_n_end: Option<Box<Matrix3<f64>>>,
     /// Whether the navigation error is sampled at the step's end.
     pub(super) sample: bool,
     /// Run time at the step's end, s.
@@ -291,7 +293,11 @@ impl Planner {
             h_s,
             body,
             eps_n_dt,
-            c_b_n_end: if wants_truth { c_b_n_end } else { None },
+            c_b_n_end: if wants_truth {
+                c_b_n_end.map(Box::new)
+            } else {
+                None
+            },
             sample,
             t_end_s: self.t_s,
         }
