@@ -22,11 +22,10 @@ pub(super) struct State {
     pub(super) dv_dt_en_mps2: Vector2<f64>,
 }
 
-/// The Earth about a base latitude `L0`: what the navigation computer needs at a stage's
-/// latitude `L0 + d`, from a Taylor series in `d`, re-based ([`LocalEarth`]) whenever `|d|`
-/// passes [`REBASE_RAD`]. So the latitude's sine and cosine, a square root and three divisions
-/// are taken about once in 64 m of latitude error, where each of a step's four stages took two,
-/// one and five. The series' first left-out terms at `|d| = 1e-5`: `d^4 / 24` of the sine and
+/// The Earth about a base latitude `L0`: what the navigation computer needs at a step's
+/// middle latitude `L0 + d`, from a Taylor series in `d`, re-based ([`LocalEarth`]) whenever
+/// `|d|` passes [`REBASE_RAD`]. So the latitude's sine and cosine, a square root and three
+/// divisions are taken about once in 64 m of latitude error, not at every step. The series' first left-out terms at `|d| = 1e-5`: `d^4 / 24` of the sine and
 /// cosine (4e-22), about `3 e^2 d^2` of the reciprocal radii (2e-12 of them) and
 /// `sec L (tan^2 L + sec^2 L) d^2 / 2` of the secant (2e-10 of it at 45 deg): the transport
 /// rates `v / R` they scale are 1.6e-7 rad/s per m/s, so at most 1e-17 rad/s per m/s is left
@@ -47,7 +46,7 @@ pub(super) struct StepEarth {
     d_sec_l: f64,
 }
 
-/// The Earth at one stage of a step: `sin L`, `cos L`, `1 / R_M`, `1 / R_N`, `sec L`.
+/// The Earth at one step's middle: `sin L`, `cos L`, `1 / R_M`, `1 / R_N`, `sec L`.
 #[derive(Clone, Copy, Debug)]
 struct StageEarth {
     sin_l: f64,

@@ -18,20 +18,25 @@
 //! (the linear model's `C(computed) = (I - [phi x]) C(true)` to first order), `dv = v`,
 //! `dL = L - L0`, `dlambda = lambda`.
 //!
-//! **Integration.** Classical Runge-Kutta on the attitude quaternion, velocity and position, at
-//! the update rate (100 Hz by default), with the sensor outputs evaluated exactly at the nodes:
-//! its error per step is of fifth order in the turned angle (about 1e-17 rad at 10 deg/s and
-//! 100 Hz), far below what a coning or sculling algorithm of real increments leaves. Steps never
-//! straddle a scheme step's boundary, a ramped turn's corner (where the gimbal's acceleration
-//! jumps) or a course change's start or end (where the rates jump), and at such a boundary the
-//! rate of the side the step lies on is used.
+//! **Integration.** A strapdown computer's update by increments ([`increments`]), at the
+//! update rate (100 Hz by default): each step the IMU gives its angle and velocity increments
+//! over the step's two halves, and the computer turns the attitude once by the two-sample
+//! coning-corrected rotation vector and adds the sculling- and rotation-corrected velocity
+//! increment, with the Earth and transport rates and the Coriolis term at the step's middle
+//! ([`mechanisation`]); fourth order in the step. Steps never straddle a scheme step's
+//! boundary, a ramped turn's corner (where the gimbal's acceleration jumps) or a course
+//! change's start or end (where the rates jump), and at such a boundary the rate of the side
+//! the step lies on is used.
 //!
-//! **Speed.** The readings (the truth's attitude and the sensors' errors at each step's start,
-//! middle and end) do not depend on what is integrated, so natively one core plans them
-//! ([`plan`]) while the other integrates ([`mechanisation`]), a batch of [`BATCH_STEPS`] ahead;
-//! on the web, which has no threads, one follows the other. The numbers are the same either
-//! way, to the bit. The latitude's sine and cosine and the radii are taken about once in 64 m
-//! of latitude error, a Taylor series about them in between ([`mechanisation`]'s `StepEarth`).
+//! **Speed.** The increments (and their coning and sculling terms) do not depend on what is
+//! integrated, so natively one core plans them ([`plan`]) while the other integrates
+//! ([`mechanisation`]), a batch of [`BATCH_STEPS`] ahead; on the web, which has no threads, one
+//! follows the other. The numbers are the same either way, to the bit. While a gimbal turns
+//! steadily on a still vehicle the increments are in closed form, the gimbal angle by
+//! recurrence ([`turning`]); elsewhere the sensors are read at each step's start, quarters,
+//! middle and end, and the step is two updates of half its length. The latitude's sine and
+//! cosine and the radii are taken about once in 64 m of latitude error, a Taylor series about
+//! them in between ([`mechanisation`]'s `StepEarth`).
 
 mod increments;
 mod mechanisation;

@@ -391,3 +391,117 @@ impl Planner {
         Some(segment)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::attitude::ImuMounting;
+    use crate::engine::earth::EarthModel;
+    use crate::engine::mounting::MountingAngles;
+    use crate::engine::navigation::NavErrorState;
+    use crate::engine::scheme::Scheme;
+
+    /// Dual-axis-16 at rest, heading 0.5 rad (so `C_v^n` is no identity), with gyro and
+    /// accelerometer bias, scale factor and mounting.
+    fn at_rest() -> SimulationInput {
+        let mut gyro = GyroErrors {
+            bias_rad_s: Vector3::new(3e-8, -2e-8, 5e-8),
+            scale_factor: Vector3::new(2e-5, -1e-5, 3e-5),
+            ..GyroErrors::default()
+        };
+        gyro.mounting = MountingAngles::from_arcsec(10.0, -20.0, 15.0, 30.0, -12.0, 18.0);
+        let accel = AccelErrors {
+            bias_mps2: Vector3::new(5e-4, -3e-4, 2e-4),
+            scale_factor: Vector3::new(4e-5, 1e-5, -2e-5),
+            mounting: MountingAngles::from_arcsec(-8.0, 12.0, 5.0, -6.0, 9.0, -11.0),
+        };
+        SimulationInput {
+            gyro,
+            accel,
+            imu: ImuMounting {
+                heading_rad: 0.3,
+                tilt_rad: 0.035,
+                tilt_azimuth_rad: 0.5,
+            },
+            latitude_rad: 0.7,
+            earth_model: EarthModel::Wgs84,
+            scheme: Scheme::dual_axis_16(9f64.to_radians(), 30.0).expect("a valid scheme"),
+            vehicle: VehicleMotion::at_rest(0.5),
+            duration_s: 3600.0,
+            initial_state: NavErrorState::default(),
+        }
+    }
+
+    #[test]
+    fn a_steady_turns_closed_form_is_the_integral_of_its_readings() {
+        // The first six stretches (turns of either gimbal, and dwells) at 10 Hz: the lines
+        // through the halves' increments and the drift's integral over three steps, in closed
+        // form, against Simpson's rule on 64 readings a half step (exact to 1e-15 of them).
+        let input = at_rest();
+        let mut planner = Planner::new(&input, 10.0, input.duration_s, 10);
+        for _ in 0..6 {
+            let segment = planner.next_segment().expect("a stretch");
+            let mut turn = segment.turn.clone().expect("a steady turn");
+            let h_s = segment.length_s / segment.steps as f64;
+            let truth = &planner.truth;
+            let integral = |t0: f64, t1: f64, of: &dyn Fn(&Reading) -> Vector3<f64>| {
+                let d = (t1 - t0) / 64.0;
+                (0..=64).fold(Vector3::zeros(), |acc, i| {
+                    let w = if i == 0 || i == 64 {
+                        1.0
+                    } else {
+                        2.0 + 2.0 * (i % 2) as f64
+                    };
+                    acc + of(&truth.reading(&segment, t0 + i as f64 * d, Side::After).1)
+                        * (w * d / 3.0)
+                })
+            };
+            let mut eps = Vector3::zeros();
+            for j in 0..3 {
+                let (t0, tm, t1) = (j as f64 * h_s, (j as f64 + 0.5) * h_s, (j + 1) as f64 * h_s);
+                let halves = HalfIncrements {
+                    d_theta_b: [
+                        integral(t0, tm, &|r| r.w_ib_b),
+                        integral(tm, t1, &|r| r.w_ib_b),
+                    ],
+                    d_v_b: [integral(t0, tm, &|r| r.f_b), integral(tm, t1, &|r| r.f_b)],
+                };
+                let (read, closed) = (halves.lines(), turn.step());
+                let gap = |a: Vector3<f64>, b: Vector3<f64>, scale: Vector3<f64>| {
+                    (a - b).norm() / scale.norm()
+                };
+                assert!(
+                    gap(read.a_b, closed.a_b, read.a_b) < 1e-13,
+                    "A {:?} {:?}",
+                    read.a_b,
+                    closed.a_b
+                );
+                assert!(
+                    gap(read.b_b, closed.b_b, read.a_b) < 1e-13,
+                    "B {:?} {:?}",
+                    read.b_b,
+                    closed.b_b
+                );
+                assert!(
+                    gap(read.r_b, closed.r_b, read.r_b) < 1e-13,
+                    "R {:?} {:?}",
+                    read.r_b,
+                    closed.r_b
+                );
+                assert!(
+                    gap(read.s_b, closed.s_b, read.r_b) < 1e-13,
+                    "S {:?} {:?}",
+                    read.s_b,
+                    closed.s_b
+                );
+                eps += integral(t0, t1, &|r| r.eps_n);
+            }
+            let closed = turn.take_eps();
+            assert!(
+                (eps - closed).norm() < 1e-11 * eps.norm(),
+                "eps {eps:?} {closed:?}"
+            );
+            planner.t_s = segment.t0_s + segment.length_s;
+        }
+    }
+}
