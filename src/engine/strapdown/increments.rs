@@ -43,6 +43,25 @@ pub(super) struct BodyStep {
     pub(super) dv_b: Vector3<f64>,
 }
 
+/// A planned step's body motion, or the lines it is made of (`body_step` left to the
+/// navigation core: [`super::plan`] leaves it every other step of a steady turn, which
+/// balances the two cores' work).
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Planned {
+    Motion(BodyStep),
+    Lines(Lines),
+}
+
+impl Planned {
+    /// The body's motion over the step.
+    pub(super) fn motion(&self) -> BodyStep {
+        match self {
+            Self::Motion(step) => *step,
+            Self::Lines(lines) => BodyStep::of(&lines.body_step()),
+        }
+    }
+}
+
 impl BodyStep {
     /// One update's motion.
     pub(super) fn of(motion: &BodyMotion) -> Self {

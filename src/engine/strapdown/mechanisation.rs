@@ -196,7 +196,8 @@ pub(super) fn update(x: &mut State, step: &PlannedStep, local_earth: &mut LocalE
         v_e_over_r_n * earth.sin_l * earth.sec_l,
     );
     let zeta = (w_ie_n + w_en_n) * h;
-    let f_n = rotate(&x.q_b_n, &step.body.dv_b);
+    let body = step.body.motion();
+    let f_n = rotate(&x.q_b_n, &body.dv_b);
     let f_n = f_n - zeta.cross(&f_n) * 0.5;
     // (2 w_ie^n + w_en^n) x [v_E, v_N, 0], its E and N components.
     let w_u = 2.0 * w_ie_n.z + w_en_n.z;
@@ -206,7 +207,7 @@ pub(super) fn update(x: &mut State, step: &PlannedStep, local_earth: &mut LocalE
     x.dv_dt_en_mps2 = dv / h;
     x.latitude_rad += h * v_mean.y * earth.inv_r_m;
     x.longitude_rad += h * v_mean.x * earth.inv_r_n * earth.sec_l;
-    let q = quaternion_of_rotation(&-zeta) * x.q_b_n * step.body.turn_b;
+    let q = quaternion_of_rotation(&-zeta) * x.q_b_n * body.turn_b;
     // One Newton step to unit length: the products leave it off by about 1e-16.
     x.q_b_n = q * (1.5 - 0.5 * q.norm_squared());
     x.acc_n_rad += step.eps_n_dt;

@@ -5,7 +5,7 @@
 //! navigation computer integrates, so it can be made ahead, on another core
 //! ([`super::ExactRun::advance`]).
 
-use super::increments::{BodyStep, HalfIncrements};
+use super::increments::{BodyStep, HalfIncrements, Planned};
 use super::turning::{SteadyFrame, SteadyTurn};
 use crate::engine::attitude::{rot_x, rot_z, GimbalState};
 use crate::engine::sensor_errors::{AccelErrors, GyroErrors};
@@ -151,7 +151,7 @@ pub(super) struct Segment {
 #[derive(Clone, Debug)]
 pub(super) struct PlannedStep {
     pub(super) h_s: f64,
-    pub(super) body: BodyStep,
+    pub(super) body: Planned,
     /// `int eps^n dt` over the step, rad (or, in a steady turn, over the steps since it was
     /// last handed on: [`SteadyTurn::take_eps`]).
     pub(super) eps_n_dt: Vector3<f64>,
@@ -273,7 +273,14 @@ impl Planner {
         let wants_truth = sample || run_end;
         let (body, eps_n_dt, c_b_n_end) = match &mut segment.turn {
             Some(turn) => {
-                let body = BodyStep::of(&turn.step().body_step());
+                // Every other step's coning and sculling terms are the navigation core's, whose
+                // update is the lighter (about 330 instructions to the planner's 530).
+                let lines = turn.step();
+                let body = if segment.done % 2 == 1 {
+                    Planned::Lines(lines)
+                } else {
+                    Planned::Motion(BodyStep::of(&lines.body_step()))
+                };
                 // The drift is summed over the steps, and handed on where it is sampled and
                 // where the stretch ends.
                 let eps_n_dt = if wants_truth || last {
@@ -285,7 +292,7 @@ impl Planner {
             }
             None => {
                 let (body, eps_n_dt, c_b_n_end) = self.read_step(segment, s0, end_s, h_s, last);
-                (body, eps_n_dt, Some(c_b_n_end))
+                (Planned::Motion(body), eps_n_dt, Some(c_b_n_end))
             }
         };
         segment.done += 1;
