@@ -131,8 +131,8 @@ impl Lines {
     ///
     /// whose first cross term is the rotation compensation `1/2 alpha x nu` plus the two-sample
     /// sculling term `2/3 (dtheta_1 x dv_2 + dv_1 x dtheta_2)`; the others are of third and
-    /// fourth order (`(w h)^2 f h` and `(w h)^3 f h`: about 1e-5 and 1e-8 m/s a step at
-    /// 10 deg/s and 10 Hz), so they are kept.
+    /// fourth order (`(w h)^2 f h / 6` and `(w h)^3 f h / 24`: about 5e-5 and 2e-7 m/s a step
+    /// at 10 deg/s and 10 Hz), so they are kept.
     pub(super) fn body_step(&self) -> BodyMotion {
         let Self {
             a_b: a,
