@@ -3,8 +3,7 @@
 //! velocity increments), and the computer's coning and sculling corrections of them
 //! (`docs/model.md`, "The exact strapdown").
 
-use super::mechanisation::{quaternion_of_rotation, rotate};
-use nalgebra::{Quaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, Vector3};
 
 /// The sensor increments of one update step of length `h`, in body axes: the integrals of the
 /// sensed `w_ib^b` (rad) and `f^b` (m/s) over `[0, h/2]` and `[h/2, h]`.
@@ -157,6 +156,59 @@ impl Lines {
             dv_b: r + s * 0.5 + first + beta + second_third,
         }
     }
+}
+
+/// One planned update step: its length, the body's coning- and sculling-corrected motion
+/// over it, and the true drift's integral; at a sample time and at the run's end also the
+/// true attitude.
+#[derive(Clone, Debug)]
+pub(super) struct PlannedStep {
+    pub(super) h_s: f64,
+    pub(super) body: Planned,
+    /// `int eps^n dt` over the step, rad (or, in a steady turn, over the steps since it was
+    /// last handed on: `SteadyTurn::take_eps`).
+    pub(super) eps_n_dt: Vector3<f64>,
+    /// The true `C_b^n` at the step's end, where the navigation computer needs it: at a
+    /// sample ([`Self::sample`]) and at the run's end.
+    /// (Boxed: it is there at about one step in ten thousand, and a step the navigation
+    /// computer reads is copied twice.)
+    pub(super) c_b_n_end: Option<Box<Matrix3<f64>>>,
+    /// Whether the navigation error is sampled at the step's end.
+    pub(super) sample: bool,
+    /// Run time at the step's end, s.
+    pub(super) t_end_s: f64,
+}
+
+/// The unit quaternion of the rotation vector `phi`: `[cos(|phi|/2), sin(|phi|/2) phi/|phi|]`,
+/// by its series below 0.1 rad (the first left out, `|phi|^8 / 10^7`, is below 1e-22), and
+/// its first three terms below 0.01 rad (`|phi|^6 / 46080` left out: 2e-17).
+pub(super) fn quaternion_of_rotation(phi: &Vector3<f64>) -> Quaternion<f64> {
+    const C: [f64; 3] = [1.0 / 8.0, 1.0 / 48.0, 1.0 / 120.0];
+    const K: [f64; 3] = [1.0 / 48.0, 1.0 / 80.0, 1.0 / 168.0];
+    let t2 = phi.norm_squared();
+    let (c, k) = if t2 < 1e-4 {
+        (
+            1.0 - t2 * C[0] * (1.0 - t2 * C[1]),
+            0.5 - t2 * K[0] * (1.0 - t2 * K[1]),
+        )
+    } else if t2 < 1e-2 {
+        (
+            1.0 - t2 * C[0] * (1.0 - t2 * C[1] * (1.0 - t2 * C[2])),
+            0.5 - t2 * K[0] * (1.0 - t2 * K[1] * (1.0 - t2 * K[2])),
+        )
+    } else {
+        let t = t2.sqrt();
+        let (s, c) = (0.5 * t).sin_cos();
+        (c, s / t)
+    };
+    Quaternion::from_parts(c, phi * k)
+}
+
+/// `v` turned by the unit quaternion `q` (`C(q) v`), by two cross products.
+pub(super) fn rotate(q: &Quaternion<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    let u = q.imag();
+    let t = u.cross(v) * 2.0;
+    v + t * q.w + u.cross(&t)
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! coning- and sculling-corrected increments on the Earth of the scenario (module doc of
 //! [`super`]).
 
-use super::plan::PlannedStep;
+use super::increments::{quaternion_of_rotation, rotate, PlannedStep};
 use crate::engine::earth::{EarthModel, EARTH_RATE_RAD_S, WGS84_A_M, WGS84_F};
 use nalgebra::{Quaternion, UnitQuaternion, Vector2, Vector3};
 
@@ -102,38 +102,6 @@ impl StepEarth {
             sec_l: self.sec_l + self.d_sec_l * d,
         }
     }
-}
-
-/// The unit quaternion of the rotation vector `phi`: `[cos(|phi|/2), sin(|phi|/2) phi/|phi|]`,
-/// by its series below 0.1 rad (the first left out, `|phi|^8 / 10^7`, is below 1e-22), and
-/// its first three terms below 0.01 rad (`|phi|^6 / 46080` left out: 2e-17).
-pub(super) fn quaternion_of_rotation(phi: &Vector3<f64>) -> Quaternion<f64> {
-    const C: [f64; 3] = [1.0 / 8.0, 1.0 / 48.0, 1.0 / 120.0];
-    const K: [f64; 3] = [1.0 / 48.0, 1.0 / 80.0, 1.0 / 168.0];
-    let t2 = phi.norm_squared();
-    let (c, k) = if t2 < 1e-4 {
-        (
-            1.0 - t2 * C[0] * (1.0 - t2 * C[1]),
-            0.5 - t2 * K[0] * (1.0 - t2 * K[1]),
-        )
-    } else if t2 < 1e-2 {
-        (
-            1.0 - t2 * C[0] * (1.0 - t2 * C[1] * (1.0 - t2 * C[2])),
-            0.5 - t2 * K[0] * (1.0 - t2 * K[1] * (1.0 - t2 * K[2])),
-        )
-    } else {
-        let t = t2.sqrt();
-        let (s, c) = (0.5 * t).sin_cos();
-        (c, s / t)
-    };
-    Quaternion::from_parts(c, phi * k)
-}
-
-/// `v` turned by the unit quaternion `q` (`C(q) v`), by two cross products.
-pub(super) fn rotate(q: &Quaternion<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-    let u = q.imag();
-    let t = u.cross(v) * 2.0;
-    v + t * q.w + u.cross(&t)
 }
 
 /// How far the computed latitude may move from [`StepEarth`]'s base before it is re-based, rad

@@ -46,9 +46,10 @@ mod turning;
 use super::earth::EarthAtLatitude;
 use super::navigation::NavErrorState;
 use super::simulation::{NavSample, SimulationInput};
+use increments::PlannedStep;
 use mechanisation::{attitude_of, update, LocalEarth, State};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector2};
-use plan::{PlannedStep, Planner};
+use plan::Planner;
 
 /// The update rate the command line and the app use, Hz.
 pub const DEFAULT_UPDATE_RATE_HZ: f64 = 100.0;

@@ -5,8 +5,8 @@
 //! navigation computer integrates, so it can be made ahead, on another core
 //! ([`super::ExactRun::advance`]).
 
-use super::increments::{BodyStep, HalfIncrements, Planned};
-use super::turning::{SteadyFrame, SteadyTurn};
+use super::increments::{BodyStep, HalfIncrements, Planned, PlannedStep};
+use super::turning::{SteadyFrame, SteadySensors, SteadyTurn};
 use crate::engine::attitude::{rot_x, rot_z, GimbalState};
 use crate::engine::sensor_errors::{AccelErrors, GyroErrors};
 use crate::engine::simulation::SimulationInput;
@@ -78,6 +78,18 @@ impl Truth {
         (motion.c_b_n, reading)
     }
 
+    /// The sensors of a steady turn ([`SteadyTurn::of`]).
+    pub(super) fn steady_sensors(&self) -> SteadySensors {
+        SteadySensors {
+            gyro_linear: self.gyro_linear,
+            accel_linear: self.accel_linear,
+            gyro_bias_rad_s: self.gyro.bias_rad_s,
+            accel_bias_mps2: self.accel.bias_mps2,
+            w_ie_n: self.w_ie_n,
+            f_n: self.f_n,
+        }
+    }
+
     /// `C_b^n = A Rz(theta0 + w t) B` over `at` if one gimbal turns steadily there (or none
     /// does) on a still vehicle, and the gyros have no asymmetry ([`SteadyTurn`]); else `None`.
     pub(super) fn steady_frame(&self, at: &Segment) -> Option<SteadyFrame> {
@@ -143,27 +155,6 @@ pub(super) struct Segment {
     done: usize,
     /// The closed-form sensors of a steady turn, where it is one.
     turn: Option<SteadyTurn>,
-}
-
-/// One planned update step: its length, the body's coning- and sculling-corrected motion
-/// over it, and the true drift's integral; at a sample time and at the run's end also the
-/// true attitude.
-#[derive(Clone, Debug)]
-pub(super) struct PlannedStep {
-    pub(super) h_s: f64,
-    pub(super) body: Planned,
-    /// `int eps^n dt` over the step, rad (or, in a steady turn, over the steps since it was
-    /// last handed on: [`SteadyTurn::take_eps`]).
-    pub(super) eps_n_dt: Vector3<f64>,
-    /// The true `C_b^n` at the step's end, where the navigation computer needs it: at a
-    /// sample ([`Self::sample`]) and at the run's end.
-    /// (Boxed: it is there at about one step in ten thousand, and a step the navigation
-    /// computer reads is copied twice.)
-    pub(super) c_b_n_end: Option<Box<Matrix3<f64>>>,
-    /// Whether the navigation error is sampled at the step's end.
-    pub(super) sample: bool,
-    /// Run time at the step's end, s.
-    pub(super) t_end_s: f64,
 }
 
 /// The run cut into update steps, with their increments, as far as planned.
@@ -394,7 +385,12 @@ impl Planner {
             done: 0,
             turn: None,
         };
-        segment.turn = SteadyTurn::of(&self.truth, &segment, segment.steps);
+        // Where its gimbals turn steadily on a still vehicle and the gyros have no asymmetry
+        // (whose `|w|` is not linear), the sensors in closed form.
+        segment.turn = self.truth.steady_frame(&segment).map(|frame| {
+            let h_s = segment.length_s / segment.steps as f64;
+            SteadyTurn::of(frame, &self.truth.steady_sensors(), h_s)
+        });
         Some(segment)
     }
 }

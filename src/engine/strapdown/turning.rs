@@ -20,8 +20,20 @@
 //! the sinc of the step's and of twice the step's turn), so those sums are all a step adds.
 
 use super::increments::Lines;
-use super::plan::Truth;
 use nalgebra::{Matrix3, Vector3};
+
+/// What a steady turn's sensors are made of besides its frame: the sensor errors that are
+/// linear in the truth, and the Earth's rate and the specific force in `n`.
+pub(super) struct SteadySensors {
+    /// `dK_g + dC` and `dK_a + dA`.
+    pub(super) gyro_linear: Matrix3<f64>,
+    pub(super) accel_linear: Matrix3<f64>,
+    /// `b_g`, rad/s, and `b_a`, m/s^2.
+    pub(super) gyro_bias_rad_s: Vector3<f64>,
+    pub(super) accel_bias_mps2: Vector3<f64>,
+    pub(super) w_ie_n: Vector3<f64>,
+    pub(super) f_n: Vector3<f64>,
+}
 
 /// Steps between the gimbal angle's sine and cosine taken afresh: angle addition in between
 /// (each adds a rounding of about 1e-16, so the pair drifts by about 1e-15 before it is
@@ -115,11 +127,8 @@ fn split(v: &Vector3<f64>) -> [Vector3<f64>; 3] {
 }
 
 impl SteadyTurn {
-    /// The stretch `at` of `truth` walked in `steps` steps, if its gimbals turn steadily on a
-    /// still vehicle and the gyros have no asymmetry (whose `|w|` is not linear); else `None`.
-    pub(super) fn of(truth: &Truth, at: &super::plan::Segment, steps: usize) -> Option<Self> {
-        let frame = truth.steady_frame(at)?;
-        let h_s = at.length_s / steps as f64;
+    /// A stretch in `frame` walked in steps of `h_s`, with the sensors of `truth`.
+    pub(super) fn of(frame: SteadyFrame, truth: &SteadySensors, h_s: f64) -> Self {
         let w = frame.rate_rad_s;
         let w_ie_a = frame.a_n.transpose() * truth.w_ie_n;
         let f_a = frame.a_n.transpose() * truth.f_n;
@@ -128,13 +137,13 @@ impl SteadyTurn {
         let [a, b] = line_pair(
             &gyro,
             &(w_ie_a + Vector3::z() * w),
-            &truth.gyro.bias_rad_s,
+            &truth.gyro_bias_rad_s,
             w,
             h_s,
         );
-        let [r, s] = line_pair(&accel, &f_a, &truth.accel.bias_mps2, w, h_s);
+        let [r, s] = line_pair(&accel, &f_a, &truth.accel_bias_mps2, w, h_s);
         let l_prime = frame.b_b * truth.gyro_linear * frame.b_b.transpose();
-        let e0 = frame.b_b * truth.gyro.bias_rad_s + l_prime * (Vector3::z() * w);
+        let e0 = frame.b_b * truth.gyro_bias_rad_s + l_prime * (Vector3::z() * w);
         let mut turn = Self {
             a_n: frame.a_n,
             b_b: frame.b_b,
@@ -152,7 +161,7 @@ impl SteadyTurn {
             done: 0,
         };
         turn.anchor();
-        Some(turn)
+        turn
     }
 
     /// The next step's middle angle's cosine and sine, taken afresh.
