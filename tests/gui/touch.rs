@@ -3,12 +3,13 @@
 //! those eframe's web runner sends for a finger: a `Touch` beside the pointer event it
 //! stands for.
 
-use crate::harness::paused;
+use crate::harness::{paused, step_until};
 use eframe::egui::{self, Pos2, Vec2};
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use rins_explorer::gui::design::{matrix_view::term_label, DesignTab};
 use rins_explorer::gui::{LayoutMode, RinsApp, Startup};
-use rins_explorer::scenario::Scenario;
+use rins_explorer::scenario::{ErrorTerm, Scenario};
 
 /// A phone's window, points.
 const PHONE: Vec2 = Vec2::new(390.0, 844.0);
@@ -23,9 +24,14 @@ fn phone() -> Harness<'static, RinsApp> {
 
 /// [`phone`] at `frame_s` seconds a frame.
 fn phone_at(frame_s: f32) -> Harness<'static, RinsApp> {
+    phone_with(Scenario::default(), frame_s)
+}
+
+/// [`phone_at`] with `scenario`.
+fn phone_with(scenario: Scenario, frame_s: f32) -> Harness<'static, RinsApp> {
     let builder = Harness::builder().with_size(PHONE).with_step_dt(frame_s);
     let startup = Startup {
-        scenario: Some(Scenario::default()),
+        scenario: Some(scenario),
         ..Startup::default()
     };
     let mut h = paused(builder, startup);
@@ -149,6 +155,31 @@ fn a_swipe_up_from_a_plot_scrolls_the_column_and_leaves_the_plot() {
         !h.state().layout().eps_detached,
         "the swipe panned the eps plot"
     );
+    let now = h.state().status().column_scroll;
+    assert!(now > scrolled + 150.0, "{scrolled} -> {now}");
+}
+
+#[test]
+fn a_swipe_up_from_the_matrix_cells_scrolls_the_column() {
+    // The matrix's cells scroll sideways on a phone; a vertical swipe on them is the page's.
+    let mut scenario = Scenario::default();
+    scenario.run.duration_h = 2.0;
+    let mut h = phone_with(scenario, FRAME_S);
+    h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
+    step_until(&mut h, "the matrix", |h| {
+        h.state().design().is_open_view_finished()
+    });
+    let first = term_label(ErrorTerm::all()[0]);
+    h.get_by_label(&first).scroll_to_me();
+    idle(&mut h, 3);
+    let row = h.get_by_label(&first).rect();
+    let from = Pos2::new(PHONE.x * 0.7, row.center().y);
+    assert!(from.y > 100.0 && from.y < PHONE.y - 250.0, "{row:?}");
+    // The finger lands on the cells, right of the row names.
+    assert!(from.x > row.right() + 50.0, "{row:?}");
+    let scrolled = h.state().status().column_scroll;
+    swipe(&mut h, from, Vec2::new(0.0, -200.0), 20);
+    idle(&mut h, 5);
     let now = h.state().status().column_scroll;
     assert!(now > scrolled + 150.0, "{scrolled} -> {now}");
 }
