@@ -157,6 +157,8 @@ pub struct VehicleState {
     pub yaw_change_rad: f64,
     /// `psi'(t)`, rad/s.
     pub yaw_rate_rad_s: f64,
+    /// `psi''(t)`, rad/s^2 (the yaw sway's; a course change turns at a constant rate).
+    pub yaw_accel_rad_s2: f64,
     /// `d/dt w_nv^n`, the vehicle's angular acceleration in `n` components, rad/s^2 (the sway's;
     /// a course change turns at a constant rate).
     pub w_nv_n_dot: Vector3<f64>,
@@ -236,7 +238,8 @@ impl VehicleMotion {
         // Each sway's acceleration is `-w^2` times its angle; the pitch axis turns with the yaw,
         // the roll axis with the yaw and the pitch.
         let w_yaw_pitch_n = Vector3::z() * yaw_rate_rad_s + pitch_axis_n * theta_rate;
-        let w_nv_n_dot = Vector3::z() * self.yaw.acceleration(yaw_sway)
+        let yaw_accel_rad_s2 = self.yaw.acceleration(yaw_sway);
+        let w_nv_n_dot = Vector3::z() * yaw_accel_rad_s2
             + pitch_axis_n * self.pitch.acceleration(theta)
             + Vector3::z().cross(&pitch_axis_n) * (yaw_rate_rad_s * theta_rate)
             + roll_axis_n * self.roll.acceleration(gamma)
@@ -246,6 +249,7 @@ impl VehicleMotion {
             w_nv_n,
             yaw_change_rad,
             yaw_rate_rad_s,
+            yaw_accel_rad_s2,
             w_nv_n_dot,
         }
     }
@@ -297,7 +301,7 @@ impl VehicleMotion {
         let (c_b_v, w_vb_v) = on_deck.c_b_n_and_w_nb_n(m);
         let mut outer_accel = gimbal_accel_rad_s2.0;
         if self.isolate_heading {
-            outer_accel -= self.yaw.acceleration(self.yaw.angle_and_rate(t_s).0);
+            outer_accel -= vehicle.yaw_accel_rad_s2;
         }
         let (s, c) = on_deck.angles.outer_rad.sin_cos();
         let (inner_rate, inner_accel) = (on_deck.inner_rate_rad_s, gimbal_accel_rad_s2.1);

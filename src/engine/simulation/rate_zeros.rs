@@ -42,8 +42,8 @@ use crate::engine::drift::SplitForcing;
 use crate::engine::navigation::{gauss_legendre_on, TaylorPowers};
 use nalgebra::Matrix3;
 
-/// The fixed interpolation and scan of a piece's samples (as fractions of the piece), and the
-/// powers of `A` the minority parts are propagated with.
+/// The fixed interpolation of a piece's samples (as fractions of the piece), and the powers of
+/// `A` the minority parts are propagated with.
 #[derive(Clone, Debug)]
 pub(super) struct RateZeroRule {
     hermite: HermiteRule,
