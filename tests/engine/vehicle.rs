@@ -7,7 +7,9 @@ use nalgebra::{Matrix3, Vector3};
 use rins_explorer::engine::attitude::ImuMounting;
 use rins_explorer::engine::earth::EarthModel;
 use rins_explorer::engine::mounting::MountingAngles;
-use rins_explorer::engine::navigation::{error_dynamics_matrix, forcing_vector, StateVector};
+use rins_explorer::engine::navigation::{
+    error_dynamics_matrix, forcing_vector, NavErrorState, StateVector,
+};
 use rins_explorer::engine::scheme::Scheme;
 use rins_explorer::engine::sensor_errors::{AccelErrors, GyroErrors};
 use rins_explorer::engine::simulation::{
@@ -348,7 +350,12 @@ fn a_swaying_ship_matches_an_independent_runge_kutta_integration() {
     // the turn starts and ends on the step grid.
     let run = ship_at_sea(1.0);
     let engine = simulate(&run, 10).final_sample.state;
-    let reference = rk4_reference(&run, 0.05);
+    assert_navigation_matches(&engine, &rk4_reference(&run, 0.05));
+}
+
+/// Asserts that the engine's `phi`, `dv` and position errors are `reference`'s within 1e-5
+/// relative.
+fn assert_navigation_matches(engine: &NavErrorState, reference: &StateVector) {
     let phi = Vector3::new(reference[0], reference[1], reference[2]);
     assert_relative_eq!(engine.phi_n, phi, max_relative = 1e-5);
     assert_relative_eq!(engine.dv_n.x, reference[3], max_relative = 1e-5);
@@ -366,12 +373,7 @@ fn a_swaying_ship_with_the_asymmetry_matches_an_independent_runge_kutta_integrat
     run.gyro.scale_asymmetry = Vector3::new(20.0, -10.0, 15.0).map(ppm_to_ratio);
     let engine = simulate(&run, 10).final_sample.state;
     let reference = rk4_reference(&run, 0.02);
-    let phi = Vector3::new(reference[0], reference[1], reference[2]);
-    assert_relative_eq!(engine.phi_n, phi, max_relative = 1e-5);
-    assert_relative_eq!(engine.dv_n.x, reference[3], max_relative = 1e-5);
-    assert_relative_eq!(engine.dv_n.y, reference[4], max_relative = 1e-5);
-    assert_relative_eq!(engine.dlat_rad, reference[5], max_relative = 1e-5);
-    assert_relative_eq!(engine.dlon_rad, reference[6], max_relative = 1e-5);
+    assert_navigation_matches(&engine, &reference);
     let accumulated = Vector3::new(reference[7], reference[8], reference[9]);
     assert_relative_eq!(engine.eps_integral_n, accumulated, max_relative = 1e-5);
     // The asymmetry is no small part of it: without it the misalignment is another.

@@ -277,25 +277,23 @@ fn a_flick_whose_moves_all_come_in_the_frame_after_its_press_still_glides() {
 /// the moves and the release; the next with `touchend`'s release and the touch's end.
 fn burst(h: &mut Harness<'static, RinsApp>, points: &[Pos2]) {
     let (first, last) = (points[0], points[points.len() - 1]);
-    h.input_mut().events.push(button(first, true));
-    hooked_step(h);
+    burst_start(h, first);
     let input = h.input_mut();
-    input.events.push(button(first, true));
-    input
-        .events
-        .push(touch_event(egui::TouchPhase::Start, first));
-    for &p in &points[1..] {
+    for &p in &points[1..points.len() - 1] {
         input.events.push(egui::Event::PointerMoved(p));
         input.events.push(touch_event(egui::TouchPhase::Move, p));
     }
-    input.events.push(button(last, false));
+    burst_end(h, last);
+}
+
+/// The start of a stroke at `at` as eframe sends it: the frame inside `pointerdown` with its
+/// press, then `touchstart`'s press and the touch's start for the next frame (not run).
+fn burst_start(h: &mut Harness<'static, RinsApp>, at: Pos2) {
+    h.input_mut().events.push(button(at, true));
     hooked_step(h);
-    h.input_mut().events.extend([
-        button(last, false),
-        egui::Event::PointerGone,
-        touch_event(egui::TouchPhase::End, last),
-    ]);
-    hooked_step(h);
+    h.input_mut()
+        .events
+        .extend([button(at, true), touch_event(egui::TouchPhase::Start, at)]);
 }
 
 #[test]
@@ -323,11 +321,7 @@ fn a_tap_that_wobbles_is_one_tap_not_a_double_tap() {
     idle(&mut h, 30);
     assert!(h.state().status().camera_moved, "the view did not orbit");
     // Two points of wobble come with the lift.
-    h.input_mut().events.push(button(at, true));
-    hooked_step(&mut h);
-    h.input_mut()
-        .events
-        .extend([button(at, true), touch_event(egui::TouchPhase::Start, at)]);
+    burst_start(&mut h, at);
     hooked_step(&mut h);
     burst_end(&mut h, at + Vec2::new(2.0, 0.0));
     idle(&mut h, 2);

@@ -377,17 +377,7 @@ mod tests {
             |t: f64| nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), b * (w * t).sin());
         let f_b = |t: f64| roll(t).inverse() * Vector3::new(0.0, (w * t).sin(), 0.0);
         // Simpson's rule on 32 pieces: 1e-15 of a half step's increment.
-        let integral = |t0: f64, t1: f64| {
-            let d = (t1 - t0) / 32.0;
-            (0..=32).fold(Vector3::zeros(), |acc, i| {
-                let weight = if i == 0 || i == 32 {
-                    1.0
-                } else {
-                    2.0 + 2.0 * (i % 2) as f64
-                };
-                acc + f_b(t0 + i as f64 * d) * (weight * d / 3.0)
-            })
-        };
+        let integral = |t0: f64, t1: f64| super::super::simpson(t0, t1, 32, f_b);
         let angle =
             |t0: f64, t1: f64| Vector3::new(b * ((w * t1).sin() - (w * t0).sin()), 0.0, 0.0);
         let error_after_10_s = |h: f64, sculling: bool| {

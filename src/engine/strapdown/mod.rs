@@ -246,3 +246,22 @@ impl Navigator {
 pub fn simulate_exact(input: &SimulationInput, rate_hz: f64, max_samples: usize) -> Vec<NavSample> {
     ExactRun::new(input, rate_hz, max_samples).finish()
 }
+/// Simpson's rule for `f` on `(t0, t1)` in `pieces` (even) parts: the tests' reference
+/// integral of readings.
+#[cfg(test)]
+fn simpson(
+    t0: f64,
+    t1: f64,
+    pieces: usize,
+    f: impl Fn(f64) -> nalgebra::Vector3<f64>,
+) -> nalgebra::Vector3<f64> {
+    let d = (t1 - t0) / pieces as f64;
+    (0..=pieces).fold(nalgebra::Vector3::zeros(), |acc, i| {
+        let weight = if i == 0 || i == pieces {
+            1.0
+        } else {
+            2.0 + 2.0 * (i % 2) as f64
+        };
+        acc + f(t0 + i as f64 * d) * (weight * d / 3.0)
+    })
+}

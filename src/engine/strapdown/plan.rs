@@ -448,15 +448,8 @@ mod tests {
             let h_s = segment.length_s / segment.steps as f64;
             let truth = &planner.truth;
             let integral = |t0: f64, t1: f64, of: &dyn Fn(&Reading) -> Vector3<f64>| {
-                let d = (t1 - t0) / 64.0;
-                (0..=64).fold(Vector3::zeros(), |acc, i| {
-                    let w = if i == 0 || i == 64 {
-                        1.0
-                    } else {
-                        2.0 + 2.0 * (i % 2) as f64
-                    };
-                    acc + of(&truth.reading(&segment, t0 + i as f64 * d, Side::After).1)
-                        * (w * d / 3.0)
+                super::super::simpson(t0, t1, 64, |t| {
+                    of(&truth.reading(&segment, t, Side::After).1)
                 })
             };
             let mut eps = Vector3::zeros();
@@ -470,33 +463,16 @@ mod tests {
                     d_v_b: [integral(t0, tm, &|r| r.f_b), integral(tm, t1, &|r| r.f_b)],
                 };
                 let (read, closed) = (halves.lines(), turn.step());
-                let gap = |a: Vector3<f64>, b: Vector3<f64>, scale: Vector3<f64>| {
-                    (a - b).norm() / scale.norm()
-                };
-                assert!(
-                    gap(read.a_b, closed.a_b, read.a_b) < 1e-13,
-                    "A {:?} {:?}",
-                    read.a_b,
-                    closed.a_b
-                );
-                assert!(
-                    gap(read.b_b, closed.b_b, read.a_b) < 1e-13,
-                    "B {:?} {:?}",
-                    read.b_b,
-                    closed.b_b
-                );
-                assert!(
-                    gap(read.r_b, closed.r_b, read.r_b) < 1e-13,
-                    "R {:?} {:?}",
-                    read.r_b,
-                    closed.r_b
-                );
-                assert!(
-                    gap(read.s_b, closed.s_b, read.r_b) < 1e-13,
-                    "S {:?} {:?}",
-                    read.s_b,
-                    closed.s_b
-                );
+                // Each line against its closed form, on the scale of its pair's first.
+                for (name, got, want, scale) in [
+                    ("A", read.a_b, closed.a_b, read.a_b),
+                    ("B", read.b_b, closed.b_b, read.a_b),
+                    ("R", read.r_b, closed.r_b, read.r_b),
+                    ("S", read.s_b, closed.s_b, read.r_b),
+                ] {
+                    let gap = (got - want).norm() / scale.norm();
+                    assert!(gap < 1e-13, "{name} {got:?} {want:?}");
+                }
                 eps += integral(t0, t1, &|r| r.eps_n);
             }
             let closed = turn.take_eps();
