@@ -79,8 +79,18 @@ impl GimbalState {
     /// [`Self::c_b_n`] and [`Self::w_nb_n`] together, the outer angle's sine and cosine taken
     /// once: the same numbers, to the bit, at one sine and cosine less.
     pub fn c_b_n_and_w_nb_n(&self, m: &Matrix3<f64>) -> (Matrix3<f64>, Vector3<f64>) {
-        let (s, c) = self.angles.outer_rad.sin_cos();
-        let (si, ci) = self.angles.inner_rad.sin_cos();
+        let outer = self.angles.outer_rad.sin_cos();
+        self.c_b_n_and_w_nb_n_from(m, outer, self.angles.inner_rad.sin_cos())
+    }
+
+    /// [`Self::c_b_n_and_w_nb_n`] with the sines and cosines of the outer and inner angles
+    /// given (a quadrature piece takes them by angle addition: `engine::piece_angles`).
+    pub fn c_b_n_and_w_nb_n_from(
+        &self,
+        m: &Matrix3<f64>,
+        (s, c): (f64, f64),
+        (si, ci): (f64, f64),
+    ) -> (Matrix3<f64>, Vector3<f64>) {
         // L(alpha) R(beta) written out: the product's other terms are exact zeros.
         #[rustfmt::skip]
         let gimbals = Matrix3::new(

@@ -40,6 +40,7 @@ pub mod mounting;
 pub mod navigation;
 pub mod noise_discretisation;
 pub mod noise_draws;
+pub mod piece_angles;
 pub mod random_errors;
 pub mod scheme;
 pub mod sensor_errors;

@@ -243,7 +243,7 @@ impl TaylorPowers {
     /// times its quadrature weight), the series summed until a term no longer changes the sum
     /// (as [`exp_times`] does, whose terms fall as fast).
     pub fn sum_exp_times_drift(&self, nodes: &[(f64, Vector3<f64>)]) -> StateVector {
-        let mut coefficients: Vec<f64> = vec![1.0; nodes.len()];
+        let mut coefficients: smallvec::SmallVec<[f64; 32]> = smallvec::smallvec![1.0; nodes.len()];
         let mut sum = StateVector::zeros();
         for (n, power) in self.powers.iter().enumerate() {
             let mut moment = Vector3::zeros();

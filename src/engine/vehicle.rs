@@ -16,6 +16,7 @@
 //! vehicle the IMU moves in `n` by the scheme alone, whatever the vehicle's yaw does.
 
 use super::attitude::GimbalState;
+use super::piece_angles::{DeckAngle, Libm, PieceAngles, SinCos};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::{PI, TAU};
 
@@ -45,11 +46,22 @@ impl Sway {
 
     /// The angle and its rate at `t_s`: `(A sin(w t), A w cos(w t))`, rad and rad/s.
     pub fn angle_and_rate(&self, t_s: f64) -> (f64, f64) {
+        self.angle_and_rate_with(t_s, DeckAngle::PitchPhase, &Libm)
+    }
+
+    /// The phase `w t` at `t_s`, rad.
+    pub fn phase_rad(&self, t_s: f64) -> f64 {
+        TAU / self.period_s * t_s
+    }
+
+    /// [`Self::angle_and_rate`], the phase (the deck's angle `phase`) taken its sine and cosine
+    /// by `trig`.
+    fn angle_and_rate_with(&self, t_s: f64, phase: DeckAngle, trig: &impl SinCos) -> (f64, f64) {
         if self.is_still() {
             return (0.0, 0.0);
         }
         let w = TAU / self.period_s;
-        let (s, c) = (w * t_s).sin_cos();
+        let (s, c) = trig.sin_cos(phase, w * t_s);
         (self.amplitude_rad * s, self.amplitude_rad * w * c)
     }
 
@@ -61,12 +73,21 @@ impl Sway {
 
     /// The angles and rates of two sways of one period, `self` and `other`, at `t_s`: what
     /// [`Self::angle_and_rate`] gives each, to the bit, the phase's sine and cosine taken once.
-    fn with_same_period(&self, other: &Sway, t_s: f64) -> ((f64, f64), (f64, f64)) {
+    /// `trig` takes the phase's sine and cosine (as `self`'s, the pitch's, when both sway).
+    fn with_same_period(
+        &self,
+        other: &Sway,
+        t_s: f64,
+        trig: &impl SinCos,
+    ) -> ((f64, f64), (f64, f64)) {
         if self.is_still() || other.is_still() {
-            return (self.angle_and_rate(t_s), other.angle_and_rate(t_s));
+            return (
+                self.angle_and_rate_with(t_s, DeckAngle::PitchPhase, trig),
+                other.angle_and_rate_with(t_s, DeckAngle::RollPhase, trig),
+            );
         }
         let w = TAU / self.period_s;
-        let (s, c) = (w * t_s).sin_cos();
+        let (s, c) = trig.sin_cos(DeckAngle::PitchPhase, w * t_s);
         let of = |sway: &Sway| (sway.amplitude_rad * s, sway.amplitude_rad * w * c);
         (of(self), of(other))
     }
@@ -211,26 +232,40 @@ impl VehicleMotion {
 
     /// [`Self::state_at`] with the rate at a course change's start or end from `side` of it.
     pub fn state_from(&self, t_s: f64, side: Side) -> VehicleState {
-        let (yaw_sway, yaw_sway_rate) = self.yaw.angle_and_rate(t_s);
+        self.state_with(t_s, side, &Libm)
+    }
+
+    /// The yaw sway's angle and rate, and the course changes' heading turned so far and rate,
+    /// at `t_s` (the rate at a course change's start or end from `side` of it).
+    fn yaw_parts(&self, t_s: f64, side: Side, trig: &impl SinCos) -> ((f64, f64), (f64, f64)) {
+        let yaw_sway = self.yaw.angle_and_rate_with(t_s, DeckAngle::YawPhase, trig);
         let (mut turned, mut turn_rate) = (0.0, 0.0);
         for turn in &self.turns {
             let (progress, rate) = turn.progress_and_rate_from(t_s, side);
             turned += progress;
             turn_rate += rate;
         }
+        (yaw_sway, (turned, turn_rate))
+    }
+
+    /// [`Self::state_from`] with the sines and cosines from `trig`.
+    pub fn state_with(&self, t_s: f64, side: Side, trig: &impl SinCos) -> VehicleState {
+        let ((yaw_sway, yaw_sway_rate), (turned, turn_rate)) = self.yaw_parts(t_s, side, trig);
         let yaw_change_rad = yaw_sway + turned;
         let yaw_rate_rad_s = yaw_sway_rate + turn_rate;
         let psi = self.heading_rad + yaw_change_rad;
         let ((theta, theta_rate), (gamma, gamma_rate)) =
             if self.pitch.period_s == self.roll.period_s {
-                self.pitch.with_same_period(&self.roll, t_s)
+                self.pitch.with_same_period(&self.roll, t_s, trig)
             } else {
                 (
-                    self.pitch.angle_and_rate(t_s),
-                    self.roll.angle_and_rate(t_s),
+                    self.pitch
+                        .angle_and_rate_with(t_s, DeckAngle::PitchPhase, trig),
+                    self.roll
+                        .angle_and_rate_with(t_s, DeckAngle::RollPhase, trig),
                 )
             };
-        let (yaw, yaw_pitch, c_v_n) = yaw_pitch_roll(psi, theta, gamma);
+        let (yaw, yaw_pitch, c_v_n) = yaw_pitch_roll(psi, theta, gamma, trig);
         let pitch_axis_n = yaw.column(0);
         let roll_axis_n = yaw_pitch.column(1);
         let w_nv_n =
@@ -275,8 +310,22 @@ impl VehicleMotion {
         if self.is_paper_case() {
             return ImuMotion::on_level_ground(gimbals, m);
         }
-        let vehicle = self.state_from(t_s, side);
-        let (c_b_v, w_vb_v) = self.gimbals_on_deck(gimbals, &vehicle).c_b_n_and_w_nb_n(m);
+        self.imu_motion_with(gimbals, t_s, m, side, &Libm)
+    }
+
+    /// [`Self::imu_motion_from`] on a vehicle that is not the paper's, the sines and cosines
+    /// from `trig`.
+    pub fn imu_motion_with(
+        &self,
+        gimbals: &GimbalState,
+        t_s: f64,
+        m: &Matrix3<f64>,
+        side: Side,
+        trig: &impl SinCos,
+    ) -> ImuMotion {
+        let vehicle = self.state_with(t_s, side, trig);
+        let on_deck = self.gimbals_on_deck(gimbals, &vehicle);
+        let (c_b_v, w_vb_v) = gimbals_with(&on_deck, m, trig).0;
         ImuMotion {
             c_b_n: vehicle.c_v_n * c_b_v,
             w_nb_n: vehicle.w_nv_n + vehicle.c_v_n * w_vb_v,
@@ -288,6 +337,7 @@ impl VehicleMotion {
     /// a ramp):
     /// `d/dt w_nb^n = d/dt w_nv^n + C_v^n d/dt w_vb^v + w_nv^n x C_v^n w_vb^v`, with
     /// `w_vb^v = alpha' U + beta' Rz(alpha) [1, 0, 0]` on the deck.
+    /// The sines and cosines come from `trig`.
     pub fn imu_motion_and_acceleration(
         &self,
         gimbals: &GimbalState,
@@ -295,15 +345,15 @@ impl VehicleMotion {
         t_s: f64,
         m: &Matrix3<f64>,
         side: Side,
+        trig: &impl SinCos,
     ) -> (ImuMotion, Vector3<f64>) {
-        let vehicle = self.state_from(t_s, side);
+        let vehicle = self.state_with(t_s, side, trig);
         let on_deck = self.gimbals_on_deck(gimbals, &vehicle);
-        let (c_b_v, w_vb_v) = on_deck.c_b_n_and_w_nb_n(m);
+        let ((c_b_v, w_vb_v), (s, c)) = gimbals_with(&on_deck, m, trig);
         let mut outer_accel = gimbal_accel_rad_s2.0;
         if self.isolate_heading {
             outer_accel -= vehicle.yaw_accel_rad_s2;
         }
-        let (s, c) = on_deck.angles.outer_rad.sin_cos();
         let (inner_rate, inner_accel) = (on_deck.inner_rate_rad_s, gimbal_accel_rad_s2.1);
         let turning_inner = inner_rate * on_deck.outer_rate_rad_s;
         let w_vb_v_dot = Vector3::new(
@@ -319,6 +369,27 @@ impl VehicleMotion {
         let w_nb_n_dot =
             vehicle.w_nv_n_dot + vehicle.c_v_n * w_vb_v_dot + vehicle.w_nv_n.cross(&w_vb_n);
         (motion, w_nb_n_dot)
+    }
+
+    /// The bases of angle addition for a quadrature piece whose middle is at `t_s`, the
+    /// scheme's gimbals there `gimbals` ([`crate::engine::piece_angles`]): each angle as the
+    /// deck has it then, the pitch and roll from 0.
+    pub fn piece_angles(&self, gimbals: &GimbalState, t_s: f64) -> PieceAngles {
+        let ((yaw_sway, _), (turned, _)) = self.yaw_parts(t_s, Side::After, &Libm);
+        let yaw_change_rad = yaw_sway + turned;
+        let mut outer_rad = gimbals.angles.outer_rad;
+        if self.isolate_heading {
+            outer_rad -= yaw_change_rad;
+        }
+        PieceAngles::new(|angle| match angle {
+            DeckAngle::PitchPhase => self.pitch.phase_rad(t_s),
+            DeckAngle::RollPhase => self.roll.phase_rad(t_s),
+            DeckAngle::YawPhase => self.yaw.phase_rad(t_s),
+            DeckAngle::Heading => self.heading_rad + yaw_change_rad,
+            DeckAngle::Pitch | DeckAngle::Roll => 0.0,
+            DeckAngle::Outer => outer_rad,
+            DeckAngle::Inner => gimbals.angles.inner_rad,
+        })
     }
 
     /// The gimbals as they stand on the deck: the scheme's, less the vehicle's change of yaw
@@ -400,10 +471,15 @@ pub const TURN_TRAVEL_PER_PIECE_RAD: f64 = PI / 6.0;
 /// `Rz(psi)`, `Rz(psi) Rx(theta)` and `Rz(psi) Rx(theta) Ry(gamma)`, written out: each entry
 /// the same products and sums as the matrix products', whose other terms are exact zeros (the
 /// same numbers, to the bit, without the products' 36 multiplications by 0 and 1).
-fn yaw_pitch_roll(psi: f64, theta: f64, gamma: f64) -> (Matrix3<f64>, Matrix3<f64>, Matrix3<f64>) {
-    let (sp, cp) = psi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sg, cg) = gamma.sin_cos();
+fn yaw_pitch_roll(
+    psi: f64,
+    theta: f64,
+    gamma: f64,
+    trig: &impl SinCos,
+) -> (Matrix3<f64>, Matrix3<f64>, Matrix3<f64>) {
+    let (sp, cp) = trig.sin_cos(DeckAngle::Heading, psi);
+    let (st, ct) = trig.sin_cos(DeckAngle::Pitch, theta);
+    let (sg, cg) = trig.sin_cos(DeckAngle::Roll, gamma);
     let yaw = Matrix3::new(cp, -sp, 0.0, sp, cp, 0.0, 0.0, 0.0, 1.0);
     #[rustfmt::skip]
     let yaw_pitch = Matrix3::new(
@@ -422,6 +498,18 @@ fn yaw_pitch_roll(psi: f64, theta: f64, gamma: f64) -> (Matrix3<f64>, Matrix3<f6
 pub fn rot_y(angle_rad: f64) -> Matrix3<f64> {
     let (s, c) = angle_rad.sin_cos();
     Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+/// The gimbals' `C_b^v` and `w_vb^v` on the deck ([`GimbalState::c_b_n_and_w_nb_n`]), the
+/// sines and cosines from `trig`, and the outer angle's sine and cosine.
+fn gimbals_with(
+    on_deck: &GimbalState,
+    m: &Matrix3<f64>,
+    trig: &impl SinCos,
+) -> ((Matrix3<f64>, Vector3<f64>), (f64, f64)) {
+    let outer = trig.sin_cos(DeckAngle::Outer, on_deck.angles.outer_rad);
+    let inner = trig.sin_cos(DeckAngle::Inner, on_deck.angles.inner_rad);
+    (on_deck.c_b_n_and_w_nb_n_from(m, outer, inner), outer)
 }
 
 #[cfg(test)]
@@ -471,6 +559,41 @@ mod tests {
     }
 
     #[test]
+    fn a_pieces_samples_by_angle_addition_are_the_library_ones_to_rounding() {
+        // A piece of a third of the shortest sway period (7 s), with a gimbal turning 30 deg
+        // across it, the course change under way, with and without heading isolation.
+        let m = rot_z(0.4) * rot_x(0.03);
+        let (h, t_mid) = (7.0 / 3.0, 3.0);
+        let gimbals_at = |t: f64| GimbalState {
+            angles: GimbalAngles {
+                outer_rad: 1234.5 + 0.2244 * t,
+                inner_rad: -0.7,
+            },
+            outer_rate_rad_s: 0.2244,
+            inner_rate_rad_s: 0.0,
+        };
+        for isolate_heading in [false, true] {
+            let v = VehicleMotion {
+                isolate_heading,
+                ..swaying()
+            };
+            let angles = v.piece_angles(&gimbals_at(t_mid), t_mid);
+            for k in 0..=20 {
+                let t = t_mid + h * (k as f64 / 20.0 - 0.5);
+                let (g, side) = (gimbals_at(t), Side::After);
+                let (got, got_accel) =
+                    v.imu_motion_and_acceleration(&g, (0.0, 0.0), t, &m, side, &angles);
+                let (want, want_accel) =
+                    v.imu_motion_and_acceleration(&g, (0.0, 0.0), t, &m, side, &Libm);
+                assert_relative_eq!(got.c_b_n, want.c_b_n, epsilon = 2e-15);
+                assert_relative_eq!(got.w_nb_n, want.w_nb_n, epsilon = 1e-16);
+                assert_relative_eq!(got_accel, want_accel, epsilon = 1e-16);
+                assert_eq!(want, v.imu_motion(&g, t, &m), "Libm is the plain path");
+            }
+        }
+    }
+
+    #[test]
     fn imu_angular_acceleration_is_the_derivative_of_its_rate() {
         let m = rot_x(0.2) * rot_z(0.4);
         // Both gimbals accelerate, as in a ramp: rate r0 + a t.
@@ -499,6 +622,7 @@ mod tests {
                     t,
                     &m,
                     Side::After,
+                    &Libm,
                 );
                 assert_eq!(motion, v.imu_motion(&gimbals_at(t), t, &m));
                 assert_relative_eq!(got, want, epsilon = 1e-8 * want.norm());

@@ -15,6 +15,7 @@
 
 use super::*;
 use crate::engine::navigation::gauss_legendre_on;
+use smallvec::SmallVec;
 
 /// Samples per piece: its start, its 8 quadrature nodes, its end.
 pub(super) const SAMPLES: usize = NODES_PER_INTERVAL + 2;
@@ -116,7 +117,7 @@ fn cubic_hermite(p0: f64, d0: f64, p1: f64, d1: f64, t: f64) -> f64 {
 /// Where the cubic through `(0, p0)` and `(1, p1)` with slopes `d0` and `d1` changes sign in
 /// `(0, 1)`, in order: it is cut at its turning points (the zeros of its quadratic slope), and
 /// each monotone stretch whose ends differ in sign holds one zero, bracketed to rounding.
-pub(super) fn cubic_hermite_sign_changes(p0: f64, d0: f64, p1: f64, d1: f64) -> Vec<f64> {
+pub(super) fn cubic_hermite_sign_changes(p0: f64, d0: f64, p1: f64, d1: f64) -> SmallVec<[f64; 3]> {
     let q = |t: f64| cubic_hermite(p0, d0, p1, d1, t);
     // q'(t) = a t^2 + b t + c.
     let a = 6.0 * p0 + 3.0 * d0 - 6.0 * p1 + 3.0 * d1;
@@ -139,7 +140,8 @@ pub(super) fn cubic_hermite_sign_changes(p0: f64, d0: f64, p1: f64, d1: f64) -> 
         n += 1;
     }
     cuts[n] = 1.0;
-    let mut zeros = Vec::new();
+    // A cubic changes sign at most three times: the list never leaves the stack.
+    let mut zeros = SmallVec::new();
     for pair in cuts[..=n].windows(2) {
         let (lo, hi) = ((pair[0], q(pair[0])), (pair[1], q(pair[1])));
         if (lo.1 < 0.0) != (hi.1 < 0.0) && lo.1 != 0.0 && hi.1 != 0.0 {

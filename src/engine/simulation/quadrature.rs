@@ -2,6 +2,7 @@
 //! forcing's kinks (the asymmetry's `|w|` at a body rate's zero, a course change's boundaries).
 
 use super::*;
+use crate::engine::piece_angles::{PieceAngles, SinCos};
 
 /// Where in the run a quadrature interval starts: `offset_in_step_s` into step `step_index` of
 /// period `period_k`.
@@ -73,11 +74,13 @@ impl Quadrature {
     /// The IMU's attitude and rate at `at` (the rate from `side` of it), and its angular
     /// acceleration `d/dt w_nb^n`, for gimbals accelerating at `gimbal_accel_rad_s2` (outer,
     /// inner) there.
+    /// The sines and cosines come from `trig`.
     pub(super) fn motion_and_acceleration(
         &self,
         at: StepTime,
         gimbal_accel_rad_s2: (f64, f64),
         side: Side,
+        trig: &impl SinCos,
     ) -> (ImuMotion, Vector3<f64>) {
         let gimbals = self
             .scheme
@@ -88,6 +91,31 @@ impl Quadrature {
             self.run_time_s(at),
             &self.sources.m,
             side,
+            trig,
+        )
+    }
+
+    /// The bases of angle addition for the piece of `length_s` from `at`: the deck's angles at
+    /// its middle ([`crate::engine::piece_angles`]).
+    pub(super) fn piece_angles(&self, at: StepTime, length_s: f64) -> PieceAngles {
+        let middle = at.later(0.5 * length_s);
+        let gimbals =
+            self.scheme
+                .state_in_step(middle.period_k, middle.step_index, middle.offset_in_step_s);
+        self.vehicle.piece_angles(&gimbals, self.run_time_s(middle))
+    }
+
+    /// [`Self::motion`] on a vehicle that is not the paper's, the sines and cosines from `trig`.
+    fn motion_with(&self, at: StepTime, trig: &impl SinCos) -> ImuMotion {
+        let gimbals = self
+            .scheme
+            .state_in_step(at.period_k, at.step_index, at.offset_in_step_s);
+        self.vehicle.imu_motion_with(
+            &gimbals,
+            self.run_time_s(at),
+            &self.sources.m,
+            Side::After,
+            trig,
         )
     }
 
@@ -206,10 +234,26 @@ impl Quadrature {
     }
 
     /// The forced response over an interval where the forcing is smooth.
+    /// On a moving deck the nodes take their sines and cosines by angle addition from the
+    /// piece's middle ([`crate::engine::piece_angles`]); at rest, as always.
     pub(super) fn smooth_forced(&self, map: &IntervalMap, at: StepTime) -> StateVector {
+        if !self.vehicle.is_moving() {
+            return self.smooth_forced_with(map, at, |at| self.motion(at));
+        }
+        let trig = self.piece_angles(at, map.h_s);
+        self.smooth_forced_with(map, at, |at| self.motion_with(at, &trig))
+    }
+
+    /// [`Self::smooth_forced`] with the IMU's motion from `motion_at`.
+    fn smooth_forced_with(
+        &self,
+        map: &IntervalMap,
+        at: StepTime,
+        motion_at: impl Fn(StepTime) -> ImuMotion,
+    ) -> StateVector {
         let mut b = [StateVector::zeros(); NODES_PER_INTERVAL];
         for (bk, s) in b.iter_mut().zip(map.node_offsets_s) {
-            let (eps, nabla) = self.sources.eps_and_nabla_n(&self.motion(at.later(s)));
+            let (eps, nabla) = self.sources.eps_and_nabla_n(&motion_at(at.later(s)));
             *bk = forcing_vector(&eps, &nabla);
         }
         map.forced_response(&b)

@@ -15,12 +15,14 @@
 //! with `g_i = C_b^n e_i dKa_i w_i` smooth and `s_i` the sign `w_i` has over most of the piece.
 //! The identity is exact for any `s_i`; the first integral's forcing is smooth, so the piece's
 //! own map integrates it as the pieces without kinks are. The second runs over the short parts
-//! on the other side of a zero, each with 8 nodes of its own, where `g_i` is the product of its
-//! two factors, the gyro axis `C_b^n e_i` and the rate `w_i`, each taken between the samples by
-//! Hermite interpolation ([`super::hermite`]) on its values and slopes there: the axis turns as
-//! `d/dt C_b^n = [w_nb^n x] C_b^n`, and the rate as `d/dt w_ib^b = C_n^b (d/dt w_nb^n - w_nb^n x
-//! w_ie^n)` with the body's angular acceleration from the vehicle's and the gimbals' motion
-//! ([`crate::engine::vehicle::VehicleMotion::imu_motion_and_acceleration`]). No attitude is
+//! on the other side of a zero, each with 8 nodes of its own, where `g_i` is taken between the
+//! samples by Hermite interpolation ([`super::hermite`]) on its values and slopes there. The
+//! slope comes from its two factors, the gyro axis `C_b^n e_i` and the rate `w_i`: the axis turns
+//! as `d/dt C_b^n = [w_nb^n x] C_b^n`, and the rate as `d/dt w_ib^b = C_n^b (d/dt w_nb^n - w_nb^n
+//! x w_ie^n)` with the body's angular acceleration from the vehicle's and the gimbals' motion
+//! ([`crate::engine::vehicle::VehicleMotion::imu_motion_and_acceleration`]). (Interpolating
+//! the product, rather than each factor, takes three sums a node where it took four; the 72 h
+//! ship moves by 1e-11 of its smallest component.) No attitude is
 //! computed beyond the piece's 10 samples. (A true attitude at each of those nodes cost 8 a
 //! part, about 16 a piece beside the 10 samples on the ship of `benches/ship.toml`; the values
 //! alone, without the slopes, miss a body rate, which carries the sway's harmonics twice over,
@@ -41,6 +43,12 @@ use super::*;
 use crate::engine::drift::SplitForcing;
 use crate::engine::navigation::{gauss_legendre_on, TaylorPowers};
 use nalgebra::Matrix3;
+use smallvec::SmallVec;
+
+/// A piece's sign changes of one body rate, each with the sign after it.
+type Zeros = SmallVec<[(f64, f64); 8]>;
+/// A piece cut at a body rate's zeros: each part's start, end (fractions) and sign.
+type SignedParts = SmallVec<[(f64, f64, f64); 8]>;
 
 /// The fixed interpolation of a piece's samples (as fractions of the piece), and the powers of
 /// `A` the minority parts are propagated with.
@@ -93,10 +101,10 @@ impl RateZeroRule {
     /// gap to the fourth over 384, about 2e-4 of a 10 s sway's rate over a third of its period:
     /// a zero moves by about 1e-4 of the piece before the step, and a dip of the rate shallower
     /// than that, which it misses, changes `|w_i|` by less than its depth over less than the gap.
-    fn zeros_of(&self, data: &HermiteData) -> (Vec<(f64, f64)>, f64) {
+    fn zeros_of(&self, data: &HermiteData) -> (Zeros, f64) {
         let sign_of = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
         let u = &self.hermite.fractions;
-        let mut zeros = Vec::new();
+        let mut zeros = Zeros::new();
         for j in 0..SAMPLES - 1 {
             let gap = u[j + 1] - u[j];
             let (p0, p1) = (data[j], data[j + 1]);
@@ -150,6 +158,7 @@ impl RateZeroRule {
     ) -> [Sample; SAMPLES] {
         let h_s = map.h_s;
         let gimbal_accel = quadrature.gimbal_acceleration(at, h_s);
+        let trig = quadrature.piece_angles(at, h_s);
         // The nodes at the map's own offsets: the smooth part is the map's quadrature.
         let mut times_s = [0.0; SAMPLES];
         times_s[1..=NODES_PER_INTERVAL].copy_from_slice(&map.node_offsets_s);
@@ -161,7 +170,7 @@ impl RateZeroRule {
                 Side::After
             };
             let (motion, w_nb_n_dot) =
-                quadrature.motion_and_acceleration(at.later(times_s[j]), gimbal_accel, side);
+                quadrature.motion_and_acceleration(at.later(times_s[j]), gimbal_accel, side, &trig);
             Sample::new(&quadrature.sources, &motion, &w_nb_n_dot)
         })
     }
@@ -178,7 +187,7 @@ impl RateZeroRule {
         let samples = self.samples(quadrature, at, map);
         let mut node_eps: [Vector3<f64>; NODES_PER_INTERVAL] =
             std::array::from_fn(|k| samples[k + 1].split.smooth_eps_n);
-        let mut minority: Vec<(f64, Vector3<f64>)> = Vec::with_capacity(4 * NODES_PER_INTERVAL);
+        let mut minority: SmallVec<[(f64, Vector3<f64>); 4 * NODES_PER_INTERVAL]> = SmallVec::new();
         for axis in 0..3 {
             let asymmetry = quadrature.sources.gyro.scale_asymmetry[axis];
             if asymmetry == 0.0 {
@@ -197,20 +206,22 @@ impl RateZeroRule {
             if parts.len() == 1 {
                 continue;
             }
-            // The gyro axis in `n`, a component at a time: with the rate, what `g_i` is made of.
-            let mut axis_n = [[0.0; 2 * SAMPLES]; 3];
+            // `g_i / dKa_i`, the gyro axis in `n` times the rate, a component at a time, with
+            // its slope `(C_b^n e_i)' w_i + C_b^n e_i w_i'`.
+            let mut g_n = [[0.0; 2 * SAMPLES]; 3];
             for (j, sample) in samples.iter().enumerate() {
-                for (row, data) in axis_n.iter_mut().enumerate() {
-                    data[j] = sample.c_b_n[(row, axis)];
-                    data[SAMPLES + j] = sample.c_b_n_dot[(row, axis)] * h_s;
+                for (row, data) in g_n.iter_mut().enumerate() {
+                    let (axis, axis_slope) =
+                        (sample.c_b_n[(row, axis)], sample.c_b_n_dot[(row, axis)]);
+                    data[j] = axis * rate[j];
+                    data[SAMPLES + j] = axis_slope * h_s * rate[j] + axis * rate[SAMPLES + j];
                 }
             }
             for &(start, end, sign) in parts.iter().filter(|p| p.2 != majority) {
                 for (t_s, w_s) in gauss_legendre_on(start * h_s, end * h_s) {
                     let c = self.hermite.coefficients_at(t_s / h_s);
-                    let axis_at = Vector3::from_fn(|row, _| dot(&c, &axis_n[row]));
-                    let weight = asymmetry * dot(&c, &rate) * (sign - majority) * w_s;
-                    minority.push((h_s - t_s, axis_at * weight));
+                    let g_at = Vector3::from_fn(|row, _| dot(&c, &g_n[row]));
+                    minority.push((h_s - t_s, g_at * (asymmetry * (sign - majority) * w_s)));
                 }
             }
         }
@@ -226,9 +237,9 @@ impl RateZeroRule {
 
     /// The piece cut at the zeros of the interpolant of `rate`: each part's start and end (as
     /// fractions) and the sign of the rate over it.
-    fn signed_parts(&self, rate: &HermiteData) -> Vec<(f64, f64, f64)> {
+    fn signed_parts(&self, rate: &HermiteData) -> SignedParts {
         let (zeros, mut sign) = self.zeros_of(rate);
-        let mut parts = Vec::with_capacity(zeros.len() + 1);
+        let mut parts = SignedParts::new();
         let mut start = 0.0;
         for (end, after) in zeros.into_iter().chain(std::iter::once((1.0, 0.0))) {
             parts.push((start, end, sign));
