@@ -403,6 +403,22 @@ impl VehicleMotion {
         on_deck
     }
 
+    /// The heading the course changes have turned by over `(t0_s, t1_s)`, rad, when none is
+    /// under way there (every turn ended by `t0_s` or not started by `t1_s`); `None` when one
+    /// is. The turns' angles are summed in their order, so every stretch between the same two
+    /// course changes gives the same number, to the bit.
+    pub fn turned_between_changes(&self, t0_s: f64, t1_s: f64) -> Option<f64> {
+        let mut turned_rad = 0.0;
+        for turn in &self.turns {
+            if turn.end_s() <= t0_s {
+                turned_rad += turn.angle_rad;
+            } else if turn.start_s < t1_s {
+                return None;
+            }
+        }
+        Some(turned_rad)
+    }
+
     /// Times strictly inside `(t0_s, t1_s)` where the vehicle's rate jumps (a course change
     /// starts or ends), sorted: a quadrature interval must not straddle one.
     pub fn rate_jumps_inside(&self, t0_s: f64, t1_s: f64) -> Vec<f64> {

@@ -13,7 +13,8 @@ use rins_explorer::engine::navigation::{
 use rins_explorer::engine::scheme::Scheme;
 use rins_explorer::engine::sensor_errors::{AccelErrors, GyroErrors};
 use rins_explorer::engine::simulation::{
-    simulate, simulate_with, PropagationOptions, SimulationInput, SimulationOutput,
+    simulate, simulate_with, PeriodAccumulations, Propagation, PropagationOptions, SimulationInput,
+    SimulationOutput,
 };
 use rins_explorer::engine::units::{deg_h_to_rad_s, ppm_to_ratio, ug_to_mps2};
 use rins_explorer::engine::vehicle::{CourseChange, Sway, VehicleMotion};
@@ -381,4 +382,78 @@ fn a_swaying_ship_with_the_asymmetry_matches_an_independent_runge_kutta_integrat
     without.gyro.scale_asymmetry = Vector3::zeros();
     let phi_without = simulate(&without, 10).final_sample.state.phi_n;
     assert!((engine.phi_n - phi_without).norm() > 0.1 * engine.phi_n.norm());
+}
+
+/// A ship whose roll (10 s), pitch (5 s) and yaw sway (20 s) repeat with dual-axis-16's 800 s
+/// period, changing course twice (the second turn starts inside a cycle), with the asymmetry.
+fn repeating_ship(isolate_heading: bool) -> SimulationInput {
+    let vehicle = VehicleMotion {
+        heading_rad: 0.3,
+        roll: sway(10.0, 10.0),
+        pitch: sway(4.0, 5.0),
+        yaw: sway(2.0, 20.0),
+        turns: vec![turn(2.0, 60.0, 2.0), turn(5.1, -30.0, 1.0)],
+        isolate_heading,
+    };
+    let mut run = input(
+        Scheme::dual_axis_16(9f64.to_radians(), 30.0).unwrap(),
+        vehicle,
+        8.0,
+    );
+    run.gyro.scale_asymmetry = Vector3::new(20.0, -10.0, 15.0).map(ppm_to_ratio);
+    run
+}
+
+/// Asserts that two runs' final states and periods agree: each vector within `tolerance` of
+/// its norm.
+fn assert_runs_agree(got: &SimulationOutput, want: &SimulationOutput, tolerance: f64) {
+    let (g, w) = (&got.final_sample.state, &want.final_sample.state);
+    let close = |a: Vector3<f64>, b: Vector3<f64>| (a - b).norm() <= tolerance * b.norm();
+    assert!(close(g.phi_n, w.phi_n), "phi {} vs {}", g.phi_n, w.phi_n);
+    assert!(
+        close(g.eps_integral_n, w.eps_integral_n),
+        "accumulated angle"
+    );
+    let (gv, wv) = (g.dv_n, w.dv_n);
+    assert!((gv - wv).norm() <= tolerance * wv.norm(), "dv {gv} vs {wv}");
+    let position = |s: &NavErrorState| Vector3::new(s.dlat_rad, s.dlon_rad, 0.0);
+    assert!(close(position(g), position(w)), "position");
+    assert_eq!(got.periods.len(), want.periods.len());
+    for (a, b) in got.periods.iter().zip(want.periods.iter()) {
+        assert!(close(a, b), "period {a} vs {b}");
+    }
+}
+
+#[test]
+fn a_ship_whose_motion_repeats_jumps_whole_cycles_to_the_walks_numbers() {
+    let walk_all = PropagationOptions {
+        use_periodicity: false,
+        ..PropagationOptions::default()
+    };
+    for isolate_heading in [false, true] {
+        let run = repeating_ship(isolate_heading);
+        // Few samples: most cycles are jumped whole; many: walked on the learnt map.
+        for samples in [6, 400] {
+            let fast = simulate(&run, samples);
+            let walked = simulate_with(&run, samples, walk_all);
+            assert_runs_agree(&fast, &walked, 1e-9);
+        }
+        // The jumps are real: in the same work, the walk with the motion's cycle gets further.
+        let progress = |options: PropagationOptions| {
+            let mut propagation = Propagation::new(&run, 6, options);
+            propagation.advance(&mut PeriodAccumulations::default(), 10_000);
+            propagation.fraction_done()
+        };
+        let (fast, walked) = (
+            progress(PropagationOptions::default()),
+            progress(walk_all),
+        );
+        assert!(fast == 1.0 && walked < 0.5, "{fast} vs {walked}");
+        // And the run in small slices is the same run, to the bit.
+        let mut sliced = Propagation::new(&run, 400, PropagationOptions::default());
+        let mut periods = PeriodAccumulations::default();
+        while !sliced.advance(&mut periods, 500) {}
+        let sliced = SimulationOutput::from_parts(sliced.finish(&mut periods), periods);
+        assert_eq!(sliced, simulate(&run, 400));
+    }
 }

@@ -28,17 +28,44 @@ pub(super) struct Cycle {
     pub(super) maps: Vec<IntervalMap>,
     /// `Some` when the forcing repeats with the cycle (the scheme returns to its start).
     pub(super) repeat: Option<RepeatingCycle>,
+    /// Whether a moving vehicle's motion repeats with the cycle between its course changes
+    /// ([`motion_repeats_after`]): the walk then learns the cycle's map ([`LearntCycle`]).
+    pub(super) motion_repeats: bool,
+}
+
+/// The map of a cycle on a moving vehicle whose motion repeats with it, learnt on the walk from
+/// a whole cycle free of course changes, with the heading the course changes had turned by
+/// then: every later such cycle with the same heading turned has the same forcing.
+pub(super) struct LearntCycle {
+    /// The course changes' turn before the cycle, rad (a sum of whole turns: exactly the same
+    /// number in every cycle between the same two course changes).
+    pub(super) turned_rad: f64,
+    /// The cycle's map.
+    pub(super) map: RepeatingCycle,
+}
+
+impl LearntCycle {
+    /// The map of `learnt` if it was learnt for the heading turned `key`.
+    pub(super) fn map_for(
+        learnt: &Option<LearntCycle>,
+        key: Option<f64>,
+    ) -> Option<&RepeatingCycle> {
+        let learnt = learnt.as_ref()?;
+        (Some(learnt.turned_rad) == key).then_some(&learnt.map)
+    }
 }
 
 impl Cycle {
     pub(super) fn new(quadrature: &Quadrature, options: &PropagationOptions) -> Self {
-        let layout = PieceLayout::new(&quadrature.scheme, &quadrature.vehicle, options);
+        let (layout, motion_repeats) =
+            PieceLayout::walked(&quadrature.scheme, &quadrature.vehicle, options);
         let mut cycle = Self {
             periods: layout.periods,
             length_s: layout.length_s,
             pieces: Vec::with_capacity(layout.pieces.len()),
             maps: Vec::new(),
             repeat: None,
+            motion_repeats,
         };
         for span in &layout.pieces {
             let map_index = cycle.map_index_for(&quadrature.a, span.length_s);
@@ -78,6 +105,27 @@ impl Cycle {
             .iter()
             .map(|p| quadrature.forced(&self.maps[p.map_index], p.period_in_cycle as f64, p))
             .collect();
+        self.map_of(forced)
+    }
+
+    /// The forced response of piece `j` in period `period_k`: the scheme's repeat's, the
+    /// learnt map's (`learnt`), or the quadrature's.
+    pub(super) fn piece_forced(
+        &self,
+        quadrature: &Quadrature,
+        j: usize,
+        period_k: f64,
+        learnt: Option<&RepeatingCycle>,
+    ) -> StateVector {
+        if let Some(known) = self.repeat.as_ref().or(learnt) {
+            return known.forced[j];
+        }
+        let piece = &self.pieces[j];
+        quadrature.forced(&self.maps[piece.map_index], period_k, piece)
+    }
+
+    /// The cycle's map from the forced responses of its pieces, in order.
+    pub(super) fn map_of(&self, forced: Vec<StateVector>) -> RepeatingCycle {
         let mut phi = StateMatrix::identity();
         let mut offset = StateVector::zeros();
         let mut period_integrals = vec![Vector3::zeros(); self.periods];

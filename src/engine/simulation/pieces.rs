@@ -70,6 +70,46 @@ pub(super) fn jumps_after(scheme: &Scheme, vehicle: &VehicleMotion) -> Option<us
         .filter(|&m| m as f64 * pieces_per_period(scheme, vehicle) <= MAX_CYCLE_PIECES)
 }
 
+/// Most pieces the cycle of a moving vehicle's repeating motion may hold: its map is learnt on
+/// the walk and kept, a forced response of 80 bytes a piece (16 MB at most).
+pub(super) const MAX_MOTION_CYCLE_PIECES: f64 = 200_000.0;
+
+/// How close to a whole number of sway periods a cycle must be for the motion to repeat with
+/// it, relative: the phases then agree to 1e-13 of a cycle's sway turns, a rounding of the
+/// ratio of the periods (which decimal inputs such as 7.3 s give to 1e-16), so that a jump of
+/// a thousand cycles is off by less than 1e-9 rad of sway phase.
+pub(super) const WHOLE_SWAYS_TOLERANCE: f64 = 1e-13;
+
+/// After how many periods a moving vehicle's forcing repeats between its course changes: the
+/// scheme's return to its start ([`cycle_periods`]) times the fewest such returns that hold a
+/// whole number of each sway's periods, if that cycle has at most [`MAX_MOTION_CYCLE_PIECES`].
+/// `None` on a vehicle at rest (its forcing repeats with the scheme: [`jumps_after`]) and where
+/// the periods share no such cycle (a 7.3 s roll under an 800 s scheme repeats after 73
+/// periods; a 10.1234567 s one, within the pieces allowed, never).
+pub(super) fn motion_repeats_after(scheme: &Scheme, vehicle: &VehicleMotion) -> Option<usize> {
+    if !vehicle.is_moving() {
+        return None;
+    }
+    let returns = cycle_periods(scheme)?;
+    let returns_s = returns as f64 * scheme.period_s();
+    let pieces = returns as f64 * pieces_per_period(scheme, vehicle);
+    let sway_periods_s: Vec<f64> = [vehicle.roll, vehicle.pitch, vehicle.yaw]
+        .iter()
+        .filter(|sway| !sway.is_still())
+        .map(|sway| sway.period_s)
+        .collect();
+    let holds_whole_sways = |n: usize| {
+        sway_periods_s.iter().all(|period_s| {
+            let sways = n as f64 * returns_s / period_s;
+            (sways - sways.round()).abs() <= WHOLE_SWAYS_TOLERANCE * sways
+        })
+    };
+    (1..)
+        .take_while(|&n| n as f64 * pieces <= MAX_MOTION_CYCLE_PIECES)
+        .find(|&n| holds_whole_sways(n))
+        .map(|n| n * returns)
+}
+
 /// How many quadrature pieces a run walks one by one when it cannot jump whole cycles (a
 /// scheme that never returns to its start, with the asymmetry or on a moving vehicle: the
 /// general path), `None` when it jumps (whole cycles, or the closed form of a scheme that
@@ -136,6 +176,39 @@ impl PieceLayout {
         } else {
             None
         };
+        Self::of_periods(scheme, vehicle, options, returns_after)
+    }
+
+    /// The layout the walk takes ([`super::Cycle`]): [`Self::new`]'s, but on a moving vehicle
+    /// whose motion repeats ([`motion_repeats_after`]) a cycle of that many periods, whose map
+    /// the walk learns and jumps with between course changes; and whether it is such a cycle.
+    pub(super) fn walked(
+        scheme: &Scheme,
+        vehicle: &VehicleMotion,
+        options: &PropagationOptions,
+    ) -> (Self, bool) {
+        let motion = options
+            .use_periodicity
+            .then(|| motion_repeats_after(scheme, vehicle))
+            .flatten();
+        match motion {
+            Some(periods) => {
+                // Not a repeat from the start: the course changes break it.
+                let mut layout = Self::of_periods(scheme, vehicle, options, Some(periods));
+                layout.repeats = false;
+                (layout, true)
+            }
+            None => (Self::new(scheme, vehicle, options), false),
+        }
+    }
+
+    /// The layout of cycles of `returns_after` periods (of one, and no repeat, for `None`).
+    fn of_periods(
+        scheme: &Scheme,
+        vehicle: &VehicleMotion,
+        options: &PropagationOptions,
+        returns_after: Option<usize>,
+    ) -> Self {
         let periods = returns_after.unwrap_or(1);
         let refinement = options.refinement.max(1) as f64;
         let mut pieces = Vec::new();
@@ -183,4 +256,47 @@ pub(super) struct Piece {
     pub(super) length_s: f64,
     /// Index of the piece's [`IntervalMap`] in [`Cycle::maps`] (pieces of one length share it).
     pub(super) map_index: usize,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::vehicle::Sway;
+
+    fn rolling(period_s: f64) -> VehicleMotion {
+        VehicleMotion {
+            roll: Sway {
+                amplitude_rad: 0.1,
+                period_s,
+            },
+            ..VehicleMotion::default()
+        }
+    }
+
+    #[test]
+    fn a_moving_vehicles_motion_repeats_after_the_fewest_returns_holding_whole_sways() {
+        // Dual-axis-16 at 9 deg/s with 30 s dwells: 800 s, back at its start every period.
+        let scheme = Scheme::dual_axis_16(9f64.to_radians(), 30.0).expect("a valid scheme");
+        assert_eq!(scheme.period_s(), 800.0);
+        assert_eq!(motion_repeats_after(&scheme, &rolling(10.0)), Some(1));
+        // 800 / 7.3 = 8000 / 73: 73 periods hold 8000 rolls.
+        assert_eq!(motion_repeats_after(&scheme, &rolling(7.3)), Some(73));
+        let mut three = rolling(10.0);
+        three.pitch.amplitude_rad = 0.05;
+        three.pitch.period_s = 7.0;
+        three.yaw.amplitude_rad = 0.02;
+        three.yaw.period_s = 3.0;
+        assert_eq!(motion_repeats_after(&scheme, &three), Some(21));
+        // No whole number within the pieces a cycle may hold, or no motion to repeat.
+        assert_eq!(motion_repeats_after(&scheme, &rolling(10.123_456_7)), None);
+        assert_eq!(motion_repeats_after(&scheme, &VehicleMotion::at_rest(0.3)), None);
+        // A course change alone repeats with the scheme between the turns.
+        let mut turning = VehicleMotion::at_rest(0.0);
+        turning.turns.push(crate::engine::vehicle::CourseChange {
+            start_s: 100.0,
+            angle_rad: 1.0,
+            speed_rad_s: 0.05,
+        });
+        assert_eq!(motion_repeats_after(&scheme, &turning), Some(1));
+    }
 }

@@ -37,6 +37,9 @@ pub struct Propagation {
     pub(super) closed: Option<ClosedForm>,
     /// Whether the walk has reached the run's end.
     pub(super) done: bool,
+    /// The last cycle map learnt on a moving vehicle whose motion repeats with the cycle
+    /// ([`Cycle::motion_repeats`]).
+    pub(super) learnt: Option<LearntCycle>,
     /// The work units a walked piece counts ([`Propagation::advance`]): one, or under the
     /// gyro asymmetry the points of its rate scan (each piece's kinks are searched anew), so
     /// that a slice takes about the same time either way and a stopped run ends as soon.
@@ -92,6 +95,7 @@ impl Propagation {
             closed_form_period_rad: input.closed_form_period_integral(),
             closed,
             done: false,
+            learnt: None,
             // A piece under the asymmetry is scanned for its kinks: at rest, cut parts build
             // their own maps; on a moving deck, two samples more and the interpolant's scan.
             piece_work: if input.gyro.has_asymmetry() && !input.vehicle.is_moving() {
@@ -188,19 +192,15 @@ impl Propagation {
     /// Walks cycle `c` (jumping it where its map repeats and no sample falls inside); returns
     /// the work done. Sets [`Propagation::done`] when the run ends inside the cycle.
     pub(super) fn walk_cycle(&mut self, c: usize, sink: &mut dyn RunObserver) -> usize {
+        if let Some(work) = self.jump(c, sink) {
+            return work;
+        }
+        let turned_rad = self.motion_key(c);
+        let learnt = LearntCycle::map_for(&self.learnt, turned_rad);
+        let mut learning = (turned_rad.is_some() && learnt.is_none())
+            .then(|| Vec::with_capacity(self.cycle.pieces.len()));
         let cycle = &self.cycle;
         let cycle_start_s = c as f64 * cycle.length_s;
-        let cycle_end_s = cycle_start_s + cycle.length_s;
-        if let Some(repeat) = &cycle.repeat {
-            let whole = cycle_end_s <= self.duration_s + self.tolerance_s;
-            if whole && (self.strobe || !self.sampler.wants_sample_before(cycle_end_s)) {
-                self.x = repeat.phi * self.x + repeat.offset;
-                if self.strobe {
-                    self.sampler.offer(cycle_end_s, &self.x, &self.earth);
-                }
-                return 1;
-            }
-        }
         let quadrature = &self.quadrature;
         for (j, piece) in cycle.pieces.iter().enumerate() {
             let t0_s = cycle_start_s + piece.start_in_cycle_s;
@@ -218,41 +218,84 @@ impl Propagation {
                 self.done = true;
                 return j + 1;
             }
-            let map = &cycle.maps[piece.map_index];
             if self.exact_sample_times && !self.strobe {
-                let t1_s = t0_s + piece.length_s;
-                while let Some(t_s) = self.sampler.next_grid_time_inside(t0_s, t1_s) {
+                let x0 = self.x;
+                let state_at = |t_s: f64| {
                     let part = IntervalMap::new(&quadrature.a, t_s - t0_s);
-                    let x_at = part.transition * self.x + quadrature.forced(&part, period_k, piece);
-                    self.sampler.offer(t_s, &x_at, &self.earth);
+                    part.transition * x0 + quadrature.forced(&part, period_k, piece)
+                };
+                let times = (t0_s, t0_s + piece.length_s);
+                self.sampler.offer_inside(times, state_at, &self.earth);
+            }
+            let g = cycle.piece_forced(quadrature, j, period_k, learnt);
+            if cycle.repeat.is_none() && self.closed.is_none() {
+                if let Some(forced) = &mut learning {
+                    forced.push(g);
+                }
+                // The general path: the period's integral is gathered piece by piece and
+                // handed on as the period completes.
+                self.open_period_rad += eps_integral_part(&g);
+                if cycle.ends_period(j) {
+                    let integral = std::mem::take(&mut self.open_period_rad);
+                    hand_on(sink, &mut self.recorded, self.whole_periods, integral);
                 }
             }
-            let g = match &cycle.repeat {
-                Some(repeat) => repeat.forced[j],
-                None if self.closed.is_some() => quadrature.forced(map, period_k, piece),
-                None => {
-                    let g = quadrature.forced(map, period_k, piece);
-                    // The general path: the period's integral is gathered piece by piece and
-                    // handed on as the period completes (never more than the run's whole
-                    // periods: the last piece can end a rounding past the run's end).
-                    self.open_period_rad += eps_integral_part(&g);
-                    if cycle.ends_period(j) {
-                        if self.recorded < self.whole_periods {
-                            sink.period(self.open_period_rad);
-                            self.recorded += 1;
-                        }
-                        self.open_period_rad = Vector3::zeros();
-                    }
-                    g
-                }
-            };
-            self.x = map.transition * self.x + g;
+            self.x = cycle.maps[piece.map_index].transition * self.x + g;
             if !self.strobe {
                 self.sampler
                     .offer(t0_s + piece.length_s, &self.x, &self.earth);
             }
         }
-        cycle.pieces.len()
+        if let (Some(forced), Some(turned_rad)) = (learning, turned_rad) {
+            let map = self.cycle.map_of(forced);
+            self.learnt = Some(LearntCycle { turned_rad, map });
+        }
+        self.cycle.pieces.len()
+    }
+
+    /// Jumps cycle `c` whole where its map is known (the scheme's repeat at rest, or the map
+    /// learnt on a moving vehicle for the same heading) and no sample falls inside it (or only
+    /// at its end, strobed); returns the work done, `None` when the cycle must be walked.
+    fn jump(&mut self, c: usize, sink: &mut dyn RunObserver) -> Option<usize> {
+        let cycle_end_s = (c + 1) as f64 * self.cycle.length_s;
+        let whole = cycle_end_s <= self.duration_s + self.tolerance_s;
+        let wants_sample = self.sampler.wants_sample_before(cycle_end_s);
+        if let Some(repeat) = &self.cycle.repeat {
+            if whole && (self.strobe || !wants_sample) {
+                self.x = repeat.phi * self.x + repeat.offset;
+                if self.strobe {
+                    self.sampler.offer(cycle_end_s, &self.x, &self.earth);
+                }
+                return Some(1);
+            }
+            return None;
+        }
+        let key = self.motion_key(c);
+        let map = LearntCycle::map_for(&self.learnt, key).filter(|_| !wants_sample)?;
+        self.x = map.phi * self.x + map.offset;
+        for &integral in &map.period_integrals {
+            hand_on(sink, &mut self.recorded, self.whole_periods, integral);
+        }
+        Some(1)
+    }
+
+    /// On a moving vehicle whose motion repeats with the cycle ([`Cycle::motion_repeats`]):
+    /// the heading the course changes turned before cycle `c` when the cycle is whole and no
+    /// course change touches it (its forcing is then a repeat of any other such cycle's with
+    /// the same heading turned), else `None`.
+    fn motion_key(&self, c: usize) -> Option<f64> {
+        let (start_s, end_s) = (
+            c as f64 * self.cycle.length_s,
+            (c + 1) as f64 * self.cycle.length_s,
+        );
+        let whole = end_s <= self.duration_s + self.tolerance_s;
+        (self.cycle.motion_repeats && whole)
+            .then(|| {
+                self.quadrature
+                    .vehicle
+                    .turned_between_changes(start_s, end_s)
+            })
+            .flatten()
     }
 
     /// Walks what is left of the run and gives its output; the periods went to `sink` (the same
@@ -280,6 +323,20 @@ impl Propagation {
             samples,
             final_sample,
         }
+    }
+}
+
+/// Hands a whole period's `int eps^n dt` to `sink` and counts it in `recorded`, while fewer
+/// than the run's `whole_periods` went (the last piece can end a rounding past the run's end).
+fn hand_on(
+    sink: &mut dyn RunObserver,
+    recorded: &mut usize,
+    whole_periods: usize,
+    integral_rad: Vector3<f64>,
+) {
+    if *recorded < whole_periods {
+        sink.period(integral_rad);
+        *recorded += 1;
     }
 }
 

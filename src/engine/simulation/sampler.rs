@@ -41,6 +41,18 @@ impl Sampler {
             .then_some(t_s)
     }
 
+    /// Offers the state at each grid time strictly inside `(t0_s, t1_s)`, from `state_at`.
+    pub(super) fn offer_inside(
+        &mut self,
+        (t0_s, t1_s): (f64, f64),
+        state_at: impl Fn(f64) -> StateVector,
+        earth: &EarthAtLatitude,
+    ) {
+        while let Some(t_s) = self.next_grid_time_inside(t0_s, t1_s) {
+            self.offer(t_s, &state_at(t_s), earth);
+        }
+    }
+
     /// The state at `t_s`: kept if it is at or past the next grid time. A time within the
     /// tolerance of a grid time is reported as that grid time, so a CSV reads 45, not
     /// 44.99999999999999.
