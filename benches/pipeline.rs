@@ -189,8 +189,10 @@ fn walked() -> PropagationOptions {
 }
 
 /// Issue 17's target: a 72 h run of dual-axis-16 on a ship that rolls and pitches (10 s
-/// periods), yaws and changes course, every error term on, 2000 samples: at most 100 ms on
-/// one core. The sway makes the forcing aperiodic, so this is the general path throughout.
+/// periods) and changes course, every error term on, 2000 samples: at most 100 ms on one core.
+/// Its sways repeat with the scheme's 1280 s, so between the course change's cycles the walk
+/// jumps on the cycle's learnt map; the same ship pitching at 10.1234567 s repeats within no
+/// cycle it may keep, and is walked piece by piece throughout (the general path).
 fn ship_at_sea(c: &mut Criterion) {
     use rins_explorer::engine::vehicle::{CourseChange, Sway, VehicleMotion};
     let Ok(scheme) = Scheme::dual_axis_16(9f64.to_radians(), 60.0) else {
@@ -219,9 +221,18 @@ fn ship_at_sea(c: &mut Criterion) {
     group.bench_function("all_sources_dual_axis_16", |b| {
         b.iter(|| simulate(black_box(&input), 2000))
     });
+    let mut aperiodic = input.clone();
+    aperiodic.vehicle.pitch.period_s = 10.123_456_7;
     input.gyro.scale_asymmetry = Vector3::zeros();
     group.bench_function("all_but_asymmetry_dual_axis_16", |b| {
         b.iter(|| simulate(black_box(&input), 2000))
+    });
+    group.bench_function("all_sources_never_repeating_sway", |b| {
+        b.iter(|| simulate(black_box(&aperiodic), 2000))
+    });
+    aperiodic.gyro.scale_asymmetry = Vector3::zeros();
+    group.bench_function("all_but_asymmetry_never_repeating_sway", |b| {
+        b.iter(|| simulate(black_box(&aperiodic), 2000))
     });
     group.finish();
 }

@@ -444,10 +444,7 @@ fn a_ship_whose_motion_repeats_jumps_whole_cycles_to_the_walks_numbers() {
             propagation.advance(&mut PeriodAccumulations::default(), 10_000);
             propagation.fraction_done()
         };
-        let (fast, walked) = (
-            progress(PropagationOptions::default()),
-            progress(walk_all),
-        );
+        let (fast, walked) = (progress(PropagationOptions::default()), progress(walk_all));
         assert!(fast == 1.0 && walked < 0.5, "{fast} vs {walked}");
         // And the run in small slices is the same run, to the bit.
         let mut sliced = Propagation::new(&run, 400, PropagationOptions::default());

@@ -61,7 +61,8 @@ pub fn pieces_per_period(scheme: &Scheme, vehicle: &VehicleMotion) -> f64 {
 
 /// After how many periods the run jumps whole cycles: the scheme's return to its start
 /// ([`cycle_periods`]), if its cycle is small enough to keep ([`MAX_CYCLE_PIECES`]) and the
-/// vehicle does not move (a swaying or turning vehicle makes the forcing aperiodic).
+/// vehicle does not move (a swaying or turning vehicle breaks the scheme's periodicity; its own
+/// motion's repeats are [`motion_repeats_after`]'s).
 pub(super) fn jumps_after(scheme: &Scheme, vehicle: &VehicleMotion) -> Option<usize> {
     if vehicle.is_moving() {
         return None;
@@ -112,11 +113,15 @@ pub(super) fn motion_repeats_after(scheme: &Scheme, vehicle: &VehicleMotion) -> 
 
 /// How many quadrature pieces a run walks one by one when it cannot jump whole cycles (a
 /// scheme that never returns to its start, with the asymmetry or on a moving vehicle: the
-/// general path), `None` when it jumps (whole cycles, or the closed form of a scheme that
-/// never returns). The cost of a run is about a microsecond a piece: callers warn when this is
-/// large.
+/// general path), `None` when it jumps (whole cycles, the repeats of a moving vehicle's motion
+/// between its course changes, or the closed form of a scheme that never returns). The cost of
+/// a run is about a microsecond a piece: callers warn when this is large.
 pub fn general_path_pieces(input: &SimulationInput) -> Option<f64> {
-    if jumps_after(&input.scheme, &input.vehicle).is_some() || closed_form_applies(input) {
+    let (scheme, vehicle) = (&input.scheme, &input.vehicle);
+    if jumps_after(scheme, vehicle).is_some()
+        || motion_repeats_after(scheme, vehicle).is_some()
+        || closed_form_applies(input)
+    {
         return None;
     }
     let periods = (input.duration_s / input.scheme.period_s()).ceil();
@@ -289,7 +294,10 @@ mod tests {
         assert_eq!(motion_repeats_after(&scheme, &three), Some(21));
         // No whole number within the pieces a cycle may hold, or no motion to repeat.
         assert_eq!(motion_repeats_after(&scheme, &rolling(10.123_456_7)), None);
-        assert_eq!(motion_repeats_after(&scheme, &VehicleMotion::at_rest(0.3)), None);
+        assert_eq!(
+            motion_repeats_after(&scheme, &VehicleMotion::at_rest(0.3)),
+            None
+        );
         // A course change alone repeats with the scheme between the turns.
         let mut turning = VehicleMotion::at_rest(0.0);
         turning.turns.push(crate::engine::vehicle::CourseChange {
