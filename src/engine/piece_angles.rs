@@ -83,6 +83,11 @@ impl KnownAngle {
     #[inline]
     fn sin_cos_of(&self, rad: f64) -> (f64, f64) {
         let d = rad - self.rad;
+        if d == 0.0 {
+            // An angle that holds still across the piece (the gimbal that does not turn, the
+            // heading between course changes): the base itself, as the series would give it.
+            return (self.sin, self.cos);
+        }
         if !within_series(d) {
             return rad.sin_cos();
         }
