@@ -71,9 +71,11 @@ pub(super) fn jumps_after(scheme: &Scheme, vehicle: &VehicleMotion) -> Option<us
         .filter(|&m| m as f64 * pieces_per_period(scheme, vehicle) <= MAX_CYCLE_PIECES)
 }
 
-/// Most pieces the cycle of a moving vehicle's repeating motion may hold: its map is learnt on
-/// the walk and kept, a forced response of 80 bytes a piece (16 MB at most).
-pub(super) const MAX_MOTION_CYCLE_PIECES: f64 = 200_000.0;
+/// Most pieces the cycle of a moving vehicle's repeating motion may hold. A slice of the walk
+/// never ends inside a cycle, and a cycle is learnt in one (about 3 us a piece natively with the
+/// asymmetry, twice that on the web): 50,000 keep that under about a third of a second, and the
+/// learnt responses, 80 bytes a piece, under 4 MB.
+pub(super) const MAX_MOTION_CYCLE_PIECES: f64 = 50_000.0;
 
 /// How close to a whole number of sway periods a cycle must be for the motion to repeat with
 /// it, relative: the phases then agree to 1e-13 of a cycle's sway turns, a rounding of the
