@@ -257,7 +257,7 @@ impl Propagation {
     /// learnt on a moving vehicle for the same heading) and no sample falls inside it (or only
     /// at its end, strobed); returns the work done, `None` when the cycle must be walked.
     fn jump(&mut self, c: usize, sink: &mut dyn RunObserver) -> Option<usize> {
-        let cycle_end_s = (c + 1) as f64 * self.cycle.length_s;
+        let cycle_end_s = c as f64 * self.cycle.length_s + self.cycle.length_s;
         let whole = cycle_end_s <= self.duration_s + self.tolerance_s;
         let wants_sample = self.sampler.wants_sample_before(cycle_end_s);
         if let Some(repeat) = &self.cycle.repeat {
@@ -284,10 +284,8 @@ impl Propagation {
     /// course change touches it (its forcing is then a repeat of any other such cycle's with
     /// the same heading turned), else `None`.
     fn motion_key(&self, c: usize) -> Option<f64> {
-        let (start_s, end_s) = (
-            c as f64 * self.cycle.length_s,
-            (c + 1) as f64 * self.cycle.length_s,
-        );
+        let start_s = c as f64 * self.cycle.length_s;
+        let end_s = start_s + self.cycle.length_s;
         let whole = end_s <= self.duration_s + self.tolerance_s;
         (self.cycle.motion_repeats && whole)
             .then(|| {
