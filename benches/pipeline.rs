@@ -241,7 +241,8 @@ fn ship_at_sea(c: &mut Criterion) {
 /// both triads on three axes) over 72 h with a sample every 7.2 min, for the budget beside its
 /// 27 constant terms (the whole process within 300 ms on one core). Dual-axis-16 returns to
 /// its start every period, so the covariance jumps whole cycles; the same run walked piece by
-/// piece, and a ship at sea (the general path throughout), show what that saves.
+/// piece shows what that saves, and a ship rolling at 10 s, whose motion repeats with the
+/// scheme's 1280 s, jumps them too.
 fn random_errors(c: &mut Criterion) {
     use rins_explorer::engine::covariance::{
         propagate_covariance, propagate_covariance_with, sample_times_s,

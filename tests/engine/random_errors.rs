@@ -491,8 +491,22 @@ fn cycle_jumps_halved_pieces_and_the_walk_agree() {
         use_periodicity: false,
         ..PropagationOptions::default()
     };
-    for scheme in [dual_axis_16(), continuous(), Scheme::stationary()] {
-        let run = input(scheme, tilted(), 30.0 * 3600.0 + 500.0);
+    // A ship rolling 10 s and pitching 4 s under dual-axis-16 (1280 s) repeats every period.
+    let mut ship = input(dual_axis_16(), tilted(), 30.0 * 3600.0 + 500.0);
+    ship.vehicle = VehicleMotion {
+        roll: Sway {
+            amplitude_rad: 10f64.to_radians(),
+            period_s: 10.0,
+        },
+        pitch: Sway {
+            amplitude_rad: 3f64.to_radians(),
+            period_s: 4.0,
+        },
+        ..VehicleMotion::default()
+    };
+    let runs = [dual_axis_16(), continuous(), Scheme::stationary()]
+        .map(|scheme| input(scheme, tilted(), 30.0 * 3600.0 + 500.0));
+    for run in runs.into_iter().chain([ship]) {
         let times = sample_times_s(run.duration_s, 50);
         let jumped = propagate_covariance(&run, &errors, &sources, &times).unwrap();
         let walked = propagate_covariance_with(&run, &errors, &sources, &times, &walk).unwrap();
@@ -547,8 +561,8 @@ fn samples_fall_where_the_runs_own_samples_do_at_least_every_ten_minutes() {
 #[test]
 fn monte_carlo_draws_agree_with_the_covariance() {
     // Two hours of dual-axis-16 (whole cycles stepped at once, then the pieces after them),
-    // a day of a static IMU (720 cycles of one piece) and a swaying ship (no cycle: every
-    // piece stepped).
+    // a day of a static IMU (720 cycles of one piece) and a swaying ship (its 12 s roll
+    // repeats with the 60 s turn: cycles stepped at once too).
     assert_draws_match_covariance(&input(dual_axis_16(), tilted(), 2.0 * 3600.0), 0x5eed_0000);
     assert_draws_match_covariance(
         &input(Scheme::stationary(), tilted(), 24.0 * 3600.0),

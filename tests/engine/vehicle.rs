@@ -385,14 +385,20 @@ fn a_swaying_ship_with_the_asymmetry_matches_an_independent_runge_kutta_integrat
 }
 
 /// A ship whose roll (10 s), pitch (5 s) and yaw sway (20 s) repeat with dual-axis-16's 800 s
-/// period, changing course twice (the second turn starts inside a cycle), with the asymmetry.
-fn repeating_ship(isolate_heading: bool) -> SimulationInput {
+/// period, with the asymmetry; if `turns`, changing course twice (the second turn starts inside
+/// a cycle).
+fn repeating_ship(isolate_heading: bool, turns: bool) -> SimulationInput {
+    let turns = if turns {
+        vec![turn(2.0, 60.0, 2.0), turn(5.1, -30.0, 1.0)]
+    } else {
+        Vec::new()
+    };
     let vehicle = VehicleMotion {
         heading_rad: 0.3,
         roll: sway(10.0, 10.0),
         pitch: sway(4.0, 5.0),
         yaw: sway(2.0, 20.0),
-        turns: vec![turn(2.0, 60.0, 2.0), turn(5.1, -30.0, 1.0)],
+        turns,
         isolate_heading,
     };
     let mut run = input(
@@ -430,8 +436,10 @@ fn a_ship_whose_motion_repeats_jumps_whole_cycles_to_the_walks_numbers() {
         use_periodicity: false,
         ..PropagationOptions::default()
     };
-    for isolate_heading in [false, true] {
-        let run = repeating_ship(isolate_heading);
+    // With course changes the walk learns the cycle between them; without, the cycle repeats
+    // from the start and is integrated once.
+    for (isolate_heading, turns) in [(false, true), (true, true), (false, false)] {
+        let run = repeating_ship(isolate_heading, turns);
         // Few samples: most cycles are jumped whole; many: walked on the learnt map.
         for samples in [6, 400] {
             let fast = simulate(&run, samples);

@@ -59,13 +59,18 @@ pub fn pieces_per_period(scheme: &Scheme, vehicle: &VehicleMotion) -> f64 {
         .sum()
 }
 
-/// After how many periods the run jumps whole cycles: the scheme's return to its start
-/// ([`cycle_periods`]), if its cycle is small enough to keep ([`MAX_CYCLE_PIECES`]) and the
-/// vehicle does not move (a swaying or turning vehicle breaks the scheme's periodicity; its own
-/// motion's repeats are [`motion_repeats_after`]'s).
+/// After how many periods the run jumps whole cycles from its start: the scheme's return to
+/// its start ([`cycle_periods`]), if its cycle is small enough to keep ([`MAX_CYCLE_PIECES`])
+/// and the vehicle does not move; on a vehicle that sways but never changes course, the
+/// motion's repeat ([`motion_repeats_after`]). (A course change breaks the repeat from the
+/// start: the walk then learns the cycle between the changes, [`PieceLayout::walked`].)
 pub(super) fn jumps_after(scheme: &Scheme, vehicle: &VehicleMotion) -> Option<usize> {
     if vehicle.is_moving() {
-        return None;
+        return if vehicle.turns.is_empty() {
+            motion_repeats_after(scheme, vehicle)
+        } else {
+            None
+        };
     }
     cycle_periods(scheme)
         .filter(|&m| m as f64 * pieces_per_period(scheme, vehicle) <= MAX_CYCLE_PIECES)
@@ -167,8 +172,8 @@ pub struct PieceLayout {
     /// The cycle's length, s.
     pub length_s: f64,
     /// Whether the forcing repeats with the cycle (the scheme returns to its start, the
-    /// vehicle does not move and the cycle is small enough to keep), so a run may jump whole
-    /// cycles.
+    /// vehicle does not move or only sways with periods the cycle holds whole, and the cycle
+    /// is small enough to keep), so a run may jump whole cycles.
     pub repeats: bool,
     /// The pieces in order.
     pub pieces: Vec<PieceSpan>,
@@ -186,16 +191,17 @@ impl PieceLayout {
         Self::of_periods(scheme, vehicle, options, returns_after)
     }
 
-    /// The layout the walk takes ([`super::Cycle`]): [`Self::new`]'s, but on a moving vehicle
-    /// whose motion repeats ([`motion_repeats_after`]) a cycle of that many periods, whose map
-    /// the walk learns and jumps with between course changes; and whether it is such a cycle.
+    /// The layout the walk takes ([`super::Cycle`]): [`Self::new`]'s, but on a vehicle that
+    /// changes course and whose motion repeats between the changes ([`motion_repeats_after`]),
+    /// a cycle of that many periods, whose map the walk learns and jumps with between them;
+    /// and whether it is such a cycle.
     pub(super) fn walked(
         scheme: &Scheme,
         vehicle: &VehicleMotion,
         options: &PropagationOptions,
     ) -> (Self, bool) {
-        let motion = options
-            .use_periodicity
+        let learns = options.use_periodicity && !vehicle.turns.is_empty();
+        let motion = learns
             .then(|| motion_repeats_after(scheme, vehicle))
             .flatten();
         match motion {
