@@ -49,6 +49,7 @@ pub mod scene;
 pub mod state;
 mod touch;
 mod touch_events;
+mod touch_sideways;
 
 pub use app::{AppStatus, RinsApp, Startup};
 #[cfg(not(target_arch = "wasm32"))]

@@ -159,29 +159,93 @@ fn a_swipe_up_from_a_plot_scrolls_the_column_and_leaves_the_plot() {
     assert!(now > scrolled + 150.0, "{scrolled} -> {now}");
 }
 
-#[test]
-fn a_swipe_up_from_the_matrix_cells_scrolls_the_column() {
-    // The matrix's cells scroll sideways on a phone; a vertical swipe on them is the page's.
+/// The app on a phone at the sensitivity matrix (a 2 h run, [`show_the_matrix`]); returns a
+/// point on its first row's cells.
+fn phone_at_the_matrix() -> (Harness<'static, RinsApp>, Pos2) {
     let mut scenario = Scenario::default();
     scenario.run.duration_h = 2.0;
     let mut h = phone_with(scenario, FRAME_S);
+    let from = show_the_matrix(&mut h);
+    (h, from)
+}
+
+/// Opens the sensitivity matrix, brings its first row into the column and lets it settle;
+/// returns a point on that row's cells, right of its name.
+fn show_the_matrix(h: &mut Harness<'static, RinsApp>) -> Pos2 {
     h.state_mut().design_mut().set_tab(DesignTab::Sensitivity);
-    step_until(&mut h, "the matrix", |h| {
+    step_until(h, "the matrix", |h| {
         h.state().design().is_open_view_finished()
     });
     let first = term_label(ErrorTerm::all()[0]);
     h.get_by_label(&first).scroll_to_me();
-    idle(&mut h, 3);
+    // Long enough for the scroll to settle: a swipe in the frame after the column moved
+    // missed the cells' sideways area, whose drag rect is the frame before's, and passed.
+    idle(h, 30);
     let row = h.get_by_label(&first).rect();
     let from = Pos2::new(PHONE.x * 0.7, row.center().y);
     assert!(from.y > 100.0 && from.y < PHONE.y - 250.0, "{row:?}");
     // The finger lands on the cells, right of the row names.
     assert!(from.x > row.right() + 50.0, "{row:?}");
+    from
+}
+
+/// Asserts that a swipe up from `from` scrolls the column by most of its length.
+fn assert_swipe_up_scrolls(h: &mut Harness<'static, RinsApp>, from: Pos2) {
     let scrolled = h.state().status().column_scroll;
-    swipe(&mut h, from, Vec2::new(0.0, -200.0), 20);
-    idle(&mut h, 5);
+    swipe(h, from, Vec2::new(0.0, -200.0), 20);
+    idle(h, 5);
     let now = h.state().status().column_scroll;
     assert!(now > scrolled + 150.0, "{scrolled} -> {now}");
+}
+
+#[test]
+fn a_swipe_up_from_the_matrix_cells_scrolls_the_column() {
+    // The matrix's cells scroll sideways on a phone; a vertical swipe on them is the page's.
+    let (mut h, from) = phone_at_the_matrix();
+    assert_swipe_up_scrolls(&mut h, from);
+}
+
+#[test]
+fn a_tap_on_a_matrix_cell_loads_it() {
+    let (mut h, from) = phone_at_the_matrix();
+    let before = h.state().scenario().name.clone();
+    tap(&mut h, from);
+    idle(&mut h, 2);
+    let loaded = h.state().scenario().name.clone();
+    assert!(
+        loaded != before && loaded.contains("alone"),
+        "the tap loaded no cell: {before:?} -> {loaded:?}"
+    );
+    assert_eq!(h.state().design().tab(), DesignTab::Run);
+}
+
+#[test]
+fn after_a_tap_on_the_matrix_cells_a_swipe_from_them_scrolls_the_column() {
+    let (mut h, from) = phone_at_the_matrix();
+    // A tap on a column's header: on the cells' sideways area, loading nothing.
+    let first = term_label(ErrorTerm::all()[0]);
+    let header = from - Vec2::new(0.0, h.get_by_label(&first).rect().height());
+    tap(&mut h, header);
+    idle(&mut h, 30);
+    assert_eq!(h.state().design().tab(), DesignTab::Sensitivity);
+    assert_swipe_up_scrolls(&mut h, from);
+    // And after a cell's tap, which loads it, back at the matrix.
+    let cell = show_the_matrix(&mut h);
+    tap(&mut h, cell);
+    idle(&mut h, 2);
+    assert_eq!(h.state().design().tab(), DesignTab::Run);
+    let from = show_the_matrix(&mut h);
+    assert_swipe_up_scrolls(&mut h, from);
+}
+
+#[test]
+fn a_swipe_from_the_matrix_cells_after_a_mouse_hover_on_them_scrolls_the_column() {
+    let (mut h, from) = phone_at_the_matrix();
+    h.input_mut().events.push(egui::Event::PointerMoved(from));
+    idle(&mut h, 5);
+    h.input_mut().events.push(egui::Event::PointerGone);
+    idle(&mut h, 2);
+    assert_swipe_up_scrolls(&mut h, from);
 }
 
 /// Asserts that the column, just released from a flick, scrolls on by more than 50 points

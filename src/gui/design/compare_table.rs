@@ -127,9 +127,11 @@ impl Table<'_> {
         ui.horizontal_top(|ui| {
             let action = self.fixed_part(ui, row_h);
             ui.add_space(10.0);
-            egui::ScrollArea::horizontal()
-                .id_salt("compare_table_scroll")
-                .show(ui, |ui| self.scrolled_part(ui, row_h));
+            // On a touch screen (a tablet) a vertical swipe on it scrolls the view around it.
+            let area = egui::ScrollArea::horizontal();
+            crate::gui::touch_sideways::show(ui, area, "compare_table_scroll", |ui| {
+                self.scrolled_part(ui, row_h)
+            });
             action
         })
         .inner

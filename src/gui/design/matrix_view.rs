@@ -14,6 +14,7 @@ use crate::design::job::Job;
 use crate::design::sensitivity::{Cell, SensitivityList, UnitSizes};
 use crate::engine::mounting::ARCSEC_PER_RAD;
 use crate::gui::format::{format_drift3, format_m};
+use crate::gui::touch_sideways;
 use crate::scenario::{ErrorTable, ErrorTerm, Scenario};
 use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Stroke, StrokeKind, Vec2};
 
@@ -176,11 +177,12 @@ pub fn matrix_ui(
         ui.horizontal_top(|ui| {
             ui.spacing_mut().item_spacing.x = 0.0;
             row_names_ui(ui);
-            egui::ScrollArea::horizontal()
-                .id_salt("matrix_cells")
-                .auto_shrink([false, true])
-                .show(ui, |ui| heatmap_ui(ui, job, scale, scenario))
-                .inner
+            // On a touch screen a vertical swipe on the cells scrolls the page.
+            let area = egui::ScrollArea::horizontal().auto_shrink([false, true]);
+            touch_sideways::show(ui, area, "matrix_cells", |ui| {
+                heatmap_ui(ui, job, scale, scenario)
+            })
+            .inner
         })
         .inner
     };
@@ -414,8 +416,14 @@ fn heatmap_ui(
         }
     }
     header_tooltip(&response, &grid, &list.columns, scenario);
-    // The row and column under the pointer.
-    let (i, j) = response.hover_pos().and_then(|p| grid.cell_at(p))?;
+    // The row and column under the pointer, or where a tap went: a finger's lift ends the
+    // pointer in the frame of the tap, which then has no hover position.
+    let at = if response.clicked() {
+        response.interact_pointer_pos()
+    } else {
+        response.hover_pos()
+    };
+    let (i, j) = at.and_then(|p| grid.cell_at(p))?;
     painter.rect_stroke(
         grid.cell_rect(i, j),
         1.0,
