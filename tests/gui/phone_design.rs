@@ -185,6 +185,45 @@ fn on_a_phone_the_matrix_keeps_its_row_names_in_view_at_its_last_column() {
     assert!((now.left() - row.left()).abs() < 0.5, "{row:?} -> {now:?}");
 }
 
+/// The rect of the matrix's header `label` (its text as painted), above the row `first_row`.
+fn header_rect(h: &Harness<'static, RinsApp>, label: &str, first_row: Rect) -> Rect {
+    h.query_all_by_label(label)
+        .map(|n| n.rect())
+        .find(|r| r.bottom() <= first_row.top() + 0.5 && r.top() > first_row.top() - 80.0)
+        .unwrap_or_else(|| panic!("no header {label:?} as a whole above {first_row:?}"))
+}
+
+#[test]
+fn on_a_phone_the_matrix_names_each_column_whole_within_its_width() {
+    let mut h = phone_on(DesignTab::Sensitivity);
+    let labels: Vec<String> = (h.state().design().sensitivity_job())
+        .expect("a matrix")
+        .list()
+        .columns
+        .iter()
+        .map(|c| c.label.clone())
+        .collect();
+    let first = term_label(ErrorTerm::all()[0]);
+    reach(&mut h, Find::Label(&first));
+    let row = h.get_by_label(&first).rect();
+    // Each header's painted text is its scheme's whole name (an elided one would read "…").
+    let rects: Vec<Rect> = labels.iter().map(|l| header_rect(&h, l, row)).collect();
+    let cell_w = rects[1].center().x - rects[0].center().x;
+    assert!(
+        cell_w < 60.0,
+        "the columns are {cell_w} points wide, not a phone's"
+    );
+    for (label, r) in labels.iter().zip(&rects) {
+        assert!(r.width() <= cell_w - 2.0, "{label} at {r:?} in {cell_w}");
+    }
+    for (pair, names) in rects.windows(2).zip(labels.windows(2)) {
+        assert!(pair[0].right() < pair[1].left(), "{names:?}: {pair:?}");
+    }
+    // Wrapped: a name wider than its column takes two lines.
+    let tallest = rects.iter().map(|r| r.height()).fold(0.0, f32::max);
+    assert!(tallest > 20.0, "no header wraps: {rects:?}");
+}
+
 #[test]
 fn on_a_phone_switching_a_design_tab_keeps_the_tab_strip_under_the_finger() {
     // A lesson open: its text above the tabs, so that the page is scrolled to reach them.

@@ -248,6 +248,33 @@ fn a_swipe_from_the_matrix_cells_after_a_mouse_hover_on_them_scrolls_the_column(
     assert_swipe_up_scrolls(&mut h, from);
 }
 
+#[test]
+fn a_sideways_swipe_on_the_matrix_cells_scrolls_them_and_not_the_column() {
+    let (mut h, from) = phone_at_the_matrix();
+    let first = term_label(ErrorTerm::all()[0]);
+    let name = h.get_by_label(&first).rect();
+    let columns = &h.state().design().sensitivity_job().expect("a matrix");
+    let header = columns.list().columns[0].label.clone();
+    let header_at = |h: &Harness<'static, RinsApp>| {
+        h.query_all_by_label(&header)
+            .map(|n| n.rect())
+            .find(|r| r.bottom() <= name.top() + 0.5 && r.top() > name.top() - 80.0)
+            .expect("the first column's header")
+    };
+    let before = header_at(&h);
+    let scrolled = h.state().status().column_scroll;
+    swipe(&mut h, from, Vec2::new(-150.0, 0.0), 15);
+    idle(&mut h, 5);
+    let after = header_at(&h);
+    assert!(
+        after.left() < before.left() - 50.0,
+        "{before:?} -> {after:?}"
+    );
+    assert_eq!(h.state().status().column_scroll, scrolled);
+    // The row names stay; the cells moved under them.
+    assert_eq!(h.get_by_label(&first).rect(), name);
+}
+
 /// Asserts that the column, just released from a flick, scrolls on by more than 50 points
 /// over the next 12 frames.
 fn assert_glides_on(h: &mut Harness<'static, RinsApp>) {

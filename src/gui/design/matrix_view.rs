@@ -8,6 +8,7 @@
 //! The colours come from [`LogColorScale`], plain data a test checks without a GPU; the cells are
 //! rects of egui's painter.
 
+use super::matrix_headers::ColumnHeaders;
 use super::widgets::{heading, is_one_column, schemes_bar};
 use super::{DesignAction, SchemeColumn};
 use crate::design::job::Job;
@@ -176,11 +177,15 @@ pub fn matrix_ui(
         // are a scroll away, and a cell must still say which error it is (issue 16).
         ui.horizontal_top(|ui| {
             ui.spacing_mut().item_spacing.x = 0.0;
-            row_names_ui(ui);
+            // The cells get what the row names leave (the sideways area as wide).
+            let cell_w = HeatmapGrid::cell_w(ui.available_width() - ROW_LABEL_W, ncols);
+            let labels = list.columns.iter().map(|c| c.label.as_str());
+            let headers = ColumnHeaders::new(ui, labels, cell_w);
+            row_names_ui(ui, headers.height);
             // On a touch screen a vertical swipe on the cells scrolls the page.
             let area = egui::ScrollArea::horizontal().auto_shrink([false, true]);
             touch_sideways::show(ui, area, "matrix_cells", |ui| {
-                heatmap_ui(ui, job, scale, scenario)
+                heatmap_ui(ui, job, scale, scenario, (&headers, cell_w))
             })
             .inner
         })
@@ -198,28 +203,6 @@ pub fn matrix_ui(
             .inner
     };
     added.or(action)
-}
-
-/// `text` shortened with an ellipsis to fit `max_width` points in `font` (a file's name over a
-/// narrow column).
-fn fit_text(painter: &egui::Painter, text: &str, font: &egui::FontId, max_width: f32) -> String {
-    let width = |t: &str| {
-        painter
-            .layout_no_wrap(t.to_owned(), font.clone(), Color32::WHITE)
-            .size()
-            .x
-    };
-    if width(text) <= max_width {
-        return text.to_owned();
-    }
-    let chars: Vec<char> = text.chars().collect();
-    for keep in (1..chars.len()).rev() {
-        let short: String = chars[..keep].iter().collect::<String>() + "…";
-        if width(&short) <= max_width {
-            return short;
-        }
-    }
-    "…".to_owned()
 }
 
 fn sizes_ui(ui: &mut egui::Ui, sizes: &mut UnitSizes) {
@@ -341,29 +324,27 @@ struct HeatmapGrid {
 
 /// Width of the row labels, points.
 const ROW_LABEL_W: f32 = 110.0;
-/// Height of the column headers, points.
-const HEADER_H: f32 = 22.0;
 /// Height of a row, points.
 const CELL_H: f32 = 19.0;
 /// The narrowest cell, points: one that still holds its value.
 const MIN_CELL_W: f32 = 56.0;
 
 impl HeatmapGrid {
-    /// The size of `nrows` by `ncols` cells in a width of `available_w`.
-    fn size(available_w: f32, nrows: usize, ncols: usize) -> Vec2 {
-        let cell_w = Self::cell_w(available_w, ncols);
-        Vec2::new(cell_w * ncols as f32, HEADER_H + CELL_H * nrows as f32)
+    /// The size of `nrows` by `ncols` cells `cell_w` wide under a header row `header_h` tall.
+    fn size(cell_w: f32, header_h: f32, nrows: usize, ncols: usize) -> Vec2 {
+        Vec2::new(cell_w * ncols as f32, header_h + CELL_H * nrows as f32)
     }
 
+    /// The width of a cell of `ncols` in `available_w`.
     fn cell_w(available_w: f32, ncols: usize) -> f32 {
-        ((available_w - 8.0) / ncols as f32).clamp(MIN_CELL_W, 120.0)
+        ((available_w - 8.0) / ncols.max(1) as f32).clamp(MIN_CELL_W, 120.0)
     }
 
-    fn new(rect: Rect, available_w: f32, nrows: usize, ncols: usize) -> Self {
+    fn new(rect: Rect, (cell_w, header_h): (f32, f32), nrows: usize, ncols: usize) -> Self {
         Self {
             rect,
-            origin: rect.min + Vec2::new(0.0, HEADER_H),
-            cell_w: Self::cell_w(available_w, ncols),
+            origin: rect.min + Vec2::new(0.0, header_h),
+            cell_w,
             cell_h: CELL_H,
             nrows,
             ncols,
@@ -386,22 +367,22 @@ impl HeatmapGrid {
     }
 }
 
-/// The heatmap; returns the action of a clicked cell.
+/// The heatmap under `headers`, a column `cell_w` wide; returns the action of a clicked cell.
 fn heatmap_ui(
     ui: &mut egui::Ui,
     job: &Job<SensitivityList<SchemeColumn>>,
     scale: Option<LogColorScale>,
     scenario: &Scenario,
+    (headers, cell_w): (&ColumnHeaders, f32),
 ) -> Option<DesignAction> {
     let list = job.list();
     let terms = ErrorTerm::all();
     let (nrows, ncols) = (terms.len(), list.columns.len());
-    let available_w = ui.available_width();
-    let size = HeatmapGrid::size(available_w, nrows, ncols);
+    let size = HeatmapGrid::size(cell_w, headers.height, nrows, ncols);
     let (rect, response) = ui.allocate_exact_size(size, Sense::click());
-    let grid = HeatmapGrid::new(rect, available_w, nrows, ncols);
+    let grid = HeatmapGrid::new(rect, (cell_w, headers.height), nrows, ncols);
     let painter = ui.painter_at(rect);
-    column_headers(ui, &painter, &grid, &list.columns, scenario);
+    column_headers(ui, &painter, &grid, (&list.columns, headers), scenario);
     let show_values = grid.cell_w >= MIN_CELL_W;
     for (i, term) in terms.iter().enumerate() {
         // A line between tables, drawn before the row's cells as they overlap it.
@@ -472,39 +453,33 @@ fn header_tooltip(
     }
 }
 
-/// The columns' labels, in their colour when current or not a preset.
+/// The columns' names (`headers`, laid out for `columns`), in their colour when current or not
+/// a preset.
 fn column_headers(
     ui: &egui::Ui,
     painter: &egui::Painter,
     grid: &HeatmapGrid,
-    columns: &[SchemeColumn],
+    (columns, headers): (&[SchemeColumn], &ColumnHeaders),
     scenario: &Scenario,
 ) {
     let text = ui.visuals().text_color();
-    let font = egui::FontId::proportional(12.0);
-    for (j, column) in columns.iter().enumerate() {
-        let x = grid.origin.x + (j as f32 + 0.5) * grid.cell_w;
-        let current = column.is_current(scenario);
-        painter.text(
-            Pos2::new(x, grid.rect.top() + HEADER_H * 0.5),
-            egui::Align2::CENTER_CENTER,
-            fit_text(painter, &column.label, &font, grid.cell_w - 4.0),
-            font.clone(),
-            if current || column.scheme.is_some() {
-                column.color
-            } else {
-                text
-            },
-        );
-    }
+    let colors = columns.iter().map(|column| {
+        if column.is_current(scenario) || column.scheme.is_some() {
+            column.color
+        } else {
+            text
+        }
+    });
+    let row = Rect::from_min_max(grid.rect.min, Pos2::new(grid.rect.right(), grid.origin.y));
+    headers.paint(ui, painter, row, grid.cell_w, colors);
 }
 
 /// The row names, a column beside the cells at their rows' heights: each a label (a test
 /// finds it), with the line between tables the cells have too.
-fn row_names_ui(ui: &mut egui::Ui) {
+fn row_names_ui(ui: &mut egui::Ui, header_h: f32) {
     ui.vertical(|ui| {
         ui.spacing_mut().item_spacing.y = 0.0;
-        ui.allocate_exact_size(Vec2::new(ROW_LABEL_W, HEADER_H), Sense::hover());
+        ui.allocate_exact_size(Vec2::new(ROW_LABEL_W, header_h), Sense::hover());
         let terms = ErrorTerm::all();
         for (i, term) in terms.iter().enumerate() {
             let (rect, response) =

@@ -18,6 +18,7 @@ pub mod designer_plots;
 pub mod designer_results;
 pub mod designer_view;
 mod jobs;
+mod matrix_headers;
 pub mod matrix_view;
 mod palette;
 mod tab;
