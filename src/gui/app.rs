@@ -54,12 +54,14 @@ pub struct RinsApp {
     frame_times: FrameTimes,
     /// eframe's events of a finger, made one pointer's.
     finger_events: super::touch_events::FingerEvents,
+    /// The user's theme as of the last frame (egui's preference, which the top bar's chooser
+    /// sets), kept here to be stored: saving has no context to ask.
+    theme: egui::ThemePreference,
 }
 
 impl RinsApp {
     /// Creates the app.
     pub fn new(cc: &eframe::CreationContext<'_>, startup: Startup) -> Self {
-        cc.egui_ctx.set_visuals(egui::Visuals::dark());
         let has_wgpu = match cc.wgpu_render_state.as_ref() {
             Some(rs) => {
                 render::install(rs);
@@ -68,6 +70,7 @@ impl RinsApp {
             None => false,
         };
         let (stored_scenario, view, stored_notice) = persistence::load(cc.storage).into_parts();
+        cc.egui_ctx.set_theme(view.theme());
         let Startup {
             scenario,
             lesson,
@@ -92,6 +95,7 @@ impl RinsApp {
             has_wgpu,
             frame_times: FrameTimes::default(),
             finger_events: Default::default(),
+            theme: view.theme(),
         };
         app.sync(&cc.egui_ctx);
         app
@@ -664,6 +668,7 @@ impl eframe::App for RinsApp {
         self.files.show(&ctx);
         self.design.show_file_window(&ctx);
         self.keys.end_frame(&ctx);
+        self.theme = ctx.options(|o| o.theme_preference);
         self.frame_times.end_frame(clock::now_ms() - started_ms);
     }
 
@@ -672,7 +677,7 @@ impl eframe::App for RinsApp {
             &self.camera,
             &self.playback,
             &self.lesson,
-            self.session.options(),
+            (self.session.options(), self.theme),
         );
         if let Some(problem) = persistence::save(storage, self.session.scenario(), &view) {
             // Said once, not at every auto-save.

@@ -17,7 +17,8 @@
 //!   `clock.rs`: wall time for the frames' time boxes;
 //! - `panels/`: how the window is laid out and drawn, a file per panel (`present.rs`: the
 //!   presenting mode's); `keys.rs`: the keys, read once a frame into actions;
-//! - `persistence.rs`: what outlives a session, checked when it comes back;
+//! - `persistence.rs`: what outlives a session, checked when it comes back; `theme.rs`: the
+//!   user's light or dark theme and the app's colours made to read in either;
 //! - `export.rs`: the PNG export and the names of saved files;
 //! - `native.rs`: the desktop entry point ([`run_native`]); the web's is `crate::web`.
 
@@ -47,6 +48,7 @@ mod run_walk;
 mod runner;
 pub mod scene;
 pub mod state;
+pub mod theme;
 mod touch;
 mod touch_events;
 mod touch_sideways;

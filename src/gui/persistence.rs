@@ -6,7 +6,9 @@ use super::lessons;
 use super::model::RunOptions;
 use super::scene::OrbitCamera;
 use super::state::{exaggeration_range, CameraState, LessonState, Playback, SPEEDS};
+use super::theme;
 use crate::scenario::Scenario;
+use eframe::egui::ThemePreference;
 use serde::{Deserialize, Serialize};
 
 const STORAGE_SCENARIO: &str = "rins_scenario_toml";
@@ -37,6 +39,8 @@ pub(super) struct ViewState {
     cycle_ends: bool,
     /// The exact strapdown's navigation error drawn beside the linear model's.
     exact: bool,
+    /// The user's theme: `system`, `light` or `dark` ([`theme::name`]).
+    theme: String,
 }
 
 impl Default for ViewState {
@@ -46,7 +50,7 @@ impl Default for ViewState {
             &CameraState::default(),
             &Playback::default(),
             &LessonState::default(),
-            RunOptions::default(),
+            (RunOptions::default(), ThemePreference::default()),
         )
     }
 }
@@ -57,7 +61,7 @@ impl ViewState {
         camera: &CameraState,
         playback: &Playback,
         lesson: &LessonState,
-        options: RunOptions,
+        (options, theme): (RunOptions, ThemePreference),
     ) -> Self {
         Self {
             camera: *camera.camera(),
@@ -67,7 +71,14 @@ impl ViewState {
             lesson: lesson.id().map(str::to_owned),
             cycle_ends: options.cycle_ends,
             exact: options.exact,
+            theme: theme::name(theme).to_owned(),
         }
+    }
+
+    /// The theme this view asks for (a name it does not know: the default, see
+    /// [`Self::validated`]).
+    pub(super) fn theme(&self) -> ThemePreference {
+        theme::from_name(&self.theme).unwrap_or_default()
     }
 
     /// How the runs are computed, as this view asks.
@@ -126,6 +137,10 @@ impl ViewState {
                 self.lesson = None;
                 replaced.push("lesson");
             }
+        }
+        if theme::from_name(&self.theme).is_none() {
+            self.theme = default.theme;
+            replaced.push("theme");
         }
         (self, replaced)
     }
@@ -258,14 +273,16 @@ mod tests {
             exaggeration: f64::INFINITY,
             t_s: f64::NAN,
             lesson: Some("no-such-lesson".into()),
+            theme: "sepia".into(),
             ..Default::default()
         };
         view.camera.yaw_rad = f32::NAN;
         let (fixed, replaced) = view.validated();
         assert_eq!(
             replaced,
-            vec!["camera", "exaggeration", "speed", "time", "lesson"]
+            vec!["camera", "exaggeration", "speed", "time", "lesson", "theme"]
         );
+        assert_eq!(fixed.theme(), ThemePreference::System);
         let default = ViewState::default();
         assert_eq!(fixed.camera, default.camera);
         assert_eq!(fixed.speed, default.speed);
@@ -290,6 +307,7 @@ mod tests {
         let scenario = lessons::LESSONS[3].scenario().unwrap();
         let view = ViewState {
             speed: 10.0,
+            theme: "light".into(),
             ..Default::default()
         };
         let scenario_ron = ron::to_string(&scenario.to_toml_string()).unwrap();
@@ -297,6 +315,7 @@ mod tests {
         let stored = restore(Some(&scenario_ron), Some(&view_ron));
         assert_eq!(stored.scenario, Some(scenario));
         assert_eq!(stored.view, view);
+        assert_eq!(stored.view.theme(), ThemePreference::Light);
         assert_eq!(stored.notice, None);
         let first = restore(None, None);
         assert_eq!((first.scenario, first.notice), (None, None));

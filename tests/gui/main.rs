@@ -23,6 +23,7 @@ mod psins;
 mod scene;
 mod shaders;
 mod snapshot;
+mod theme;
 mod touch;
 mod vehicle_controls;
 mod vehicle_lessons;

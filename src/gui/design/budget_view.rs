@@ -18,6 +18,7 @@ use crate::gui::model::S_PER_H;
 use crate::gui::plots::{
     self, dense_series, legend_row, Dash, LegendEntry, SeriesStyle, ENU_COLORS,
 };
+use crate::gui::theme::{ink, ink_in, text_ink};
 use crate::scenario::{ErrorTable, ErrorTerm, Scenario};
 use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Vec2};
 use egui_plot::{Bar, BarChart, FilledArea, Line, PlotPoints};
@@ -462,7 +463,7 @@ fn results_ui(
     };
     if budget.terms.is_empty() && budget.noise.is_empty() {
         ui.colored_label(
-            Color32::from_rgb(230, 190, 120),
+            text_ink(ui.visuals(), Color32::from_rgb(230, 190, 120)),
             "No term has a sigma yet: set some on the left (or \"all at unit size\"). The plots \
              show the nominal run alone.",
         );
@@ -599,7 +600,7 @@ fn position_bands_ui(
         bands_into(p, "east", &east, ENU_COLORS[0], frame.window_h);
         p.line(
             Line::new("rms |position error|", rms)
-                .color(RMS_COLOR)
+                .color(ink_in(p.ctx(), RMS_COLOR))
                 .style(egui_plot::LineStyle::dashed_loose()),
         );
     });
@@ -641,7 +642,7 @@ fn shares_ui(ui: &mut egui::Ui, budget: &Budget) {
             Pos2::new(rect.left() + label_w, rect.top() + 2.0),
             Vec2::new(w.max(1.0), row_h - 4.0),
         );
-        painter.rect_filled(bar, 2.0, Color32::from_rgb(230, 170, 80));
+        painter.rect_filled(bar, 2.0, ink(ui.visuals(), Color32::from_rgb(230, 170, 80)));
         painter.text(
             Pos2::new(rect.left() + label_w + bar_w + 6.0, rect.center().y),
             egui::Align2::LEFT_CENTER,
@@ -846,12 +847,12 @@ fn histogram_plot(
             .iter()
             .map(|&(c, w, d)| Bar::new(c / unit_m, d * unit_m).width(w / unit_m * 0.95))
             .collect();
-        p.bar_chart(BarChart::new("Monte Carlo draws", bars).color(MC_COLOR));
+        p.bar_chart(BarChart::new("Monte Carlo draws", bars).color(ink_in(p.ctx(), MC_COLOR)));
         if let Some(pdf) = pdf {
             let points: PlotPoints<'static> = pdf.into_iter().collect();
             p.line(
                 Line::new("budget density", points)
-                    .color(RMS_COLOR)
+                    .color(ink_in(p.ctx(), RMS_COLOR))
                     .width(2.0),
             );
         }

@@ -224,7 +224,8 @@ impl Table<'_> {
         column: &SchemeColumn,
     ) -> Option<DesignAction> {
         let current = column.is_current(self.scenario);
-        let text = RichText::new(row_label(rank, &column.label)).color(column.color);
+        let color = crate::gui::theme::text_ink(ui.visuals(), column.color);
+        let text = RichText::new(row_label(rank, &column.label)).color(color);
         let r = ui.selectable_label(current, text).on_hover_text(format!(
             "{}\nClick: make this the current scheme.",
             column.describe(self.scenario)
@@ -288,7 +289,7 @@ fn max_cell(ui: &mut egui::Ui, run: &SchemeRun) {
             ui.label(
                 RichText::new(format!("{max}  peak ×{ratio:.0}"))
                     .monospace()
-                    .color(PEAK_COLOR),
+                    .color(crate::gui::theme::text_ink(ui.visuals(), PEAK_COLOR)),
             )
             .on_hover_text(format!(
                 "The error peaks at {ratio:.0} times its final value during the run: ranked by \

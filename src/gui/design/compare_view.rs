@@ -225,6 +225,11 @@ pub fn scheme_envelope(
         envelope::Decimated::Envelope(columns) => Some(columns),
         envelope::Decimated::Line(_) => None,
     });
+    // The scheme's hue, dark enough for a light theme's plot.
+    let style = SeriesStyle {
+        color: crate::gui::theme::ink_in(p.ctx(), style.color),
+        ..style
+    };
     let line = |points: egui_plot::PlotPoints<'static>| {
         egui_plot::Line::new(name, points)
             .color(style.color)

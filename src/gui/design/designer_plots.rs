@@ -10,6 +10,7 @@ use crate::design::optimise::stepped::SteppedSearch;
 use crate::design::SchemeChoice;
 use crate::gui::format::format_m;
 use crate::gui::plots;
+use crate::gui::theme::ink_in;
 use eframe::egui::{self, Color32};
 use egui_plot::{Legend, Line, MarkerShape, PlotPoints, Points};
 
@@ -140,7 +141,7 @@ fn pareto_plot(
             .collect();
         p.points(
             Points::new("evaluated", PlotPoints::from(all))
-                .color(Color32::from_gray(120))
+                .color(ink_in(p.ctx(), Color32::from_gray(120)))
                 .radius(1.8),
         );
         let mut front: Vec<[f64; 2]> = search
@@ -153,7 +154,7 @@ fn pareto_plot(
             .map(|(e, _)| point(against, e))
             .collect();
         front.sort_by(|a, b| a[0].total_cmp(&b[0]));
-        let front_color = Color32::from_rgb(240, 150, 90);
+        let front_color = ink_in(p.ctx(), Color32::from_rgb(240, 150, 90));
         p.line(
             Line::new("front", PlotPoints::from(front.clone()))
                 .color(front_color)
@@ -175,7 +176,7 @@ fn pareto_plot(
             p.points(
                 // Unnamed, out of the legend: the presets' chart above names their colours.
                 Points::new("", vec![[against.x(&pr.shape), y]])
-                    .color(color)
+                    .color(ink_in(p.ctx(), color))
                     .shape(shape)
                     .filled(true)
                     .radius(4.5),
@@ -184,7 +185,7 @@ fn pareto_plot(
         if let Some(best) = search.best() {
             p.points(
                 Points::new("found", vec![point(against, best)])
-                    .color(found_color())
+                    .color(ink_in(p.ctx(), found_color()))
                     .shape(MarkerShape::Diamond)
                     .filled(true)
                     .radius(7.0),

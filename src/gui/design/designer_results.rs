@@ -12,6 +12,7 @@ use crate::design::optimise::PresetResult;
 use crate::design::SchemeChoice;
 use crate::gui::format::format_m;
 use crate::gui::model::S_PER_H;
+use crate::gui::theme::text_ink;
 use crate::scenario::{SchemePreset, StepSpec};
 use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Vec2};
 
@@ -55,7 +56,7 @@ pub(super) fn summary_ui(ui: &mut egui::Ui, search: &SteppedSearch) -> Option<De
             RichText::new(format_m(found))
                 .strong()
                 .size(18.0)
-                .color(found_color()),
+                .color(text_ink(ui.visuals(), found_color())),
         );
         ui.label(format!(
             "largest rms position error over the run (at {:.1} h)",
@@ -350,7 +351,7 @@ pub(super) fn why_ui(ui: &mut egui::Ui, search: &SteppedSearch, why: Option<(&Bu
         .show(ui, |ui| {
             ui.strong("alone");
             ui.strong(base);
-            ui.strong(RichText::new("found").color(found_color()));
+            ui.strong(RichText::new("found").color(text_ink(ui.visuals(), found_color())));
             ui.strong("found / preset");
             ui.end_row();
             for (label, b, f) in rows.iter().take(WHY_ROWS) {
@@ -385,5 +386,5 @@ fn ratio_label(ui: &mut egui::Ui, found: f64, preset: f64) {
     } else {
         ui.visuals().text_color()
     };
-    ui.monospace(RichText::new(text).color(color));
+    ui.monospace(RichText::new(text).color(text_ink(ui.visuals(), color)));
 }

@@ -405,7 +405,8 @@ fn progress_ui(ui: &mut egui::Ui, s: &SteppedSearch) {
 fn controls_ui(ui: &mut egui::Ui, settings: &mut DesignerSettings) {
     ui.horizontal_wrapped(|ui| {
         for (i, name) in ["outer", "inner"].into_iter().enumerate() {
-            ui.label(format!("{name} gimbal travel at most"))
+            let label = ui
+                .label(format!("{name} gimbal travel at most"))
                 .on_hover_text(
                     "The largest excursion of the gimbal angle from its start within a period \
                      (what a cable wrap must allow): --max-excursion-deg.",
@@ -416,7 +417,8 @@ fn controls_ui(ui: &mut egui::Ui, settings: &mut DesignerSettings) {
                     .range(0.0..=3600.0)
                     .speed(15.0)
                     .suffix(" deg"),
-            );
+            )
+            .labelled_by(label.id);
             ui.checkbox(&mut settings.slip_ring[i], "slip ring")
                 .on_hover_text("A slip ring: the gimbal may turn without limit (none).");
             ui.separator();
@@ -447,7 +449,8 @@ fn controls_ui(ui: &mut egui::Ui, settings: &mut DesignerSettings) {
             0.1..=10_000.0,
         )
         .on_hover_text("The most turn steps (a start and a stop of one gimbal) an hour.");
-        ui.label("seed");
+        // Each field named by its label, for a screen reader (and a test's query).
+        let label = ui.label("seed");
         let mut seed = settings.seed.min(MAX_SEED) as f64;
         if ui
             .add(
@@ -455,12 +458,14 @@ fn controls_ui(ui: &mut egui::Ui, settings: &mut DesignerSettings) {
                     .range(0.0..=MAX_SEED as f64)
                     .speed(1.0),
             )
+            .labelled_by(label.id)
             .changed()
         {
             settings.seed = seed as u64;
         }
-        ui.label("evaluations at most");
+        let label = ui.label("evaluations at most");
         ui.add(egui::DragValue::new(&mut settings.max_evaluations).range(1..=100_000))
+            .labelled_by(label.id)
             .on_hover_text("Most budgets evaluated: --max-evaluations.");
     });
 }
@@ -481,7 +486,8 @@ fn limit_ui(
             .range(range)
             .speed(speed)
             .suffix(unit.to_owned()),
-    );
+    )
+    .labelled_by(r.id);
     ui.separator();
     r
 }

@@ -465,7 +465,7 @@ fn column_headers(
     let text = ui.visuals().text_color();
     let colors = columns.iter().map(|column| {
         if column.is_current(scenario) || column.scheme.is_some() {
-            column.color
+            crate::gui::theme::text_ink(ui.visuals(), column.color)
         } else {
             text
         }

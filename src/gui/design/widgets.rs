@@ -3,6 +3,7 @@
 
 use super::{DesignAction, SchemeColumn};
 use crate::gui::lessons;
+use crate::gui::theme::text_ink;
 use crate::scenario::Scenario;
 use eframe::egui::{self, RichText};
 
@@ -82,7 +83,7 @@ pub(super) fn schemes_bar(
             }
         });
         for column in extra {
-            ui.label(RichText::new(&column.label).color(column.color))
+            ui.label(RichText::new(&column.label).color(text_ink(ui.visuals(), column.color)))
                 .on_hover_text(column.describe(scenario));
             if ui
                 .small_button("×")

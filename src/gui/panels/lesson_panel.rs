@@ -36,7 +36,10 @@ pub(super) fn modified_line(ui: &mut egui::Ui) -> bool {
     ui.horizontal_wrapped(|ui| {
         ui.label(
             RichText::new("modified")
-                .color(Color32::from_rgb(230, 190, 120))
+                .color(crate::gui::theme::text_ink(
+                    ui.visuals(),
+                    Color32::from_rgb(230, 190, 120),
+                ))
                 .strong(),
         )
         .on_hover_text(

@@ -24,13 +24,16 @@ pub(super) fn top_bar(ui: &mut egui::Ui, notice: Option<&Notice>, actions: &mut 
         {
             actions.push(Action::Present(true));
         }
+        super::super::theme::chooser(ui);
         // In the same row while it fits (the layout does not move when a notice comes),
         // wrapped onto the next rows where it does not: a phone reads all of it.
         if let Some(n) = notice {
             ui.separator();
             let color = match n.kind() {
                 NoticeKind::Error => ui.visuals().error_fg_color,
-                NoticeKind::Info => Color32::from_rgb(140, 200, 140),
+                NoticeKind::Info => {
+                    super::super::theme::text_ink(ui.visuals(), Color32::from_rgb(140, 200, 140))
+                }
             };
             if ui.small_button("x").on_hover_text("Dismiss").clicked() {
                 actions.push(Action::DismissNotice);

@@ -38,7 +38,7 @@ pub fn front(p: &mut PlotUi<'_>, coverage: Coverage, duration_s: f64) -> Option<
     let computed_h = coverage.computed_s()? / S_PER_H;
     p.vline(
         VLine::new("computed so far", computed_h)
-            .color(PENDING)
+            .color(crate::gui::theme::ink_in(p.ctx(), PENDING))
             .style(LineStyle::dashed_loose()),
     );
     let frame = *p.transform().frame();

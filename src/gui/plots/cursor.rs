@@ -16,7 +16,7 @@ pub fn time_cursor(
     if let Some(x) = cursor_x {
         p.vline(
             VLine::new("", x)
-                .color(CURSOR)
+                .color(crate::gui::theme::ink_in(p.ctx(), CURSOR))
                 .style(LineStyle::dashed_dense()),
         );
     }

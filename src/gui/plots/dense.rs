@@ -91,6 +91,11 @@ pub fn dense_series(
     style: SeriesStyle,
     trend_window: Option<f64>,
 ) -> bool {
+    // The series' hue, dark enough for a light theme's plot.
+    let style = SeriesStyle {
+        color: crate::gui::theme::ink_in(p.ctx(), style.color),
+        ..style
+    };
     let Some(trend_window) = trend_window else {
         let line: PlotPoints<'_> = points.iter().copied().collect();
         p.line(style.line(name, line));

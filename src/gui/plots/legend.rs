@@ -123,7 +123,11 @@ fn legend_sample(ui: &mut egui::Ui, entry: &LegendEntry) {
     let (rect, _) =
         ui.allocate_exact_size(egui::vec2(sample_width(entry), 12.0), egui::Sense::hover());
     let painter = ui.painter();
-    for (i, color) in entry.colors.iter().enumerate() {
+    // The plot's colours as its lines have them (a light theme's darker).
+    let colors: Vec<_> = (entry.colors.iter())
+        .map(|&c| crate::gui::theme::ink(ui.visuals(), c))
+        .collect();
+    for (i, color) in colors.iter().enumerate() {
         let left = rect.left() + each * i as f32;
         let part = egui::Rect::from_min_size(
             egui::pos2(left, rect.top()),

@@ -127,7 +127,7 @@ pub fn draw_marks(p: &mut PlotUi<'_>, marks: &[PlotMark], plot: MarkedPlot) {
                 .shape(MarkerShape::Circle)
                 .filled(false)
                 .radius(7.0)
-                .color(m.color)
+                .color(crate::gui::theme::ink_in(p.ctx(), m.color))
                 .allow_hover(false),
         );
         let crowded = on_plot[..i].iter().any(|e| close(e, m));
@@ -137,6 +137,7 @@ pub fn draw_marks(p: &mut PlotUi<'_>, marks: &[PlotMark], plot: MarkedPlot) {
             (false, true) => egui::Align2::LEFT_TOP,
             (false, false) => egui::Align2::LEFT_BOTTOM,
         };
+        // White on a dark box in either theme: it lies over the plot's lines.
         let label = egui::RichText::new(format!(" {} ", m.text))
             .strong()
             .color(MARK)

@@ -258,7 +258,7 @@ fn eps_plot(
                     format!("ε_{} (°/h)", ENU[c]),
                     series(&plotted.eps_n_deg_h, c),
                 )
-                .color(ENU_COLORS[c]),
+                .color(crate::gui::theme::ink_in(p.ctx(), ENU_COLORS[c])),
             );
         }
         let clicked = time_cursor(p, Some(frame.t_s), |x_s| x_s);
@@ -286,7 +286,7 @@ fn follow_button(ui: &mut egui::Ui, plot_rect: egui::Rect) -> bool {
     let button = egui::Button::new(
         egui::RichText::new("view detached from the cursor: follow")
             .small()
-            .color(CURSOR),
+            .color(crate::gui::theme::text_ink(ui.visuals(), CURSOR)),
     );
     ui.put(at, button)
         .on_hover_text(

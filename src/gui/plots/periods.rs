@@ -13,6 +13,7 @@ use super::{
 use super::{ENU_COLORS, ENU_LIGHT};
 use crate::gui::format::ordinal;
 use crate::gui::model::Plotted;
+use crate::gui::theme::ink_in;
 use eframe::egui::{self, Color32};
 use egui_plot::{Bar, BarChart, FilledArea, HLine, Line, LineStyle, PlotPoints, PlotUi};
 
@@ -268,7 +269,8 @@ fn separate_bars(p: &mut PlotUi<'_>, plotted: &Plotted) {
             .map(|v| Bar::new(bar_x(plotted, v[0], c), v[c + 1]).width(bar_width))
             .collect();
         let name = format!("∫ε_{} dt over period k", ENU[c]);
-        p.bar_chart(BarChart::new(name, bars).color(ENU_COLORS[c]));
+        let color = ink_in(p.ctx(), ENU_COLORS[c]);
+        p.bar_chart(BarChart::new(name, bars).color(color));
     }
 }
 
@@ -278,7 +280,7 @@ fn merged_bars(p: &mut PlotUi<'_>, plotted: &Plotted) {
     let series = period_series(plotted);
     for s in &series {
         let (xs, lo, hi) = bar_area(s);
-        let color = ENU_COLORS[s.component].gamma_multiply(BAND_ALPHA);
+        let color = ink_in(p.ctx(), ENU_COLORS[s.component]).gamma_multiply(BAND_ALPHA);
         p.add(
             FilledArea::new(format!("{}: bars", series_name(s)), &xs, &lo, &hi)
                 .fill_color(color)
@@ -288,7 +290,7 @@ fn merged_bars(p: &mut PlotUi<'_>, plotted: &Plotted) {
     for s in &series {
         let (colors, dash) = phase_look(s.phase);
         let line = Line::new(series_name(s), staircase(s))
-            .color(colors[s.component])
+            .color(ink_in(p.ctx(), colors[s.component]))
             .width(OUTLINE_WIDTHS[s.component]);
         p.line(if dash == Dash::Dashed {
             line.style(LineStyle::dashed_loose())
@@ -338,7 +340,7 @@ fn closed_form_lines(p: &mut PlotUi<'_>, plotted: &Plotted) {
         for c in 0..3 {
             p.hline(
                 HLine::new(format!("eq. (17) closed form, {}", ENU[c]), cf[c])
-                    .color(ENU_LIGHT[c])
+                    .color(ink_in(p.ctx(), ENU_LIGHT[c]))
                     .style(LineStyle::dashed_loose()),
             );
         }
