@@ -146,6 +146,63 @@ fn in_the_light_theme_every_text_of_the_main_views_reads_on_its_background() {
     assert!(faint.is_empty(), "{}", faint.join("\n"));
 }
 
+/// The strokes the last frame drew in the main view's plot frames that are a series' (at
+/// least [`SERIES_WIDTH`] wide and nearly opaque: not the grid, nor a band's fill) with
+/// less than [`MIN_CONTRAST`] against the plots' ground, each said.
+fn faint_series(h: &Harness<'static, RinsApp>) -> Vec<String> {
+    let ground = h.ctx.global_style().visuals.extreme_bg_color;
+    let frames: Vec<Rect> = (h.state().layout().plot_cells.iter())
+        .map(|c| c.frame)
+        .filter(|f| f.is_positive())
+        .collect();
+    assert_eq!(frames.len(), 4, "the four plots");
+    let (mut checked, mut faint) = (0, Vec::new());
+    for clipped in &h.output().shapes {
+        let (width, color) = match &clipped.shape {
+            egui::Shape::Path(path) => match path.stroke.color {
+                egui::epaint::ColorMode::Solid(c) => (path.stroke.width, c),
+                _ => continue,
+            },
+            egui::Shape::LineSegment { stroke, .. } => (stroke.width, stroke.color),
+            _ => continue,
+        };
+        let rect = clipped.shape.visual_bounding_rect();
+        // egui_plot clips its items to the frame.
+        let in_a_plot = frames
+            .iter()
+            .any(|f| f.expand(1.0).contains_rect(clipped.clip_rect));
+        if !in_a_plot || width < SERIES_WIDTH || color.a() < 200 {
+            continue;
+        }
+        let ratio = contrast(color.to_opaque(), ground);
+        if ratio < MIN_CONTRAST {
+            faint.push(format!("{color:?} at {rect:?}: contrast {ratio:.2}"));
+        }
+        checked += 1;
+    }
+    assert!(checked >= 6, "only {checked} series' strokes in the plots");
+    faint
+}
+
+/// The narrowest stroke [`faint_series`] takes for a series', points (egui_plot's default;
+/// its grid lines are as wide but faint, translucent).
+const SERIES_WIDTH: f32 = 1.0;
+
+#[test]
+fn in_the_light_theme_the_plots_series_read_on_the_plots_ground() {
+    let mut startup = lesson_startup();
+    startup.lesson = None;
+    startup.scenario = Some(crate::harness::lesson_scenario(
+        "sec3_3_skew_dual_axis.toml",
+    ));
+    let mut h = open_with(startup, PROJECTOR);
+    choose(&mut h, "Light");
+    h.state_mut().set_time_s(2000.0);
+    h.run();
+    let faint = faint_series(&h);
+    assert!(faint.is_empty(), "{}", faint.join("\n"));
+}
+
 #[test]
 fn the_chosen_theme_is_stored_with_the_view() {
     let mut h = open_with(lesson_startup(), PROJECTOR);
