@@ -238,6 +238,46 @@ impl eframe::Storage for MemoryStorage {
     fn flush(&mut self) {}
 }
 
+/// The skew lesson's IMU over 2 h, every term with a sigma at its unit size (a budget to
+/// search over).
+fn with_sigmas() -> Startup {
+    let mut s = crate::harness::lesson_scenario("sec3_3_skew_dual_axis.toml");
+    s.run.duration_h = 2.0;
+    for t in rins_explorer::scenario::ErrorTerm::all() {
+        *s.sigma_mut(t) = t.table.unit_size();
+    }
+    Startup {
+        scenario: Some(s),
+        ..Default::default()
+    }
+}
+
+/// Opens "Design a scheme" with a search of 30 evaluations, starts it and steps until it and
+/// its budgets are done: the found scheme, its figures and plots drawn.
+fn designer_done(h: &mut Harness<'static, RinsApp>) {
+    crate::harness::open_designer(h, 30, 200.0);
+    h.get_by_label("Start").click();
+    h.step();
+    for _ in 0..5000 {
+        h.step();
+        if !h.state().design().designer().is_running() {
+            h.run();
+            return;
+        }
+    }
+    panic!("the search did not finish");
+}
+
+#[test]
+fn in_the_light_theme_the_designers_results_read_on_their_background() {
+    let mut h = open_with(with_sigmas(), PROJECTOR);
+    choose(&mut h, "Light");
+    designer_done(&mut h);
+    assert!(h.state().design().designer().search().is_some());
+    let buttons = widget_grounds(&h);
+    assert_texts_read(&h, "the designer's results", &buttons);
+}
+
 /// Renders the main view, the presenting mode and the design views in the light theme at
 /// 1280x720 into `$RINS_SHOTS_DIR` (default `target/shots`) as `light-*.png`, for a person to
 /// look at: `cargo test --test gui theme::screenshots -- --ignored`.
@@ -277,4 +317,8 @@ fn screenshots_of_the_light_theme() {
         h.run();
         save(&mut h, name);
     }
+    let mut h = rendered(with_sigmas(), PROJECTOR, 0.0);
+    choose(&mut h, "Light");
+    designer_done(&mut h);
+    save(&mut h, "designer-results");
 }

@@ -389,6 +389,8 @@ fn bands_into(
     color: Color32,
     window_h: Option<f64>,
 ) {
+    // The bands in the shade the mean's line has (a light theme's darker).
+    let color = ink_in(p.ctx(), color);
     let lo95 = bands.offset(-SIGMA_95);
     let hi95 = bands.offset(SIGMA_95);
     let lo1 = bands.offset(-1.0);

@@ -12,7 +12,7 @@ use crate::design::optimise::PresetResult;
 use crate::design::SchemeChoice;
 use crate::gui::format::format_m;
 use crate::gui::model::S_PER_H;
-use crate::gui::theme::text_ink;
+use crate::gui::theme::{ink, text_ink};
 use crate::scenario::{SchemePreset, StepSpec};
 use eframe::egui::{self, Color32, Pos2, Rect, RichText, Sense, Vec2};
 
@@ -186,7 +186,7 @@ pub(super) fn presets_ui(ui: &mut egui::Ui, search: &SteppedSearch) {
     let mut rows: Vec<(String, f64, Color32, &str)> = vec![(
         "found".to_owned(),
         best.max_position_error_m_rms,
-        found_color(),
+        ink(ui.visuals(), found_color()),
         "",
     )];
     for p in presets {
@@ -197,7 +197,7 @@ pub(super) fn presets_ui(ui: &mut egui::Ui, search: &SteppedSearch) {
         } else {
             "breaks the constraints"
         };
-        let color = scheme_color(SchemeChoice::Preset(p.preset));
+        let color = ink(ui.visuals(), scheme_color(SchemeChoice::Preset(p.preset)));
         let color = if p.feasible {
             color
         } else {
@@ -240,12 +240,19 @@ fn bar_row(
     let text = ui.visuals().text_color();
     let font = egui::FontId::proportional(12.5);
     let y = rect.center().y;
+    // A faded bar (a preset that breaks the constraints) names itself in the weak colour: a
+    // faded name was near white on a light theme.
+    let name_color = if color.is_opaque() {
+        text_ink(ui.visuals(), color)
+    } else {
+        ui.visuals().weak_text_color()
+    };
     painter.text(
         Pos2::new(rect.left(), y),
         egui::Align2::LEFT_CENTER,
         label,
         font.clone(),
-        color,
+        name_color,
     );
     // Log scale from half a decade under the smallest to the largest.
     let (l0, l1) = ((lo.max(1e-9)).log10() - 0.5, hi.max(lo * 10.0).log10());
