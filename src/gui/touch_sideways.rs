@@ -15,14 +15,17 @@
 
 use eframe::egui;
 
-/// What the strip keeps from the frame before (egui's memory, per strip): where it was and how
-/// far it can scroll.
+/// What the strip keeps from the frame before (egui's memory, per strip): where it was, how
+/// far it can scroll, and whether the stroke under way began on it.
 #[derive(Clone, Copy, Debug)]
 struct Last {
     /// The strip's visible rect.
     rect: egui::Rect,
     /// Its largest offset, points (0: everything fits).
     max_offset_x: f32,
+    /// Whether the pointer's press of the stroke still down landed on the strip (as it was
+    /// then: the page's scroll moves the strip from under a diagonal swipe's start).
+    pressed_on: bool,
 }
 
 /// The key of [`Last`] in egui's temporary memory, for the strip `area_id`.
@@ -51,7 +54,20 @@ pub fn show<R>(
         drag: egui::scroll_area::DragScroll::Never,
         ..Default::default()
     });
-    let drag = last.and_then(|last| Some((page_drag_x(ui.ctx(), last.rect)?, last)));
+    let (pressed, down, origin) = ui.input(|i| {
+        let p = &i.pointer;
+        (p.any_pressed(), p.any_down(), p.press_origin())
+    });
+    let pressed_on = last.is_some_and(|last| {
+        if pressed {
+            origin.is_some_and(|p| last.rect.contains(p))
+        } else {
+            last.pressed_on && down
+        }
+    });
+    let drag = last
+        .filter(|_| pressed_on)
+        .and_then(|last| Some((page_drag_x(ui.ctx(), last.rect)?, last)));
     if let Some((dx, last)) = drag {
         let offset_x = egui::scroll_area::State::load(ui.ctx(), id)
             .map_or(0.0, |state| state.clamped_offset().x);
@@ -62,17 +78,18 @@ pub fn show<R>(
     let last = Last {
         rect: output.inner_rect,
         max_offset_x: (output.content_size.x - output.inner_rect.width()).max(0.0),
+        pressed_on,
     };
     ui.data_mut(|d| d.insert_temp(last_key(id), last));
     output
 }
 
-/// This frame's horizontal motion of a drag that started in `rect` and belongs to a widget
-/// around it, points; `None` without one.
+/// This frame's horizontal motion of a drag that belongs to a widget around the strip in
+/// `rect`, points; `None` without one.
 fn page_drag_x(ctx: &egui::Context, rect: egui::Rect) -> Option<f32> {
     let dragged = ctx.dragged_id()?;
-    let (origin, dx) = ctx.input(|i| (i.pointer.press_origin(), i.pointer.delta().x));
-    if !origin.is_some_and(|p| rect.contains(p)) || dx == 0.0 {
+    let dx = ctx.input(|i| i.pointer.delta().x);
+    if dx == 0.0 {
         return None;
     }
     // A widget inside the strip would have its own drag; the page's rect is not inside it.

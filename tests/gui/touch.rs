@@ -255,10 +255,12 @@ fn a_sideways_swipe_on_the_matrix_cells_scrolls_them_and_not_the_column() {
     let name = h.get_by_label(&first).rect();
     let columns = &h.state().design().sensitivity_job().expect("a matrix");
     let header = columns.list().columns[0].label.clone();
+    // The header above the first row, wherever the page has it.
     let header_at = |h: &Harness<'static, RinsApp>| {
+        let row = h.get_by_label(&first).rect();
         h.query_all_by_label(&header)
             .map(|n| n.rect())
-            .find(|r| r.bottom() <= name.top() + 0.5 && r.top() > name.top() - 80.0)
+            .find(|r| r.bottom() <= row.top() + 0.5 && r.top() > row.top() - 80.0)
             .expect("the first column's header")
     };
     let before = header_at(&h);
@@ -273,6 +275,17 @@ fn a_sideways_swipe_on_the_matrix_cells_scrolls_them_and_not_the_column() {
     assert_eq!(h.state().status().column_scroll, scrolled);
     // The row names stay; the cells moved under them.
     assert_eq!(h.get_by_label(&first).rect(), name);
+    // A diagonal swipe back: the page scrolls by its vertical part, the cells by the rest,
+    // all the way, though the page moved the cells from under where it began.
+    swipe(&mut h, from, Vec2::new(150.0, -150.0), 15);
+    idle(&mut h, 5);
+    let now = h.state().status().column_scroll;
+    assert!(now > scrolled + 100.0, "{scrolled} -> {now}");
+    let back = header_at(&h);
+    assert!(
+        (back.left() - before.left()).abs() < 1.0,
+        "{before:?} -> {back:?}"
+    );
 }
 
 /// Asserts that the column, just released from a flick, scrolls on by more than 50 points
