@@ -127,9 +127,11 @@ impl Table<'_> {
         ui.horizontal_top(|ui| {
             let action = self.fixed_part(ui, row_h);
             ui.add_space(10.0);
-            egui::ScrollArea::horizontal()
-                .id_salt("compare_table_scroll")
-                .show(ui, |ui| self.scrolled_part(ui, row_h));
+            // On a touch screen (a tablet) a vertical swipe on it scrolls the view around it.
+            let area = egui::ScrollArea::horizontal();
+            crate::gui::touch_sideways::show(ui, area, "compare_table_scroll", |ui| {
+                self.scrolled_part(ui, row_h)
+            });
             action
         })
         .inner
@@ -222,7 +224,8 @@ impl Table<'_> {
         column: &SchemeColumn,
     ) -> Option<DesignAction> {
         let current = column.is_current(self.scenario);
-        let text = RichText::new(row_label(rank, &column.label)).color(column.color);
+        let color = crate::gui::theme::text_ink(ui.visuals(), column.color);
+        let text = RichText::new(row_label(rank, &column.label)).color(color);
         let r = ui.selectable_label(current, text).on_hover_text(format!(
             "{}\nClick: make this the current scheme.",
             column.describe(self.scenario)
@@ -286,7 +289,7 @@ fn max_cell(ui: &mut egui::Ui, run: &SchemeRun) {
             ui.label(
                 RichText::new(format!("{max}  peak ×{ratio:.0}"))
                     .monospace()
-                    .color(PEAK_COLOR),
+                    .color(crate::gui::theme::text_ink(ui.visuals(), PEAK_COLOR)),
             )
             .on_hover_text(format!(
                 "The error peaks at {ratio:.0} times its final value during the run: ranked by \
