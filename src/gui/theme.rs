@@ -36,18 +36,28 @@ const CHOICES: [(ThemePreference, &str, &str); 3] = [
     ),
 ];
 
-/// The theme chooser: System, Light, Dark, the current one selected; a choice applies at once
-/// to the whole window (egui's theme preference, which the app stores with its view).
+/// The theme chooser: a "Theme" menu of System, Light and Dark, the current one selected; a
+/// choice applies at once to the whole window (egui's theme preference, which the app stores
+/// with its view). A menu, not three buttons in the row: the top bar keeps its width for the
+/// notice, which a broken link's long one needs on one line at 1440 px.
 pub fn chooser(ui: &mut egui::Ui) {
     let mut preference = ui.ctx().options(|o| o.theme_preference);
-    ui.horizontal(|ui| {
-        ui.spacing_mut().item_spacing.x = 2.0;
-        ui.weak("theme");
+    ui.menu_button("Theme", |ui| {
         for (choice, text, hover) in CHOICES {
-            ui.selectable_value(&mut preference, choice, text)
-                .on_hover_text(hover);
+            if ui
+                .selectable_value(&mut preference, choice, text)
+                .on_hover_text(hover)
+                .clicked()
+            {
+                ui.close();
+            }
         }
-    });
+    })
+    .response
+    .on_hover_text(format!(
+        "The colours: {} now (System follows the system's or the browser's).",
+        name(preference)
+    ));
     if preference != ui.ctx().options(|o| o.theme_preference) {
         ui.ctx().set_theme(preference);
     }

@@ -26,8 +26,10 @@ fn lesson_startup() -> Startup {
     }
 }
 
-/// Picks `theme` ("System", "Light" or "Dark") in the top bar's chooser.
+/// Picks `theme` ("System", "Light" or "Dark") in the top bar's Theme menu.
 fn choose(h: &mut Harness<'static, RinsApp>, theme: &str) {
+    h.get_by_label("Theme").click();
+    h.run();
     h.get_by_label(theme).click();
     h.run();
     h.run();
@@ -321,4 +323,27 @@ fn screenshots_of_the_light_theme() {
     choose(&mut h, "Light");
     designer_done(&mut h);
     save(&mut h, "designer-results");
+}
+
+#[test]
+fn the_theme_menu_leaves_a_broken_links_notice_on_the_top_bars_row_at_1440_px() {
+    // The browser test's broken link: its notice is long, and three theme buttons in the row
+    // pushed it onto a second one, which moved every view down.
+    let size = Vec2::new(1440.0, 900.0);
+    let notice = "the link's scenario is not valid base64url: Invalid symbol 37, offset 0. The \
+                  default scenario is open instead.";
+    let top_of_3d_view = |notice: Option<&str>| {
+        let startup = Startup {
+            notice: notice.map(str::to_owned),
+            ..Startup::default()
+        };
+        let h = open_with(startup, size);
+        h.get_by_label("Reset view").rect().top()
+    };
+    let (plain, with_notice) = (top_of_3d_view(None), top_of_3d_view(Some(notice)));
+    assert_eq!(plain, with_notice, "the notice moved the views down");
+    // And the menu holds the three choices.
+    let mut h = open_with(Startup::default(), size);
+    choose(&mut h, "Dark");
+    assert_eq!(h.ctx.options(|o| o.theme_preference), egui::ThemePreference::Dark);
 }
