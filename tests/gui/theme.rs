@@ -345,5 +345,8 @@ fn the_theme_menu_leaves_a_broken_links_notice_on_the_top_bars_row_at_1440_px() 
     // And the menu holds the three choices.
     let mut h = open_with(Startup::default(), size);
     choose(&mut h, "Dark");
-    assert_eq!(h.ctx.options(|o| o.theme_preference), egui::ThemePreference::Dark);
+    assert_eq!(
+        h.ctx.options(|o| o.theme_preference),
+        egui::ThemePreference::Dark
+    );
 }
