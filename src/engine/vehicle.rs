@@ -178,11 +178,23 @@ pub struct VehicleState {
     pub yaw_change_rad: f64,
     /// `psi'(t)`, rad/s.
     pub yaw_rate_rad_s: f64,
-    /// `psi''(t)`, rad/s^2 (the yaw sway's; a course change turns at a constant rate).
-    pub yaw_accel_rad_s2: f64,
-    /// `d/dt w_nv^n`, the vehicle's angular acceleration in `n` components, rad/s^2 (the sway's;
-    /// a course change turns at a constant rate).
-    pub w_nv_n_dot: Vector3<f64>,
+}
+
+/// What the vehicle's angular acceleration is made of beside its [`VehicleState`]: the sways'
+/// angles and rates and the axes the pitch and roll turn about, in `n`. Kept apart so that a
+/// sample that needs no acceleration (every node but the asymmetry's) computes none.
+#[derive(Clone, Copy, Debug)]
+struct SwayParts {
+    /// The yaw sway's angle, rad.
+    yaw_sway_rad: f64,
+    /// `theta`, `theta'`, rad and rad/s.
+    pitch: (f64, f64),
+    /// `gamma`, `gamma'`, rad and rad/s.
+    roll: (f64, f64),
+    /// `Rz(psi) [1, 0, 0]`.
+    pitch_axis_n: Vector3<f64>,
+    /// `Rz(psi) Rx(theta) [0, 1, 0]`.
+    roll_axis_n: Vector3<f64>,
 }
 
 /// The IMU body's attitude and rate at one instant: what the sensor errors are taken of.
@@ -250,6 +262,16 @@ impl VehicleMotion {
 
     /// [`Self::state_from`] with the sines and cosines from `trig`.
     pub fn state_with(&self, t_s: f64, side: Side, trig: &impl SinCos) -> VehicleState {
+        self.state_and_sways(t_s, side, trig).0
+    }
+
+    /// [`Self::state_with`] and the parts its angular acceleration is made of.
+    fn state_and_sways(
+        &self,
+        t_s: f64,
+        side: Side,
+        trig: &impl SinCos,
+    ) -> (VehicleState, SwayParts) {
         let ((yaw_sway, yaw_sway_rate), (turned, turn_rate)) = self.yaw_parts(t_s, side, trig);
         let yaw_change_rad = yaw_sway + turned;
         let yaw_rate_rad_s = yaw_sway_rate + turn_rate;
@@ -270,23 +292,38 @@ impl VehicleMotion {
         let roll_axis_n = yaw_pitch.column(1);
         let w_nv_n =
             Vector3::z() * yaw_rate_rad_s + pitch_axis_n * theta_rate + roll_axis_n * gamma_rate;
-        // Each sway's acceleration is `-w^2` times its angle; the pitch axis turns with the yaw,
-        // the roll axis with the yaw and the pitch.
-        let w_yaw_pitch_n = Vector3::z() * yaw_rate_rad_s + pitch_axis_n * theta_rate;
-        let yaw_accel_rad_s2 = self.yaw.acceleration(yaw_sway);
-        let w_nv_n_dot = Vector3::z() * yaw_accel_rad_s2
-            + pitch_axis_n * self.pitch.acceleration(theta)
-            + Vector3::z().cross(&pitch_axis_n) * (yaw_rate_rad_s * theta_rate)
-            + roll_axis_n * self.roll.acceleration(gamma)
-            + w_yaw_pitch_n.cross(&roll_axis_n) * gamma_rate;
-        VehicleState {
+        let state = VehicleState {
             c_v_n,
             w_nv_n,
             yaw_change_rad,
             yaw_rate_rad_s,
-            yaw_accel_rad_s2,
-            w_nv_n_dot,
-        }
+        };
+        let sways = SwayParts {
+            yaw_sway_rad: yaw_sway,
+            pitch: (theta, theta_rate),
+            roll: (gamma, gamma_rate),
+            pitch_axis_n: pitch_axis_n.into_owned(),
+            roll_axis_n: roll_axis_n.into_owned(),
+        };
+        (state, sways)
+    }
+
+    /// `d/dt w_nv^n`, the vehicle's angular acceleration in `n` components, rad/s^2, and
+    /// `psi''`, of `state` and its `sways` (the sways'; a course change turns at a constant
+    /// rate). Each sway's acceleration is `-w^2` times its angle; the pitch axis turns with the
+    /// yaw, the roll axis with the yaw and the pitch.
+    fn angular_acceleration(&self, state: &VehicleState, sways: &SwayParts) -> (Vector3<f64>, f64) {
+        let (yaw_rate, (theta, theta_rate), (gamma, gamma_rate)) =
+            (state.yaw_rate_rad_s, sways.pitch, sways.roll);
+        let (pitch_axis_n, roll_axis_n) = (&sways.pitch_axis_n, &sways.roll_axis_n);
+        let w_yaw_pitch_n = Vector3::z() * yaw_rate + pitch_axis_n * theta_rate;
+        let yaw_accel_rad_s2 = self.yaw.acceleration(sways.yaw_sway_rad);
+        let w_nv_n_dot = Vector3::z() * yaw_accel_rad_s2
+            + pitch_axis_n * self.pitch.acceleration(theta)
+            + Vector3::z().cross(pitch_axis_n) * (yaw_rate * theta_rate)
+            + roll_axis_n * self.roll.acceleration(gamma)
+            + w_yaw_pitch_n.cross(roll_axis_n) * gamma_rate;
+        (w_nv_n_dot, yaw_accel_rad_s2)
     }
 
     /// The IMU's attitude and rate at `t_s` for gimbals in `gimbals` (the scheme's state then)
@@ -347,12 +384,13 @@ impl VehicleMotion {
         side: Side,
         trig: &impl SinCos,
     ) -> (ImuMotion, Vector3<f64>) {
-        let vehicle = self.state_with(t_s, side, trig);
+        let (vehicle, sways) = self.state_and_sways(t_s, side, trig);
+        let (w_nv_n_dot, yaw_accel_rad_s2) = self.angular_acceleration(&vehicle, &sways);
         let on_deck = self.gimbals_on_deck(gimbals, &vehicle);
         let ((c_b_v, w_vb_v), (s, c)) = gimbals_with(&on_deck, m, trig);
         let mut outer_accel = gimbal_accel_rad_s2.0;
         if self.isolate_heading {
-            outer_accel -= vehicle.yaw_accel_rad_s2;
+            outer_accel -= yaw_accel_rad_s2;
         }
         let (inner_rate, inner_accel) = (on_deck.inner_rate_rad_s, gimbal_accel_rad_s2.1);
         let turning_inner = inner_rate * on_deck.outer_rate_rad_s;
@@ -366,8 +404,7 @@ impl VehicleMotion {
             c_b_n: vehicle.c_v_n * c_b_v,
             w_nb_n: vehicle.w_nv_n + w_vb_n,
         };
-        let w_nb_n_dot =
-            vehicle.w_nv_n_dot + vehicle.c_v_n * w_vb_v_dot + vehicle.w_nv_n.cross(&w_vb_n);
+        let w_nb_n_dot = w_nv_n_dot + vehicle.c_v_n * w_vb_v_dot + vehicle.w_nv_n.cross(&w_vb_n);
         (motion, w_nb_n_dot)
     }
 

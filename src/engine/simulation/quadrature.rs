@@ -2,6 +2,7 @@
 //! forcing's kinks (the asymmetry's `|w|` at a body rate's zero, a course change's boundaries).
 
 use super::*;
+use crate::engine::attitude::GimbalState;
 use crate::engine::piece_angles::{PieceAngles, SinCos};
 
 /// Where in the run a quadrature interval starts: `offset_in_step_s` into step `step_index` of
@@ -71,6 +72,12 @@ impl Quadrature {
         )
     }
 
+    /// The scheme's gimbals at `at`.
+    fn gimbals(&self, at: StepTime) -> GimbalState {
+        self.scheme
+            .state_in_step(at.period_k, at.step_index, at.offset_in_step_s)
+    }
+
     /// The IMU's attitude and rate at `at` (the rate from `side` of it), and its angular
     /// acceleration `d/dt w_nb^n`, for gimbals accelerating at `gimbal_accel_rad_s2` (outer,
     /// inner) there.
@@ -82,11 +89,8 @@ impl Quadrature {
         side: Side,
         trig: &impl SinCos,
     ) -> (ImuMotion, Vector3<f64>) {
-        let gimbals = self
-            .scheme
-            .state_in_step(at.period_k, at.step_index, at.offset_in_step_s);
         self.vehicle.imu_motion_and_acceleration(
-            &gimbals,
+            &self.gimbals(at),
             gimbal_accel_rad_s2,
             self.run_time_s(at),
             &self.sources.m,
@@ -99,19 +103,14 @@ impl Quadrature {
     /// its middle ([`crate::engine::piece_angles`]).
     pub(super) fn piece_angles(&self, at: StepTime, length_s: f64) -> PieceAngles {
         let middle = at.later(0.5 * length_s);
-        let gimbals =
-            self.scheme
-                .state_in_step(middle.period_k, middle.step_index, middle.offset_in_step_s);
-        self.vehicle.piece_angles(&gimbals, self.run_time_s(middle))
+        self.vehicle
+            .piece_angles(&self.gimbals(middle), self.run_time_s(middle))
     }
 
     /// [`Self::motion`] on a vehicle that is not the paper's, the sines and cosines from `trig`.
     fn motion_with(&self, at: StepTime, trig: &impl SinCos) -> ImuMotion {
-        let gimbals = self
-            .scheme
-            .state_in_step(at.period_k, at.step_index, at.offset_in_step_s);
         self.vehicle.imu_motion_with(
-            &gimbals,
+            &self.gimbals(at),
             self.run_time_s(at),
             &self.sources.m,
             Side::After,
@@ -123,11 +122,7 @@ impl Quadrature {
     /// constant there, since a piece never straddles a ramp's corner, so the rates at its ends
     /// give them (0 but in a ramp).
     pub(super) fn gimbal_acceleration(&self, at: StepTime, length_s: f64) -> (f64, f64) {
-        let state = |dt_s: f64| {
-            self.scheme
-                .state_in_step(at.period_k, at.step_index, at.offset_in_step_s + dt_s)
-        };
-        let (start, end) = (state(0.0), state(length_s));
+        let (start, end) = (self.gimbals(at), self.gimbals(at.later(length_s)));
         (
             (end.outer_rate_rad_s - start.outer_rate_rad_s) / length_s,
             (end.inner_rate_rad_s - start.inner_rate_rad_s) / length_s,
