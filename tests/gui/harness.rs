@@ -123,3 +123,14 @@ pub fn open_side_tab(h: &mut Harness<'static, RinsApp>, tab: &str) {
     h.run();
     h.run();
 }
+
+/// The folder the screenshot writers (the `--ignored` tests) write to, made: `$RINS_SHOTS_DIR`,
+/// default `target/shots`.
+pub fn shots_dir() -> std::path::PathBuf {
+    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
+        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
+        std::path::PathBuf::from,
+    );
+    std::fs::create_dir_all(&dir).expect("the screenshots' folder");
+    dir
+}

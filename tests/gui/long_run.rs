@@ -258,11 +258,7 @@ fn the_plots_say_computing_where_the_data_will_come() {
 /// The folder the screenshot writers write to (`$RINS_SHOTS_DIR`, default `target/shots`),
 /// made, and a GPU harness at a projector's 1280x720.
 fn shots_at_1280x720() -> (std::path::PathBuf, egui_kittest::HarnessBuilder<RinsApp>) {
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::harness::shots_dir();
     let builder = Harness::builder()
         .with_size(Vec2::new(1280.0, 720.0))
         .with_pixels_per_point(1.0)

@@ -258,11 +258,7 @@ fn on_a_phone_switching_a_design_tab_keeps_the_tab_strip_under_the_finger() {
 #[test]
 #[ignore = "writes screenshots for review; run with --ignored"]
 fn screenshots_of_the_design_views_on_a_phone() {
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).expect("shots folder");
+    let dir = crate::harness::shots_dir();
     let terms = ErrorTerm::all();
     let last = term_label(terms[terms.len() - 1]);
     let budget: [(&str, Find<'_>); 4] = [

@@ -28,17 +28,13 @@ fn present(h: &mut Harness<'static, RinsApp>) {
     assert!(h.state().is_presenting());
 }
 
-/// Renders the presenting mode into `$RINS_SHOTS_DIR` (default `/work/shots`) as
+/// Renders the presenting mode into `$RINS_SHOTS_DIR` (default `target/shots`) as
 /// `present-*.png`, for a person to look at: `cargo test --test gui present::screenshots --
 /// --ignored`.
 #[test]
 #[ignore = "writes screenshots for review; run with --ignored"]
 fn screenshots_of_the_presenting_mode() {
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).expect("shots folder");
+    let dir = crate::harness::shots_dir();
     // The first start, not presenting: what a projector at 1280x720 shows first.
     let mut h = rendered(Startup::default(), vec2(1280.0, 720.0), 0.0);
     let image = h.render().expect("render");

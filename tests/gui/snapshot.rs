@@ -32,11 +32,7 @@ fn the_whole_window_matches_the_reference() {
 #[ignore = "writes screenshots for review; run with --ignored"]
 fn screenshots_at_the_sizes_of_issue_10() {
     use rins_explorer::gui::lessons::LESSONS;
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).expect("shots folder");
+    let dir = crate::harness::shots_dir();
     let skew = LESSONS
         .iter()
         .find(|l| l.id() == "sec3_3_skew_dual_axis")
@@ -71,11 +67,7 @@ fn screenshots_of_issue_16() {
     use eframe::egui::vec2;
     use rins_explorer::gui::design::DesignTab;
     use rins_explorer::gui::lessons::LESSONS;
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).expect("shots folder");
+    let dir = crate::harness::shots_dir();
     let wanted = std::env::var("RINS_SHOTS").unwrap_or_default();
     let want = |name: &str| wanted.is_empty() || wanted.split(',').any(|w| w == name);
     let lesson_startup = |id: &str| {
@@ -184,11 +176,7 @@ fn screenshots_of_issue_16() {
 #[test]
 #[ignore = "writes screenshots for review; run with --ignored"]
 fn designer_screenshots() {
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).expect("shots folder");
+    let dir = crate::harness::shots_dir();
     let evaluations = std::env::var("RINS_SHOTS_EVALUATIONS")
         .ok()
         .and_then(|v| v.parse().ok())

@@ -286,11 +286,7 @@ fn in_the_light_theme_the_designers_results_read_on_their_background() {
 #[test]
 #[ignore = "writes screenshots for review; run with --ignored"]
 fn screenshots_of_the_light_theme() {
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).expect("shots folder");
+    let dir = crate::harness::shots_dir();
     let mut h = rendered(lesson_startup(), PROJECTOR, 2000.0);
     choose(&mut h, "Light");
     let save = |h: &mut Harness<'static, RinsApp>, name: &str| {

@@ -91,11 +91,7 @@ fn the_roll_and_pitch_lesson_states_the_engines_numbers_beside_the_ship_at_rest(
 fn screenshots_of_the_vehicle_lessons() {
     use crate::harness::rendered;
     use rins_explorer::gui::Startup;
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::harness::shots_dir();
     // 2 h 15 s: halfway through the first course change.
     for (file, t_s) in [(TURNS, 7215.0), (ISOLATED, 7215.0), (SWAY, 1002.0)] {
         let startup = Startup {
@@ -119,11 +115,7 @@ fn screenshot_of_the_exact_strapdown_parting_from_the_linear_model() {
     use crate::harness::rendered;
     use egui_kittest::kittest::Queryable;
     use rins_explorer::gui::Startup;
-    let dir = std::env::var("RINS_SHOTS_DIR").map_or_else(
-        |_| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/shots"),
-        std::path::PathBuf::from,
-    );
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::harness::shots_dir();
     let mut scenario = lesson("intro_1_auto_compensation_static.toml")
         .scenario()
         .unwrap();
